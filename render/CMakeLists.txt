@@ -19,6 +19,13 @@ add_library(panto_render
   image.cpp
   text.cpp
   ticks.cpp
+  field2d.cpp
+  grid3d.cpp
+  marching_squares.cpp
+  streamlines.cpp
+  axes.cpp
+  line_batch.cpp
+  field_figure.cpp
 )
 add_library(panto::render ALIAS panto_render)
 target_include_directories(panto_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
