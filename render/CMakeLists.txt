@@ -26,6 +26,8 @@ add_library(panto_render
   axes.cpp
   line_batch.cpp
   field_figure.cpp
+  plot.cpp
+  spectrum.cpp
 )
 add_library(panto::render ALIAS panto_render)
 target_include_directories(panto_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

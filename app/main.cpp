@@ -1,0 +1,91 @@
+// panto — the command line. Only this file (and tests) catch exceptions.
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "app/run_case.h"
+#include "core/error.h"
+
+namespace {
+
+constexpr const char* kDescription = R"(panto: flow-induced vibration of high-speed pantograph-catenary systems.
+
+A case is a TOML file. `panto run CASE --out RUN` runs it and writes the run directory:
+  RUN/case.resolved.toml   every value in effect, defaults included
+  RUN/summary.json         headline results (keys documented in docs/summary_keys.md)
+  RUN/log.txt              what the terminal showed
+  RUN/timeseries/pcs.csv   time histories, units in the header
+  RUN/points/NNN/, RUN/sweep.csv   one full run per point of a sweep
+Exit code 0 on success; otherwise one line saying why, and what was written is kept.)";
+
+constexpr const char* kRunHelp = R"(Run a case file into a run directory.
+
+Case file sections (every key has a default except where noted; unknown keys are errors):
+  [case]        name = "my_case", kind = "pcs"
+  [pantograph]  preset = "li2025_table1" | "pombo2012" | "en50318" | "custom"
+                masses_kg, stiffness_N_per_m, damping_Ns_per_m = [...]  (bottom to top)
+                pan_head_mass_kg, pan_head_stiffness_N_per_m             (override the head)
+                uplift = "target" (mean contact force 0.00097 v^2 + 70 N) | "given" (uplift_N)
+  [catenary]    k0_N_per_m = 82300, k_coefficients = [k1..k5] (paper Eq. 8),
+                span_m, dropper_spacing_m or dropper_positions_m, stiffness_span_m (L),
+                stiffness_dropper_spacing_m (L1), wire_density_kg_per_m, wire_tension_N
+  [run]         speed_kmh, time_step_s = 1e-4, substeps, newmark_beta = 0.25,
+                newmark_gamma = 0.5, window_unit = "period" | "span", run_in = 1,
+                evaluation = 2, output_stride = 10
+  [statistics]  lowpass_Hz = 20, contact_force_band_Hz = [0.5, 50], contact_point_band_Hz
+  [aero]        model = "none" | "constant" (forces_N = [...]) |
+                "table" (file = "forces.csv", time_column = "time_s",
+                         columns = { pan_head = "lift_head_N" }, scale, repeat)
+  [sweep]       mode = "grid" | "zip";  [[sweep.parameter]] key = "pantograph.pan_head_mass_kg",
+                values = [6.5, 7.5] or start/stop/count; points run in parallel
+  [compare]     reference_csv = "reference.csv"  (columns "<source>/<summary key>")
+
+Example (the Table 1 pantograph at 250 km/h):
+  [case]
+  name = "table1_250"
+  [pantograph]
+  preset = "li2025_table1"
+  [catenary]
+  k0_N_per_m = 8230
+  span_m = 50
+  dropper_spacing_m = 8
+  [run]
+  speed_kmh = 250
+
+  panto run case.toml --out runs/table1_250 --set run.speed_kmh=300)";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{kDescription, "panto"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "panto 0.1.0");
+
+  auto* run = app.add_subcommand("run", kRunHelp);
+  std::string case_file, out_dir;
+  panto::app::RunOptions opt;
+  run->add_option("case", case_file, "case file (TOML)")->required()->check(CLI::ExistingFile);
+  run->add_option("--out,-o", out_dir, "run directory to write (created)")->required();
+  run->add_option("--set,-s", opt.overrides,
+                  "override a case value, e.g. --set run.speed_kmh=350 (repeatable)");
+  run->add_option("--jobs,-j", opt.jobs, "parallel sweep points (default: all cores)")
+      ->check(CLI::NonNegativeNumber);
+  run->add_flag("--quiet,-q", opt.quiet, "no terminal output (log.txt is still written)");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+
+  try {
+    if (*run) panto::app::run_case_file(case_file, out_dir, opt);
+    return 0;
+  } catch (const panto::InputError& e) {
+    std::cerr << "panto: error: " << e.what() << std::endl;
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "panto: failed: " << e.what() << std::endl;
+    return 1;
+  }
+}

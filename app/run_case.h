@@ -1,0 +1,24 @@
+// `panto run`: reads a case, runs it (a single run or a sweep of runs), and writes the run
+// directory of DESIGN.md. Library code so that tests run studies in-process.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/json.h"
+
+namespace panto::app {
+
+struct RunOptions {
+  std::vector<std::string> overrides;  ///< --set a.b=value, in order
+  int jobs = 0;                        ///< parallel sweep points; 0 = all cores
+  bool quiet = false;                  ///< no terminal output (log.txt still written)
+};
+
+/// Runs the case file into `out_dir` and returns its summary.json. Throws InputError for bad
+/// input, std::runtime_error for a run that fails (after writing what it had).
+Json run_case_file(const std::filesystem::path& case_file, const std::filesystem::path& out_dir,
+                   const RunOptions& options);
+
+}  // namespace panto::app

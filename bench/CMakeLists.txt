@@ -1,0 +1,8 @@
+find_package(benchmark REQUIRED)
+add_executable(bench_pcs pcs_bench.cpp)
+target_link_libraries(bench_pcs PRIVATE panto::pcs benchmark::benchmark)
+foreach(layer rom hifi fit render)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
+    add_subdirectory(${layer})
+  endif()
+endforeach()

@@ -1,0 +1,123 @@
+// Typed access to a TOML case file (toml++), parsed once and validated once (STYLE.md §7).
+//
+// Each component reads its own struct from a `ConfigSection`. Every read records the key as
+// used and, when the key is absent, writes the default into the document, so that
+// `Config::resolved_toml()` is every value in effect. After all components have read their
+// sections, `Config::check_all_keys_used()` turns any key nobody read into an error that
+// names the key and its file position.
+#pragma once
+
+#include <filesystem>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace panto {
+
+/// Allowed interval for a number, with the wording used in error messages.
+struct Range {
+  double min = -std::numeric_limits<double>::infinity();
+  double max = std::numeric_limits<double>::infinity();
+  bool min_open = false;  ///< true: value must be > min (not >=)
+  bool max_open = false;
+
+  static Range any() { return {}; }
+  static Range positive() { return {0.0, std::numeric_limits<double>::infinity(), true, false}; }
+  static Range non_negative() { return {0.0, std::numeric_limits<double>::infinity(), false, false}; }
+  static Range at_least(double lo) { return {lo, std::numeric_limits<double>::infinity(), false, false}; }
+  static Range between(double lo, double hi) { return {lo, hi, false, false}; }
+  bool contains(double v) const;
+  std::string describe() const;  ///< "must be > 0", "must be in [0, 1]"
+};
+
+class Config;
+
+/// A view of one table of the document, e.g. `[pantograph]`.
+class ConfigSection {
+ public:
+  /// Number (TOML integer or float). Absent: the default is used and recorded.
+  double number(const std::string& key, double default_value, Range range = Range::any()) const;
+  /// Required number: absent is an error.
+  double number(const std::string& key, Range range = Range::any()) const;
+  std::optional<double> optional_number(const std::string& key, Range range = Range::any()) const;
+  long long integer(const std::string& key, long long default_value, long long min,
+                    long long max) const;
+  bool boolean(const std::string& key, bool default_value) const;
+  std::string string(const std::string& key, const std::string& default_value,
+                     const std::vector<std::string>& allowed = {}) const;
+  std::string string(const std::string& key) const;  ///< required
+  std::vector<double> numbers(const std::string& key, const std::vector<double>& default_value,
+                              Range range = Range::any()) const;
+  std::vector<double> numbers(const std::string& key, Range range = Range::any()) const;
+  std::optional<std::vector<double>> optional_numbers(const std::string& key,
+                                                      Range range = Range::any()) const;
+
+  bool has(const std::string& key) const;
+  /// Sub-table; created (empty) when absent so its defaults land in the resolved file.
+  ConfigSection section(const std::string& key) const;
+  /// `[[key]]` array of tables; empty when absent.
+  std::vector<ConfigSection> sections(const std::string& key) const;
+  /// Marks a whole sub-tree as used without reading it (e.g. a sweep table read elsewhere).
+  void mark_used(const std::string& key) const;
+
+  /// Dotted path of this section ("pantograph"); "" for the root.
+  const std::string& path() const { return path_; }
+  std::string key_path(const std::string& key) const;
+  /// "file:line:col: " of a key, or "file: " when it has no position.
+  std::string where(const std::string& key) const;
+  /// Error for a key of this section: "file:line:col: a.b = v: expected".
+  [[noreturn]] void fail(const std::string& key, const std::string& expected) const;
+
+ private:
+  friend class Config;
+  ConfigSection(Config* config, std::string path) : config_(config), path_(std::move(path)) {}
+  Config* config_;
+  std::string path_;
+};
+
+/// The parsed case document.
+class Config {
+ public:
+  static Config from_file(const std::filesystem::path& path);
+  static Config from_string(const std::string& text, const std::string& source_name = "string");
+  Config(Config&&) noexcept;
+  Config& operator=(Config&&) noexcept;
+  ~Config();
+  /// A deep copy (a sweep point starts from the case and sets its own values).
+  Config clone() const;
+
+  /// Applies `a.b.c=value` or `a.b[2]=value`; value is TOML (numbers, booleans, strings,
+  /// arrays) and a bare word is taken as a string.
+  void apply_override(const std::string& assignment);
+  /// Sets a value at a dotted path (with optional [i] index) from TOML text.
+  void set(const std::string& dotted_key, const std::string& toml_value);
+  /// Removes a top-level table or key (a sweep point drops the [sweep] that made it).
+  void erase(const std::string& top_level_key);
+
+  ConfigSection root();
+  /// Throws InputError naming the first key that no component read.
+  void check_all_keys_used() const;
+  /// The whole document, defaults included, as TOML text.
+  std::string resolved_toml() const;
+  const std::string& source_name() const { return source_; }
+  /// The directory of the case file, against which relative paths in the case resolve.
+  std::filesystem::path base_dir() const { return base_dir_; }
+  std::filesystem::path resolve_path(const std::string& p) const;
+
+ private:
+  friend class ConfigSection;
+  Config();
+  struct Doc;
+  std::unique_ptr<Doc> doc_;
+  std::set<std::string> used_;
+  std::string source_;
+  std::filesystem::path base_dir_;
+};
+
+/// Formats a double the way TOML would write it ("1e-4", "8.5").
+std::string format_value(double v);
+
+}  // namespace panto

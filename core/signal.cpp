@@ -1,0 +1,171 @@
+#include "core/signal.h"
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+
+#include <unsupported/Eigen/FFT>
+
+#include "core/error.h"
+#include "core/units.h"
+
+namespace panto {
+namespace {
+
+struct Biquad {
+  double b0, b1, b2, a1, a2;
+  void run(std::vector<double>& x) const {
+    // Direct form II transposed, state initialised to the steady state of x[0].
+    if (x.empty()) return;
+    const double gain_dc = (b0 + b1 + b2) / (1 + a1 + a2);
+    double y0 = x[0] * gain_dc;
+    double z1 = y0 - b0 * x[0];
+    double z2 = b2 * x[0] - a2 * y0;
+    for (double& v : x) {
+      const double in = v;
+      const double out = b0 * in + z1;
+      z1 = b1 * in - a1 * out + z2;
+      z2 = b2 * in - a2 * out;
+      v = out;
+    }
+  }
+};
+
+Biquad lowpass_biquad(double K, double Q) {
+  const double norm = 1.0 / (1.0 + K / Q + K * K);
+  Biquad b{};
+  b.b0 = K * K * norm;
+  b.b1 = 2 * b.b0;
+  b.b2 = b.b0;
+  b.a1 = 2 * (K * K - 1) * norm;
+  b.a2 = (1 - K / Q + K * K) * norm;
+  return b;
+}
+
+std::size_t next_pow2(std::size_t n) {
+  std::size_t p = 1;
+  while (p < n) p <<= 1;
+  return p;
+}
+
+}  // namespace
+
+double mean(const std::vector<double>& x) {
+  if (x.empty()) return 0.0;
+  double s = 0;
+  for (double v : x) s += v;
+  return s / double(x.size());
+}
+
+double std_dev(const std::vector<double>& x) {
+  if (x.size() < 2) return 0.0;
+  const double m = mean(x);
+  double s = 0;
+  for (double v : x) s += (v - m) * (v - m);
+  return std::sqrt(s / double(x.size()));
+}
+
+std::vector<double> lowpass_zero_phase(const std::vector<double>& x, double fs, double fc) {
+  PANTO_CHECK(fs > 0 && fc > 0 && fc < 0.5 * fs, "low-pass cut-off must lie below Nyquist");
+  if (x.size() < 4) return x;
+  const double K = std::tan(kPi * fc / fs);
+  const Biquad s1 = lowpass_biquad(K, 1.0 / (2 * std::cos(kPi / 8)));
+  const Biquad s2 = lowpass_biquad(K, 1.0 / (2 * std::cos(3 * kPi / 8)));
+  // Odd reflection padding of about three time constants of the filter.
+  const std::size_t n = x.size();
+  const std::size_t pad = std::min<std::size_t>(n - 1, std::size_t(std::ceil(3 * fs / fc)));
+  std::vector<double> y;
+  y.reserve(n + 2 * pad);
+  for (std::size_t i = pad; i >= 1; --i) y.push_back(2 * x[0] - x[i]);
+  y.insert(y.end(), x.begin(), x.end());
+  for (std::size_t i = 1; i <= pad; ++i) y.push_back(2 * x[n - 1] - x[n - 1 - i]);
+  s1.run(y);
+  s2.run(y);
+  std::reverse(y.begin(), y.end());
+  s1.run(y);
+  s2.run(y);
+  std::reverse(y.begin(), y.end());
+  return std::vector<double>(y.begin() + long(pad), y.begin() + long(pad + n));
+}
+
+Spectrum amplitude_spectrum(const std::vector<double>& x, double fs) {
+  Spectrum s;
+  const std::size_t n = x.size();
+  if (n < 4) return s;
+  const double m = mean(x);
+  const std::size_t nfft = next_pow2(4 * n);
+  std::vector<double> buf(nfft, 0.0);
+  double wsum = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double w = 0.5 * (1 - std::cos(2 * kPi * double(i) / double(n - 1)));
+    buf[i] = (x[i] - m) * w;
+    wsum += w;
+  }
+  Eigen::FFT<double> fft;
+  std::vector<std::complex<double>> out;
+  fft.fwd(out, buf);
+  const std::size_t half = nfft / 2 + 1;
+  s.frequency_Hz.resize(half);
+  s.amplitude.resize(half);
+  for (std::size_t k = 0; k < half; ++k) {
+    s.frequency_Hz[k] = double(k) * fs / double(nfft);
+    s.amplitude[k] = (k == 0 ? 1.0 : 2.0) * std::abs(out[k]) / wsum;
+  }
+  return s;
+}
+
+double dominant_frequency_Hz(const std::vector<double>& x, double fs, double f_min, double f_max) {
+  const Spectrum s = amplitude_spectrum(x, fs);
+  std::size_t best = 0;
+  double best_a = -1;
+  for (std::size_t k = 1; k + 1 < s.frequency_Hz.size(); ++k) {
+    if (s.frequency_Hz[k] < f_min || s.frequency_Hz[k] > f_max) continue;
+    if (s.amplitude[k] > best_a) {
+      best_a = s.amplitude[k];
+      best = k;
+    }
+  }
+  if (best == 0) return 0.0;
+  const double a = s.amplitude[best - 1], b = s.amplitude[best], c = s.amplitude[best + 1];
+  const double denom = a - 2 * b + c;
+  const double shift = denom != 0 ? 0.5 * (a - c) / denom : 0.0;
+  const double df = s.frequency_Hz[1] - s.frequency_Hz[0];
+  return s.frequency_Hz[best] + std::clamp(shift, -0.5, 0.5) * df;
+}
+
+Spectrum welch_psd(const std::vector<double>& x, double fs, int segment_length) {
+  Spectrum s;
+  const std::size_t L = std::size_t(segment_length);
+  if (L < 8 || x.size() < L) return s;
+  const std::size_t step = L / 2;
+  std::vector<double> w(L);
+  double wss = 0;
+  for (std::size_t i = 0; i < L; ++i) {
+    w[i] = 0.5 * (1 - std::cos(2 * kPi * double(i) / double(L)));
+    wss += w[i] * w[i];
+  }
+  Eigen::FFT<double> fft;
+  const std::size_t half = L / 2 + 1;
+  s.frequency_Hz.resize(half);
+  s.amplitude.assign(half, 0.0);
+  int segments = 0;
+  std::vector<double> buf(L);
+  std::vector<std::complex<double>> out;
+  for (std::size_t start = 0; start + L <= x.size(); start += step) {
+    double m = 0;
+    for (std::size_t i = 0; i < L; ++i) m += x[start + i];
+    m /= double(L);
+    for (std::size_t i = 0; i < L; ++i) buf[i] = (x[start + i] - m) * w[i];
+    fft.fwd(out, buf);
+    for (std::size_t k = 0; k < half; ++k) s.amplitude[k] += std::norm(out[k]);
+    ++segments;
+  }
+  for (std::size_t k = 0; k < half; ++k) {
+    s.frequency_Hz[k] = double(k) * fs / double(L);
+    const double one_sided = (k == 0 || k == L / 2) ? 1.0 : 2.0;
+    s.amplitude[k] *= one_sided / (fs * wss * segments);
+  }
+  return s;
+}
+
+}  // namespace panto

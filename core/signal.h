@@ -1,0 +1,36 @@
+// Signal processing used by the statistics of every run kind.
+#pragma once
+
+#include <vector>
+
+namespace panto {
+
+/// Zero-phase low-pass filter: a 4th-order Butterworth (two bilinear-transform biquads, the
+/// RBJ cookbook form with Q = 1/(2 cos(π/8)), 1/(2 cos(3π/8))) applied forward and backward,
+/// so the magnitude response is |H|² (−6 dB at the cut-off) and the phase is zero. The ends
+/// are padded by odd reflection to suppress start-up transients. EN 50317/50318 evaluate
+/// contact forces low-passed at 20 Hz. Requires cutoff_Hz < sample_rate_Hz / 2.
+std::vector<double> lowpass_zero_phase(const std::vector<double>& x, double sample_rate_Hz,
+                                       double cutoff_Hz);
+
+/// One-sided amplitude spectrum of a signal with its mean removed, Hann-windowed and
+/// zero-padded to a power of two (at least 4× the length, for a fine frequency grid).
+struct Spectrum {
+  std::vector<double> frequency_Hz;
+  std::vector<double> amplitude;  ///< in the signal's unit, window gain corrected
+};
+Spectrum amplitude_spectrum(const std::vector<double>& x, double sample_rate_Hz);
+
+/// Frequency of the largest spectral peak in [f_min_Hz, f_max_Hz], refined by a parabola
+/// through the three bins around it. Returns 0 when the band holds no bin.
+double dominant_frequency_Hz(const std::vector<double>& x, double sample_rate_Hz,
+                             double f_min_Hz, double f_max_Hz);
+
+/// Welch power spectral density (Hann segments, 50 % overlap), one-sided, unit²/Hz.
+Spectrum welch_psd(const std::vector<double>& x, double sample_rate_Hz, int segment_length);
+
+double mean(const std::vector<double>& x);
+/// Population standard deviation (EN 50317 uses the sample over the whole window).
+double std_dev(const std::vector<double>& x);
+
+}  // namespace panto

@@ -1,0 +1,77 @@
+#include "pcs/aero_load.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "core/error.h"
+
+namespace panto::pcs {
+
+std::string ConstantAero::describe() const {
+  std::ostringstream s;
+  s << "constant [";
+  for (int i = 0; i < f_.size(); ++i) s << (i ? ", " : "") << f_(i);
+  s << "] N";
+  return s.str();
+}
+
+TableAero::TableAero(const CsvTable& table, const std::string& time_column,
+                     const std::vector<std::string>& columns, double scale, double time_offset_s,
+                     bool repeat, const std::string& source_name)
+    : scale_(scale), offset_(time_offset_s), repeat_(repeat), source_(source_name) {
+  time_ = table.column(time_column);
+  if (time_.size() < 2)
+    throw InputError(source_name + ": " + std::to_string(time_.size()) +
+                     " rows: expected at least 2 for interpolation");
+  for (std::size_t i = 1; i < time_.size(); ++i)
+    if (!(time_[i] > time_[i - 1]))
+      throw InputError(source_name + ": column '" + time_column + "' row " + std::to_string(i + 1) +
+                       " = " + std::to_string(time_[i]) + ": time must increase strictly");
+  for (const auto& c : columns) values_.push_back(c.empty() ? std::vector<double>{} : table.column(c));
+}
+
+double TableAero::map_time(double t) const {
+  t += offset_;
+  const double t0 = time_.front(), t1 = time_.back();
+  if (repeat_) {
+    const double T = t1 - t0;
+    t = t0 + std::fmod(std::fmod(t - t0, T) + T, T);
+  }
+  return std::clamp(t, t0, t1);
+}
+
+void TableAero::forces(double t_s, const Eigen::VectorXd&, const Eigen::VectorXd&,
+                       Eigen::VectorXd& out) {
+  const double t = map_time(t_s);
+  // Walk from the last interval (calls come in time order), fall back to bisection.
+  if (hint_ + 1 >= time_.size() || time_[hint_] > t) hint_ = 0;
+  if (!(t >= time_[hint_] && t <= time_[hint_ + 1])) {
+    if (hint_ + 2 < time_.size() && t >= time_[hint_ + 1] && t <= time_[hint_ + 2])
+      ++hint_;
+    else
+      hint_ = std::size_t(std::max<long>(
+          0, long(std::upper_bound(time_.begin(), time_.end(), t) - time_.begin()) - 1));
+  }
+  hint_ = std::min(hint_, time_.size() - 2);
+  const double w = (t - time_[hint_]) / (time_[hint_ + 1] - time_[hint_]);
+  for (std::size_t i = 0; i < values_.size() && i < std::size_t(out.size()); ++i)
+    out(long(i)) = values_[i].empty()
+                       ? 0.0
+                       : scale_ * ((1 - w) * values_[i][hint_] + w * values_[i][hint_ + 1]);
+}
+
+Eigen::VectorXd TableAero::mean_forces(double t0, double t1, int dof) {
+  Eigen::VectorXd sum = Eigen::VectorXd::Zero(dof), f(dof);
+  const int n = 4000;
+  Eigen::VectorXd dummy = Eigen::VectorXd::Zero(dof);
+  for (int i = 0; i < n; ++i) {
+    f.setZero();
+    forces(t0 + (t1 - t0) * (i + 0.5) / n, dummy, dummy, f);
+    sum += f;
+  }
+  hint_ = 0;
+  return sum / n;
+}
+
+}  // namespace panto::pcs

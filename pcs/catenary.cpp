@@ -1,0 +1,83 @@
+#include "pcs/catenary.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "core/units.h"
+
+namespace panto::pcs {
+
+double StiffnessFunction::at(double x) const {
+  const double c = std::cos(2 * kPi * x / L_m);
+  const double c1 = std::cos(2 * kPi * x / L1_m);
+  const double ch = std::cos(kPi * x / L_m);
+  return k0_N_per_m * (1 + k[0] * c + k[1] * c1 + k[2] * c * c + k[3] * ch * ch + k[4] * c1 * c1);
+}
+
+double StiffnessFunction::min_over_period(int samples) const {
+  const double P = common_period_m({L_m, L1_m});
+  double lo = at(0);
+  for (int i = 1; i < samples; ++i) lo = std::min(lo, at(P * i / samples));
+  return lo;
+}
+
+double StiffnessFunction::mean_over_period(int samples) const {
+  const double P = common_period_m({L_m, L1_m});
+  double s = 0;
+  for (int i = 0; i < samples; ++i) s += at(P * i / samples);
+  return s / samples;
+}
+
+double ContactWireShape::height_m(double x) const {
+  double xs = std::fmod(x, span_m);
+  if (xs < 0) xs += span_m;
+  // Attachment points bracketing xs: supports at 0 and span, droppers between.
+  double a = 0, b = span_m;
+  for (double d : dropper_positions_m) {
+    if (d <= xs) a = d;
+    if (d > xs) {
+      b = d;
+      break;
+    }
+  }
+  return linear_density_kg_per_m * kGravity_mps2 * (xs - a) * (xs - b) / (2 * tension_N);
+}
+
+double ContactWireShape::min_height_m() const {
+  double lo = 0, a = 0;
+  std::vector<double> pts = dropper_positions_m;
+  pts.push_back(span_m);
+  for (double b : pts) {
+    lo = std::min(lo, height_m(0.5 * (a + b)));
+    a = b;
+  }
+  return lo;
+}
+
+double ContactWireShape::mean_height_m(int samples) const {
+  double s = 0;
+  for (int i = 0; i < samples; ++i) s += height_m(span_m * (i + 0.5) / samples);
+  return s / samples;
+}
+
+std::vector<double> ContactWireShape::uniform_droppers(double span_m, double spacing_m) {
+  std::vector<double> d;
+  const int n = int(std::floor(span_m / spacing_m + 1e-9));
+  for (int i = 1; i < n; ++i) d.push_back(i * spacing_m);
+  if (!d.empty() && span_m - d.back() < 1e-9) d.pop_back();
+  return d;
+}
+
+double common_period_m(const std::vector<double>& lengths_m, double limit_m) {
+  long long lcm = 1;
+  for (double L : lengths_m) {
+    const long long mm = std::llround(L * 1000);
+    if (mm <= 0 || std::abs(L * 1000 - double(mm)) > 1e-6 * L * 1000) return limit_m;
+    lcm = std::lcm(lcm, mm);
+    if (double(lcm) / 1000 > limit_m) return limit_m;
+  }
+  return double(lcm) / 1000;
+}
+
+}  // namespace panto::pcs

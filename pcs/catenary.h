@@ -1,0 +1,47 @@
+// The catenary as the paper models it (§3.2): a massless support whose stiffness varies with
+// the position of the pantograph along the line (Eq. 8, fitted by Guo et al. 2005 to a
+// finite-element catenary), and the static sag of the contact wire between droppers (Eq. 7).
+// Valid for the contact-force statistics of one pantograph at speeds well below the wave
+// speed of the wire; it leaves out wave propagation, reflections and multiple pantographs.
+#pragma once
+
+#include <array>
+#include <vector>
+
+namespace panto::pcs {
+
+/// Eq. 8: k(x) = k0 [1 + k1 cos(2πx/L) + k2 cos(2πx/L1) + k3 cos²(2πx/L)
+///                 + k4 cos²(πx/L) + k5 cos²(2πx/L1)],  x = v t + x0.
+struct StiffnessFunction {
+  double k0_N_per_m = 82300;                                  ///< paper Eq. 8
+  std::array<double, 5> k = {0.467, 0.083, 0.260, -0.280, -0.336};  ///< k1…k5, paper Eq. 8
+  double L_m = 50;                                            ///< span length in Eq. 8
+  double L1_m = 8;                                            ///< dropper spacing in Eq. 8
+
+  double at(double x_m) const;
+  double min_over_period(int samples = 20000) const;
+  double mean_over_period(int samples = 20000) const;
+};
+
+/// Eq. 7: the contact wire hangs in parabolas between its attachment points (supports at 0
+/// and L_s, droppers between), y_c = ρ g (x − a)(x − b) / (2 T) for a < x < b; y = 0 at the
+/// attachment points, negative (below) between them. Repeats every span.
+struct ContactWireShape {
+  double span_m = 54;
+  std::vector<double> dropper_positions_m;  ///< within one span, ascending, in (0, span)
+  double linear_density_kg_per_m = 1.33;
+  double tension_N = 20000;
+
+  double height_m(double x_m) const;
+  /// Deepest sag over one span (a negative number).
+  double min_height_m() const;
+  double mean_height_m(int samples = 20000) const;
+  /// Droppers evenly spaced at `spacing_m` from the support (span/spacing intervals).
+  static std::vector<double> uniform_droppers(double span_m, double spacing_m);
+};
+
+/// Smallest length over which all the given periodic lengths repeat, found on a 1 mm lattice;
+/// returns `limit_m` if they do not repeat below it.
+double common_period_m(const std::vector<double>& lengths_m, double limit_m = 1e5);
+
+}  // namespace panto::pcs

@@ -1,0 +1,63 @@
+// The typed configuration of a pantograph–catenary run, read once from the case file.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/config.h"
+#include "pcs/aero_load.h"
+#include "pcs/catenary.h"
+#include "pcs/kinematics.h"
+#include "pcs/newmark.h"
+#include "pcs/pantograph.h"
+
+namespace panto::pcs {
+
+/// How the static uplift F_t on the lowest mass is found.
+enum class UpliftMode { kTarget, kGiven };
+
+struct AeroConfig {
+  std::string model = "none";  ///< none | constant | table
+  std::vector<double> forces_N;  ///< constant: one per mass
+  std::string file;              ///< table: CSV path (resolved)
+  std::string time_column = "time_s";
+  std::vector<std::string> columns;  ///< table: one per mass, "" = none
+  double scale = 1.0;
+  double time_offset_s = 0.0;
+  bool repeat = true;
+  /// Builds the load for a pantograph of `dof` masses.
+  std::unique_ptr<AeroLoad> make(int dof) const;
+};
+
+struct PcsCase {
+  std::string name = "pcs";
+  LumpedPantograph pantograph = LumpedPantograph::li2025_table1();
+  UpliftMode uplift_mode = UpliftMode::kTarget;
+  double uplift_N = 0;           ///< given, or the target formula's value after setup
+  double target_mean_force_N = 0;  ///< 0.00097 v² + 70 unless set
+  StiffnessFunction stiffness;
+  ContactWireShape wire;
+  double start_position_m = 0;
+  double speed_kmh = 300;
+  double time_step_s = 1e-4;
+  int substeps = 1;
+  NewmarkSettings newmark;
+  double period_m = 0;        ///< repeat length of k(x) and y_c(x)
+  double run_in_m = 0;        ///< discarded before the evaluation window
+  double evaluation_m = 0;    ///< length of the evaluation window
+  int output_stride = 10;     ///< every n-th step goes to timeseries/pcs.csv
+  double lowpass_Hz = 20;
+  double force_band_Hz[2] = {0.5, 50};
+  double contact_point_band_Hz[2] = {0.5, 20};
+  double lower_arm_band_Hz[2] = {0.1, 5};
+  AeroConfig aero;
+  FourBarGeometry kinematics = FourBarGeometry::reference();
+
+  double speed_mps() const;
+  double duration_s() const;
+  /// Reads [pantograph], [catenary], [run], [statistics], [aero] of a case.
+  static PcsCase from_config(ConfigSection root, const Config& config);
+};
+
+}  // namespace panto::pcs

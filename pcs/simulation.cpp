@@ -1,0 +1,243 @@
+#include "pcs/simulation.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "core/csv.h"
+#include "core/error.h"
+#include "core/signal.h"
+#include "core/units.h"
+#include "pcs/kinematics.h"
+
+namespace panto::pcs {
+
+double uplift_for_mean_force(const LumpedPantograph& p, double target_N,
+                             const Eigen::VectorXd& mean_aero_N, double k_mean, double yc_mean) {
+  // Spring i ≥ 1 carries the load above it: (x_i − x_{i−1}) K_i = Σ_{j≥i} F_aero,j − F_c.
+  const int n = p.dof();
+  double x_top = yc_mean + target_N / k_mean;  // strip pressed into the mean wire
+  double x1 = x_top;
+  for (int i = n - 1; i >= 1; --i) {
+    double load = -target_N;
+    for (int j = i; j < n; ++j) load += mean_aero_N(j);
+    x1 -= load / p.stiffness_N_per_m[std::size_t(i)];
+  }
+  return target_N - mean_aero_N.sum() + p.stiffness_N_per_m[0] * x1;
+}
+
+PcsSimulator::PcsSimulator(const PcsCase& c, AeroLoad& aero)
+    : c_(c),
+      aero_(aero),
+      nm_(c.pantograph.mass_matrix(), c.pantograph.damping_matrix(), c.pantograph.stiffness_matrix(),
+          c.time_step_s, c.newmark, c.pantograph.top()) {
+  const int n = c.pantograph.dof();
+  f_aero_ = Eigen::VectorXd::Zero(n);
+  f_ = Eigen::VectorXd::Zero(n);
+}
+
+void PcsSimulator::initialise() {
+  const auto& p = c_.pantograph;
+  const int n = p.dof();
+  if (c_.uplift_mode == UpliftMode::kGiven) {
+    uplift_ = c_.uplift_N;
+  } else {
+    // Mean aero forces over the evaluation window, the window the mean force is judged on.
+    const Eigen::VectorXd mean_aero =
+        aero_.mean_forces(c_.run_in_m / c_.speed_mps(), c_.duration_s(), n);
+    uplift_ = uplift_for_mean_force(p, c_.target_mean_force_N, mean_aero,
+                                    c_.stiffness.mean_over_period(), c_.wire.mean_height_m());
+  }
+  t_ = 0;
+  k_ = c_.stiffness.at(position_m());
+  yc_ = c_.wire.height_m(position_m());
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
+  aero_.forces(0.0, zero, zero, f_aero_);
+  f_ = f_aero_;
+  f_(0) += uplift_;
+  // Static equilibrium with the strip on the wire: (K + k e eᵀ) q = f + k y_c e.
+  Eigen::MatrixXd K = p.stiffness_matrix();
+  K(p.top(), p.top()) += k_;
+  Eigen::VectorXd rhs = f_;
+  rhs(p.top()) += k_ * yc_;
+  const Eigen::VectorXd q0 = K.partialPivLu().solve(rhs);
+  nm_.initialise(q0, zero, f_, k_, yc_);
+  fc_ = std::max(0.0, k_ * (q0(p.top()) - yc_));
+  in_contact_ = fc_ > 0;
+}
+
+void PcsSimulator::advance() {
+  aero_.forces(t_ + coupling_step_s(), nm_.q(), nm_.v(), f_aero_);
+  f_ = f_aero_;
+  f_(0) += uplift_;
+  for (int s = 0; s < c_.substeps; ++s) {
+    t_ += c_.time_step_s;
+    const double x = position_m();
+    k_ = c_.stiffness.at(x);
+    yc_ = c_.wire.height_m(x);
+    const auto r = nm_.step(f_, k_, yc_);
+    fc_ = r.contact_force_N;
+    in_contact_ = r.in_contact;
+  }
+}
+
+PcsResult run_pcs(const PcsCase& c, AeroLoad& aero,
+                  const std::function<void(double, double)>& on_progress) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  PcsSimulator sim(c, aero);
+  sim.initialise();
+  const double dt = sim.coupling_step_s();
+  const long total_steps = long(std::llround(c.duration_s() / dt));
+  const long run_in_steps = long(std::llround(c.run_in_m / c.speed_mps() / dt));
+  const int n = c.pantograph.dof();
+
+  PcsResult r;
+  r.dt_s = dt;
+  r.mass_names = c.pantograph.names;
+  r.uplift_N = sim.uplift_N();
+  const std::size_t m = std::size_t(std::max(0L, total_steps - run_in_steps));
+  for (auto* v : {&r.time_s, &r.contact_force_N, &r.stiffness_N_per_m, &r.wire_height_m,
+                  &r.contact_point_height_m, &r.in_contact})
+    v->reserve(m);
+  r.x_m.assign(std::size_t(n), {});
+  r.v_mps = r.a_mps2 = r.aero_N = r.x_m;
+  for (int i = 0; i < n; ++i)
+    for (auto* v : {&r.x_m[i], &r.v_mps[i], &r.a_mps2[i], &r.aero_N[i]}) v->reserve(m);
+
+  const int top = c.pantograph.top();
+  for (long step = 1; step <= total_steps; ++step) {
+    sim.advance();
+    if (on_progress) on_progress(sim.time_s(), c.duration_s());
+    if (!std::isfinite(sim.q()(top)))
+      throw std::runtime_error("pcs: the solution diverged at t = " + std::to_string(sim.time_s()) +
+                               " s (non-finite displacement); reduce run.time_step_s");
+    if (step <= run_in_steps) continue;
+    r.time_s.push_back(sim.time_s());
+    r.contact_force_N.push_back(sim.contact_force_N());
+    r.stiffness_N_per_m.push_back(sim.stiffness_N_per_m());
+    r.wire_height_m.push_back(sim.wire_height_m());
+    r.contact_point_height_m.push_back(sim.q()(top));
+    r.in_contact.push_back(sim.in_contact() ? 1.0 : 0.0);
+    for (int i = 0; i < n; ++i) {
+      r.x_m[i].push_back(sim.q()(i));
+      r.v_mps[i].push_back(sim.v()(i));
+      r.a_mps2[i].push_back(sim.a()(i));
+      r.aero_N[i].push_back(sim.aero_N()(i));
+    }
+  }
+  r.steps = total_steps * c.substeps;
+  if (r.time_s.size() < 16)
+    throw InputError("run.evaluation", format_value(c.evaluation_m) + " m",
+                     "the evaluation window holds fewer than 16 samples; lengthen it or reduce time_step_s");
+
+  // Kinematics: the frame pose from the mass below the pan-head (the upper frame in Table 1).
+  int frame = std::max(0, top - 1);
+  for (int i = 0; i < n; ++i)
+    if (c.pantograph.names[std::size_t(i)] == "upper_frame") frame = i;
+  FourBarKinematics kin(c.kinematics);
+  FourBarPose pose = kin.working_pose();
+  r.lower_arm_angle_deg.reserve(r.time_s.size());
+  for (std::size_t k = 0; k < r.time_s.size(); ++k) {
+    pose = kin.solve(r.x_m[std::size_t(frame)][k], &pose);
+    r.kinematics_max_residual = std::max(r.kinematics_max_residual, pose.residual);
+    r.lower_arm_angle_deg.push_back(pose.delta_rad * 180 / kPi);
+    r.upper_frame_angle_deg.push_back(pose.beta_rad * 180 / kPi);
+  }
+
+  const double fs = 1.0 / dt;
+  r.contact_force_filtered_N = lowpass_zero_phase(r.contact_force_N, fs, c.lowpass_Hz);
+  r.raw = force_statistics(r.contact_force_N, dt);
+  r.filtered = force_statistics(r.contact_force_filtered_N, dt);
+  const auto [lo, hi] = std::minmax_element(r.contact_point_height_m.begin(), r.contact_point_height_m.end());
+  r.uplift_max_mm = 1000 * *hi;
+  r.peak_to_peak_mm = 1000 * (*hi - *lo);
+  r.amplitude_mm = 0.5 * r.peak_to_peak_mm;
+  r.en = en50367_check(r.raw, c.speed_kmh, r.amplitude_mm);
+
+  // Spectra on a decimated copy (≥ 10 samples per period of the band's top frequency).
+  auto decimated = [&](const std::vector<double>& x, double f_top, double& fs_out) {
+    const int stride = std::max(1, int(std::floor(fs / (10 * f_top))));
+    fs_out = fs / stride;
+    std::vector<double> y = stride > 1 ? lowpass_zero_phase(x, fs, std::min(f_top * 2, 0.4 * fs)) : x;
+    std::vector<double> out;
+    for (std::size_t i = 0; i < y.size(); i += std::size_t(stride)) out.push_back(y[i]);
+    return out;
+  };
+  double fs_d = fs;
+  auto fc_d = decimated(r.contact_force_N, c.force_band_Hz[1], fs_d);
+  r.f_contact_force_Hz = dominant_frequency_Hz(fc_d, fs_d, c.force_band_Hz[0], c.force_band_Hz[1]);
+  auto y_d = decimated(r.contact_point_height_m, c.contact_point_band_Hz[1], fs_d);
+  r.f_contact_point_Hz = dominant_frequency_Hz(y_d, fs_d, c.contact_point_band_Hz[0], c.contact_point_band_Hz[1]);
+  auto d_d = decimated(r.lower_arm_angle_deg, c.lower_arm_band_Hz[1], fs_d);
+  r.f_lower_arm_Hz = dominant_frequency_Hz(d_d, fs_d, c.lower_arm_band_Hz[0], c.lower_arm_band_Hz[1]);
+
+  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return r;
+}
+
+Json PcsResult::summary(const PcsCase& c) const {
+  Json j;
+  j["kind"] = "pcs";
+  j["case"] = c.name;
+  j["contact_force"] = raw.to_json();
+  j["contact_force_filtered"] = filtered.to_json();
+  j["contact_force_filtered"]["lowpass_Hz"] = c.lowpass_Hz;
+  j["uplift"] = {{"max_mm", uplift_max_mm}, {"static_uplift_N", uplift_N}};
+  j["contact_point"] = {{"amplitude_mm", amplitude_mm}, {"peak_to_peak_mm", peak_to_peak_mm}};
+  j["en50367"] = en.to_json();
+  j["frequencies"] = {{"contact_force_Hz", f_contact_force_Hz},
+                      {"contact_point_Hz", f_contact_point_Hz},
+                      {"lower_arm_angle_Hz", f_lower_arm_Hz}};
+  Json acc = Json::object();
+  for (std::size_t i = 0; i < mass_names.size(); ++i) {
+    const auto [lo, hi] = std::minmax_element(a_mps2[i].begin(), a_mps2[i].end());
+    acc[mass_names[i]] = {{"max_mps2", *hi}, {"min_mps2", *lo}};
+  }
+  j["accelerations"] = acc;
+  j["kinematics"] = {{"max_residual", kinematics_max_residual},
+                     {"lower_arm_angle_mean_deg", mean(lower_arm_angle_deg)},
+                     {"upper_frame_angle_mean_deg", mean(upper_frame_angle_deg)}};
+  j["window"] = {{"start_s", time_s.front() - dt_s}, {"end_s", time_s.back()},
+                 {"period_m", c.period_m}, {"run_in_m", c.run_in_m}, {"evaluation_m", c.evaluation_m}};
+  j["catenary"] = {{"k0_N_per_m", c.stiffness.k0_N_per_m},
+                   {"mean_stiffness_N_per_m", c.stiffness.mean_over_period()},
+                   {"min_stiffness_N_per_m", c.stiffness.min_over_period()},
+                   {"max_sag_mm", -1000 * c.wire.min_height_m()}};
+  j["parameters"] = Json::object();
+  const double simulated = c.duration_s();
+  j["timing"] = {{"wall_s", wall_s},
+                 {"simulated_s", simulated},
+                 {"steps", steps},
+                 {"real_time_factor", simulated / std::max(wall_s, 1e-12)}};
+  return j;
+}
+
+void PcsResult::write_timeseries(const std::filesystem::path& path, int stride) const {
+  std::vector<std::string> names = {"time_s", "contact_force_N", "contact_force_filtered_N",
+                                    "stiffness_N_per_m", "wire_height_m", "contact_point_height_m",
+                                    "in_contact"};
+  for (const auto& m : mass_names)
+    for (const auto& q : {"x_" + m + "_m", "v_" + m + "_mps", "a_" + m + "_mps2", "aero_" + m + "_N"})
+      names.push_back(q);
+  names.push_back("lower_arm_angle_deg");
+  names.push_back("upper_frame_angle_deg");
+  CsvWriter w(path, names, {{"source", "panto pcs"}, {"sample_step_s", format_value(dt_s * stride)}});
+  std::vector<double> row(names.size());
+  for (std::size_t k = 0; k < time_s.size(); k += std::size_t(stride)) {
+    std::size_t j = 0;
+    for (const auto* v : {&time_s, &contact_force_N, &contact_force_filtered_N, &stiffness_N_per_m,
+                          &wire_height_m, &contact_point_height_m, &in_contact})
+      row[j++] = (*v)[k];
+    for (std::size_t i = 0; i < mass_names.size(); ++i) {
+      row[j++] = x_m[i][k];
+      row[j++] = v_mps[i][k];
+      row[j++] = a_mps2[i][k];
+      row[j++] = aero_N[i][k];
+    }
+    row[j++] = lower_arm_angle_deg[k];
+    row[j++] = upper_frame_angle_deg[k];
+    w.row(row);
+  }
+}
+
+}  // namespace panto::pcs

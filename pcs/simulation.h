@@ -1,0 +1,84 @@
+// The pantograph–catenary simulation: the lumped pantograph (pantograph.h) on the
+// stiffness-function catenary (catenary.h) through penalty contact, integrated by Newmark-β
+// (newmark.h), loaded by an AeroLoad. `PcsSimulator` advances one coupling step at a time
+// (sub-stepping inside) so a CFD solver can drive it; `run_pcs` runs a whole case.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/json.h"
+#include "pcs/aero_load.h"
+#include "pcs/pcs_case.h"
+#include "pcs/statistics.h"
+
+namespace panto::pcs {
+
+/// Static uplift F_t that gives a mean contact force `target_N`, from the mean of the
+/// equations of motion over whole periods: F_c = F_t + Σ F_aero − K_1 x̄_1, with x̄ the
+/// static deflection of the chain pressed against the mean wire (mean k, mean sag).
+double uplift_for_mean_force(const LumpedPantograph& p, double target_N,
+                             const Eigen::VectorXd& mean_aero_N, double mean_stiffness_N_per_m,
+                             double mean_wire_height_m);
+
+class PcsSimulator {
+ public:
+  PcsSimulator(const PcsCase& c, AeroLoad& aero);
+  /// Static equilibrium at the start position, in contact, with the aero forces at t = 0.
+  void initialise();
+  /// Advances by one coupling step (= `substeps` Newmark steps of time_step_s), holding the
+  /// aero forces evaluated at the start of the coupling step.
+  void advance();
+  double time_s() const { return t_; }
+  double position_m() const { return c_.start_position_m + c_.speed_mps() * t_; }
+  double contact_force_N() const { return fc_; }
+  bool in_contact() const { return in_contact_; }
+  double stiffness_N_per_m() const { return k_; }
+  double wire_height_m() const { return yc_; }
+  const Eigen::VectorXd& q() const { return nm_.q(); }
+  const Eigen::VectorXd& v() const { return nm_.v(); }
+  const Eigen::VectorXd& a() const { return nm_.a(); }
+  const Eigen::VectorXd& aero_N() const { return f_aero_; }
+  double uplift_N() const { return uplift_; }
+  double coupling_step_s() const { return c_.time_step_s * c_.substeps; }
+
+ private:
+  const PcsCase& c_;
+  AeroLoad& aero_;
+  NewmarkContact nm_;
+  double uplift_ = 0;
+  double t_ = 0, fc_ = 0, k_ = 0, yc_ = 0;
+  bool in_contact_ = false;
+  Eigen::VectorXd f_aero_, f_;
+};
+
+/// Everything a run produced: full-rate histories over the evaluation window and summaries.
+struct PcsResult {
+  double dt_s = 0;  ///< sample step of the histories (one coupling step)
+  std::vector<double> time_s, contact_force_N, contact_force_filtered_N, stiffness_N_per_m,
+      wire_height_m, contact_point_height_m, in_contact;
+  std::vector<std::vector<double>> x_m, v_mps, a_mps2, aero_N;  ///< [mass][sample]
+  std::vector<double> lower_arm_angle_deg, upper_frame_angle_deg;
+  double kinematics_max_residual = 0;
+  ForceStatistics raw, filtered;
+  En50367Check en;
+  double uplift_N = 0;
+  double uplift_max_mm = 0, amplitude_mm = 0, peak_to_peak_mm = 0;
+  double f_contact_force_Hz = 0, f_contact_point_Hz = 0, f_lower_arm_Hz = 0;
+  double wall_s = 0;
+  long steps = 0;
+  std::vector<std::string> mass_names;
+
+  /// summary.json body (stable keys of DESIGN.md, plus case-specific ones).
+  Json summary(const PcsCase& c) const;
+  /// timeseries/pcs.csv, every `stride`-th sample.
+  void write_timeseries(const std::filesystem::path& path, int stride) const;
+};
+
+/// Runs the case; `on_progress(simulated_s, total_s)` is called every coupling step.
+PcsResult run_pcs(const PcsCase& c, AeroLoad& aero,
+                  const std::function<void(double, double)>& on_progress = {});
+
+}  // namespace panto::pcs

@@ -1,0 +1,62 @@
+#include "pcs/statistics.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/signal.h"
+#include "core/units.h"
+
+namespace panto::pcs {
+
+ForceStatistics force_statistics(const std::vector<double>& f, double dt_s) {
+  ForceStatistics s;
+  if (f.empty()) return s;
+  s.mean_N = mean(f);
+  s.std_N = std_dev(f);
+  s.max_N = *std::max_element(f.begin(), f.end());
+  s.min_N = *std::min_element(f.begin(), f.end());
+  s.stat_max_N = s.mean_N + 3 * s.std_N;
+  s.stat_min_N = s.mean_N - 3 * s.std_N;
+  s.range_N = s.max_N - s.min_N;
+  std::size_t lost = 0, run = 0, longest = 0;
+  for (double v : f) {
+    if (v <= 0) {
+      ++lost;
+      longest = std::max(longest, ++run);
+    } else {
+      run = 0;
+    }
+  }
+  s.loss_of_contact_percent = 100.0 * double(lost) / double(f.size());
+  s.longest_loss_ms = 1000.0 * double(longest) * dt_s;
+  return s;
+}
+
+Json ForceStatistics::to_json() const {
+  return Json{{"mean_N", mean_N},
+              {"std_N", std_N},
+              {"max_N", max_N},
+              {"min_N", min_N},
+              {"stat_max_N", stat_max_N},
+              {"stat_min_N", stat_min_N},
+              {"range_N", range_N},
+              {"loss_of_contact_percent", loss_of_contact_percent},
+              {"longest_loss_ms", longest_loss_ms}};
+}
+
+En50367Check en50367_check(const ForceStatistics& s, double speed_kmh, double amplitude_mm) {
+  En50367Check c;
+  c.target_mean_N = en50367_target_mean_force_N(speed_kmh);
+  c.mean_ok = std::abs(s.mean_N - c.target_mean_N) <= kEnMeanTolerance * c.target_mean_N;
+  c.std_ok = s.std_N < kEnStdRatio * s.mean_N;
+  c.max_ok = s.max_N < kEnMaxForce_N;
+  c.amplitude_ok = amplitude_mm < kEnMaxAmplitude_mm;
+  return c;
+}
+
+Json En50367Check::to_json() const {
+  return Json{{"target_mean_N", target_mean_N}, {"mean_ok", mean_ok},     {"std_ok", std_ok},
+              {"max_ok", max_ok},               {"amplitude_ok", amplitude_ok}, {"pass", pass()}};
+}
+
+}  // namespace panto::pcs

@@ -1,0 +1,304 @@
+#include "render/plot.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "core/error.h"
+#include "render/text.h"
+
+namespace panto::render {
+
+cv::Scalar palette_bgr(int k) {
+  static const cv::Scalar kTab10[10] = {{180, 119, 31}, {14, 127, 255}, {44, 160, 44},  {40, 39, 214},
+                                        {189, 103, 148}, {75, 86, 140}, {194, 119, 227}, {127, 127, 127},
+                                        {34, 189, 188},  {207, 190, 23}};
+  return kTab10[((k % 10) + 10) % 10];
+}
+
+namespace {
+
+void draw_dashed(cv::Mat& img, const std::vector<cv::Point2d>& pts, const cv::Scalar& colour, int width,
+                 LineDash dash) {
+  constexpr int kShift = 3;
+  auto fixed = [](const cv::Point2d& p) {
+    return cv::Point(int(std::lround(p.x * (1 << kShift))), int(std::lround(p.y * (1 << kShift))));
+  };
+  if (dash == LineDash::kSolid) {
+    std::vector<cv::Point> q;
+    q.reserve(pts.size());
+    for (const auto& p : pts) {
+      const cv::Point f = fixed(p);
+      if (q.empty() || f != q.back()) q.push_back(f);
+    }
+    if (q.size() >= 2) cv::polylines(img, q, false, colour, width, cv::LINE_AA, kShift);
+    return;
+  }
+  const double on = dash == LineDash::kDashed ? 12.0 : 3.0, off = dash == LineDash::kDashed ? 8.0 : 5.0;
+  double phase = 0.0;
+  for (std::size_t k = 1; k < pts.size(); ++k) {
+    const cv::Point2d d = pts[k] - pts[k - 1];
+    const double len = std::hypot(d.x, d.y);
+    double s = 0.0;
+    while (s < len) {
+      const double period_pos = std::fmod(phase + s, on + off);
+      const bool drawing = period_pos < on;
+      const double run = std::min(len - s, drawing ? on - period_pos : on + off - period_pos);
+      if (drawing)
+        cv::line(img, fixed(pts[k - 1] + d * (s / len)), fixed(pts[k - 1] + d * ((s + run) / len)), colour, width,
+                 cv::LINE_AA, kShift);
+      s += run;
+    }
+    phase += len;
+  }
+}
+
+void finite_range(const std::vector<double>& v, double& lo, double& hi, bool positive_only) {
+  for (double x : v)
+    if (std::isfinite(x) && (!positive_only || x > 0)) {
+      lo = std::min(lo, x);
+      hi = std::max(hi, x);
+    }
+}
+
+}  // namespace
+
+PlotLayout layout_plot(const LinePlot& p) {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  double x_lo = inf, x_hi = -inf, y_lo = inf, y_hi = -inf;
+  for (std::size_t k = 0; k < p.series.size(); ++k) {
+    const PlotSeries& s = p.series[k];
+    if (s.x.size() != s.y.size())
+      throw InputError("plot \"" + p.title + "\" series \"" + s.label + "\" sizes",
+                       std::to_string(s.x.size()) + " x, " + std::to_string(s.y.size()) + " y", "equal");
+    finite_range(s.x, x_lo, x_hi, false);
+    finite_range(s.y, y_lo, y_hi, p.log_y);
+  }
+  for (const ReferenceLine& r : p.reference_lines) {
+    if (r.vertical) {
+      x_lo = std::min(x_lo, r.value);
+      x_hi = std::max(x_hi, r.value);
+    } else if (!p.log_y || r.value > 0) {
+      y_lo = std::min(y_lo, r.value);
+      y_hi = std::max(y_hi, r.value);
+    }
+  }
+  if (!(x_lo <= x_hi)) x_lo = 0, x_hi = 1;
+  if (!(y_lo <= y_hi)) y_lo = p.log_y ? 1 : 0, y_hi = p.log_y ? 10 : 1;
+  if (p.x_range) std::tie(x_lo, x_hi) = *p.x_range;
+  if (p.y_range) std::tie(y_lo, y_hi) = *p.y_range;
+
+  PlotLayout L;
+  L.font_px = default_font_px(p.width_px, std::max(p.height_px, p.width_px / 2));
+  const int fs = L.font_px;
+  const int tick_fs = std::max(10, fs * 9 / 10);
+  // Time axes fill their data range exactly; other axes round out to whole ticks.
+  const int n_x = std::max(3, p.width_px / (7 * fs));
+  L.x_ticks = nice_ticks(x_lo, x_hi, n_x, !p.x_range.has_value() ? false : false);
+  if (!p.x_range) {
+    // Keep the data range if rounding would add more than 5 % of empty axis.
+    const Ticks wide = nice_ticks(x_lo, x_hi, n_x, true);
+    if ((wide.hi - wide.lo) <= 1.05 * (x_hi - x_lo)) L.x_ticks = wide;
+  }
+  const int n_y = std::max(3, p.height_px / (4 * fs));
+  if (p.log_y) {
+    L.y_ticks = log_ticks(y_lo, y_hi);
+  } else {
+    L.y_ticks = nice_ticks(y_lo, y_hi, n_y, !p.y_range.has_value());
+  }
+  int label_w = 0;
+  for (double v : L.y_ticks.values) {
+    const std::string s = p.log_y ? std::string("1e-10") : format_tick(v, L.y_ticks.step);
+    label_w = std::max(label_w, text_size(s, tick_fs).width);
+  }
+  const int left = 7 + 4 + label_w + 10 + fs + 12;
+  const int bottom = 7 + 3 + tick_fs + 6 + fs + 14;
+  const int top = p.title.empty() ? fs : 2 * fs + 14;
+  const int right = std::max(24, text_size(format_tick(L.x_ticks.hi, L.x_ticks.step), tick_fs).width / 2 + 10);
+  L.frame.area_px = cv::Rect(left, top, std::max(10, p.width_px - left - right), std::max(10, p.height_px - top - bottom));
+  L.frame.x_lo = L.x_ticks.lo;
+  L.frame.x_hi = L.x_ticks.hi;
+  L.frame.y_lo = L.y_ticks.lo;
+  L.frame.y_hi = L.y_ticks.hi;
+  if (L.frame.x_hi <= L.frame.x_lo) L.frame.x_hi = L.frame.x_lo + 1;
+  L.frame.log_y = p.log_y;
+  return L;
+}
+
+cv::Mat render_plot(const LinePlot& p) {
+  const PlotLayout L = layout_plot(p);
+  const AxesFrame& f = L.frame;
+  cv::Mat image(p.height_px, p.width_px, CV_8UC3, cv::Scalar(255, 255, 255));
+  AxesStyle style;
+  style.font_px = L.font_px;
+  // Grid and axes first so that the data is drawn over the grid lines.
+  draw_axes(image, f, L.x_ticks, L.y_ticks, p.x_label, p.y_label, style);
+  cv::Mat area = image(f.area_px);
+  auto local = [&](double x, double y) {
+    return cv::Point2d(f.x_px(x) - f.area_px.x, f.y_px(y) - f.area_px.y);
+  };
+  for (std::size_t k = 0; k < p.series.size(); ++k) {
+    const PlotSeries& s = p.series[k];
+    const cv::Scalar colour = s.colour_bgr.value_or(palette_bgr(int(k)));
+    std::vector<cv::Point2d> run;
+    auto flush = [&] {
+      draw_dashed(area, run, colour, std::max(1, int(std::lround(s.width_px))), s.dash);
+      run.clear();
+    };
+    // Decimate dense series to about two points per pixel column (min/max kept).
+    const double px_per_point = s.x.size() > 1 ? f.area_px.width / double(s.x.size()) : 1.0;
+    const std::size_t stride = px_per_point < 0.25 ? std::size_t(0.25 / px_per_point) : 1;
+    for (std::size_t i = 0; i < s.x.size(); i += stride) {
+      double lo_y = s.y[i], hi_y = s.y[i];
+      std::size_t ilo = i, ihi = i;
+      for (std::size_t m = i; m < std::min(s.x.size(), i + stride); ++m) {
+        if (s.y[m] < lo_y) lo_y = s.y[m], ilo = m;
+        if (s.y[m] > hi_y) hi_y = s.y[m], ihi = m;
+      }
+      for (std::size_t m : {std::min(ilo, ihi), std::max(ilo, ihi)}) {
+        if (!std::isfinite(s.x[m]) || !std::isfinite(s.y[m]) || (p.log_y && s.y[m] <= 0)) {
+          flush();
+          continue;
+        }
+        run.push_back(local(s.x[m], s.y[m]));
+        if (ilo == ihi) break;
+      }
+    }
+    flush();
+    if (s.markers)
+      for (std::size_t i = 0; i < s.x.size(); ++i)
+        if (std::isfinite(s.y[i])) cv::circle(area, local(s.x[i], s.y[i]), 5, colour, -1, cv::LINE_AA);
+  }
+  const int fs = L.font_px;
+  const int small = std::max(10, fs * 85 / 100);
+  for (const ReferenceLine& r : p.reference_lines) {
+    std::vector<cv::Point2d> pts;
+    if (r.vertical)
+      pts = {local(r.value, f.y_lo), local(r.value, f.y_hi)};
+    else
+      pts = {local(f.x_lo, r.value), local(f.x_hi, r.value)};
+    draw_dashed(area, pts, r.colour_bgr, 2, r.dash);
+    if (!r.label.empty()) {
+      if (r.vertical)
+        draw_text(area, r.label, cv::Point(int(pts[0].x) + 6, 6), small, r.colour_bgr, HAlign::kLeft, VAlign::kTop);
+      else
+        draw_text(area, r.label, cv::Point(8, int(pts[0].y) - 3), small, r.colour_bgr, HAlign::kLeft, VAlign::kBottom);
+    }
+  }
+  for (const PlotMarker& m : p.markers) {
+    const cv::Point2d c = local(m.x, m.y);
+    cv::drawMarker(area, c, m.colour_bgr, cv::MARKER_TRIANGLE_DOWN, 18, 3, cv::LINE_AA);
+    if (!m.label.empty())
+      draw_text(area, m.label, cv::Point(int(c.x) + 12, int(c.y) - 8), small, m.colour_bgr, HAlign::kLeft,
+                VAlign::kBottom);
+  }
+  if (p.legend) {
+    std::vector<std::size_t> entries;
+    int w = 0;
+    for (std::size_t k = 0; k < p.series.size(); ++k)
+      if (!p.series[k].label.empty()) {
+        entries.push_back(k);
+        w = std::max(w, text_size(p.series[k].label, small).width);
+      }
+    if (!entries.empty()) {
+      const int row = small + 8;
+      const cv::Rect box(f.area_px.width - w - 60 - 10, 10, w + 60, int(entries.size()) * row + 10);
+      cv::Mat roi = area(box & cv::Rect(0, 0, area.cols, area.rows));
+      cv::Mat white(roi.size(), roi.type(), cv::Scalar(255, 255, 255));
+      cv::addWeighted(roi, 0.15, white, 0.85, 0.0, roi);
+      cv::rectangle(area, box, cv::Scalar(160, 160, 160), 1);
+      for (std::size_t e = 0; e < entries.size(); ++e) {
+        const PlotSeries& s = p.series[entries[e]];
+        const int y = box.y + 5 + int(e) * row + row / 2;
+        draw_dashed(area, {cv::Point2d(box.x + 8, y), cv::Point2d(box.x + 44, y)},
+                    s.colour_bgr.value_or(palette_bgr(int(entries[e]))), 3, s.dash);
+        draw_text(area, s.label, {box.x + 52, y}, small, {0, 0, 0}, HAlign::kLeft, VAlign::kMiddle);
+      }
+    }
+  }
+  cv::rectangle(image, f.area_px, cv::Scalar(0, 0, 0), style.line_width_px, cv::LINE_8);
+  if (!p.title.empty())
+    draw_text(image, p.title, {p.width_px / 2, fs / 2 + 2}, fs + 2, {0, 0, 0}, HAlign::kCenter, VAlign::kTop);
+  return image;
+}
+
+cv::Mat render_heat_map(const HeatMap& m) {
+  const std::size_t nx = m.x.size(), ny = m.y.size();
+  if (nx == 0 || ny == 0 || m.values.size() != nx * ny)
+    throw InputError("heat map \"" + m.title + "\" values", std::to_string(m.values.size()),
+                     "nx·ny = " + std::to_string(nx) + "·" + std::to_string(ny));
+  // Cell edges halfway between centres; outer edges mirror the first and last half-widths.
+  auto edges = [](const std::vector<double>& c) {
+    std::vector<double> e(c.size() + 1);
+    if (c.size() == 1) return std::vector<double>{c[0] - 0.5, c[0] + 0.5};
+    for (std::size_t k = 1; k < c.size(); ++k) e[k] = 0.5 * (c[k - 1] + c[k]);
+    e.front() = c.front() - (e[1] - c.front());
+    e.back() = c.back() + (c.back() - e[c.size() - 1]);
+    return e;
+  };
+  const std::vector<double> ex = edges(m.x), ey = edges(m.y);
+  const int fs = default_font_px(m.width_px, m.height_px);
+  AxesStyle style;
+  style.font_px = fs;
+  style.grid_lines = false;
+  const int tick_fs = std::max(10, fs * 9 / 10);
+  const Ticks xt = nice_ticks(ex.front(), ex.back(), std::max(3, m.width_px / (7 * fs)), false);
+  const Ticks yt = nice_ticks(ey.front(), ey.back(), std::max(3, m.height_px / (4 * fs)), false);
+  int label_w = 0;
+  for (double v : yt.values) label_w = std::max(label_w, text_size(format_tick(v, yt.step), tick_fs).width);
+  const int left = 7 + 4 + label_w + 10 + fs + 12;
+  const int bottom = 7 + 3 + tick_fs + 6 + fs + 14;
+  const int top = m.title.empty() ? fs : 2 * fs + 14;
+  const int bar_w = std::max(16, fs);
+  const int right = bar_w + 7 * fs + 30;
+  AxesFrame f;
+  f.area_px = cv::Rect(left, top, m.width_px - left - right, m.height_px - top - bottom);
+  f.x_lo = ex.front();
+  f.x_hi = ex.back();
+  f.y_lo = ey.front();
+  f.y_hi = ey.back();
+  cv::Mat image(m.height_px, m.width_px, CV_8UC3, cv::Scalar(255, 255, 255));
+  const Colormap cmap(m.colormap);
+  const ValueRange range = auto_range(m.values, false, 1.0);
+  const int small = std::max(10, fs * 8 / 10);
+  for (std::size_t j = 0; j < ny; ++j)
+    for (std::size_t i = 0; i < nx; ++i) {
+      const double v = m.values[i + nx * j];
+      const cv::Point p0(int(std::lround(f.x_px(ex[i]))), int(std::lround(f.y_px(ey[j + 1]))));
+      const cv::Point p1(int(std::lround(f.x_px(ex[i + 1]))), int(std::lround(f.y_px(ey[j]))));
+      const cv::Scalar c = std::isfinite(v) ? cmap.bgr(range.normalise(v)) : cv::Scalar(200, 200, 200);
+      cv::rectangle(image, p0, p1, c, -1);
+      if (m.annotate && std::isfinite(v)) {
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%.4g", v);
+        const cv::Size ts = text_size(buf, small);
+        if (ts.width + 6 < p1.x - p0.x && ts.height + 4 < p1.y - p0.y) {
+          const double t = range.normalise(v);
+          const cv::Scalar ink = (cmap.kind() == ColormapKind::kCoolWarm || t > 0.55) ? cv::Scalar(0, 0, 0)
+                                                                                      : cv::Scalar(255, 255, 255);
+          draw_text(image, buf, {(p0.x + p1.x) / 2, (p0.y + p1.y) / 2}, small, ink, HAlign::kCenter, VAlign::kMiddle);
+        }
+      }
+    }
+  draw_axes(image, f, xt, yt, m.x_label, m.y_label, style);
+  if (m.optimum) {
+    const cv::Point2d c = f.px(m.optimum->x, m.optimum->y);
+    cv::drawMarker(image, c, cv::Scalar(255, 255, 255), cv::MARKER_STAR, 34, 6, cv::LINE_AA);
+    cv::drawMarker(image, c, m.optimum->colour_bgr, cv::MARKER_STAR, 30, 3, cv::LINE_AA);
+    if (!m.optimum->label.empty()) {
+      const bool right_half = c.x > f.area_px.x + f.area_px.width / 2;
+      draw_text(image, m.optimum->label, cv::Point(int(c.x) + (right_half ? -22 : 22), int(c.y) - 18), small + 2,
+                {0, 0, 0}, right_half ? HAlign::kRight : HAlign::kLeft, VAlign::kBottom);
+    }
+  }
+  const cv::Rect bar(f.area_px.x + f.area_px.width + fs, f.area_px.y, bar_w, f.area_px.height);
+  draw_colour_bar(image, bar, cmap, range, m.colour_label, style);
+  if (!m.title.empty())
+    draw_text(image, m.title, {m.width_px / 2, fs / 2 + 2}, fs + 2, {0, 0, 0}, HAlign::kCenter, VAlign::kTop);
+  return image;
+}
+
+}  // namespace panto::render

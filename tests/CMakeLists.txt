@@ -1,0 +1,34 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One test executable per layer; each file is named after the header it tests.
+function(panto_test name)
+  cmake_parse_arguments(T "" "LABEL" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE PANTO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${name} PROPERTIES LABELS ${T_LABEL} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+panto_test(core_tests LABEL core LIBS panto::core
+  SOURCES core/config_test.cpp core/csv_test.cpp core/signal_test.cpp)
+panto_test(pcs_tests LABEL pcs LIBS panto::pcs
+  SOURCES pcs/newmark_test.cpp pcs/catenary_test.cpp pcs/contact_test.cpp pcs/kinematics_test.cpp
+          pcs/pcs_case_test.cpp pcs/statistics_test.cpp pcs/aero_load_test.cpp)
+panto_test(app_tests LABEL app LIBS panto::app
+  SOURCES app/run_case_test.cpp app/studies_test.cpp)
+
+# The command line itself: exit codes and messages.
+add_test(NAME cli.help COMMAND panto --help)
+add_test(NAME cli.run_help COMMAND panto run --help)
+set_tests_properties(cli.help cli.run_help PROPERTIES PASS_REGULAR_EXPRESSION "panto run")
+add_test(NAME cli.bad_case COMMAND panto run ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_negative_mass.toml
+         --out ${CMAKE_CURRENT_BINARY_DIR}/cli_bad)
+set_tests_properties(cli.bad_case PROPERTIES WILL_FAIL FALSE
+  PASS_REGULAR_EXPRESSION "pantograph.masses_kg\\[2\\] = -1: must be > 0")
+
+foreach(layer rom hifi fit render)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
+    add_subdirectory(${layer})
+  endif()
+endforeach()
