@@ -27,7 +27,8 @@ add_library(panto_render
   line_batch.cpp
   field_figure.cpp
   plot.cpp
-  spectrum.cpp
+  report.cpp
+  run_products.cpp
 )
 add_library(panto::render ALIAS panto_render)
 target_include_directories(panto_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
@@ -35,6 +36,6 @@ target_compile_definitions(panto_render PRIVATE PANTO_RENDER_FONT="${PANTO_RENDE
 # libOSMesa is the only GL library linked: OpenGL::GL or -lGL ahead of it makes every GL
 # call a silent no-op with Mesa. EGL is opened at run time (gl_context_egl.cpp).
 target_link_libraries(panto_render
-  PUBLIC panto::core opencv_core opencv_imgproc Eigen3::Eigen
-  PRIVATE PkgConfig::OSMESA opencv_imgcodecs opencv_freetype nlohmann_json::nlohmann_json
+  PUBLIC panto::core opencv_core opencv_imgproc Eigen3::Eigen nlohmann_json::nlohmann_json
+  PRIVATE PkgConfig::OSMESA opencv_imgcodecs opencv_freetype
           ${CMAKE_DL_LIBS})

@@ -97,7 +97,7 @@ PlotLayout layout_plot(const LinePlot& p) {
   const int tick_fs = std::max(10, fs * 9 / 10);
   // Time axes fill their data range exactly; other axes round out to whole ticks.
   const int n_x = std::max(3, p.width_px / (7 * fs));
-  L.x_ticks = nice_ticks(x_lo, x_hi, n_x, !p.x_range.has_value() ? false : false);
+  L.x_ticks = nice_ticks(x_lo, x_hi, n_x, false);
   if (!p.x_range) {
     // Keep the data range if rounding would add more than 5 % of empty axis.
     const Ticks wide = nice_ticks(x_lo, x_hi, n_x, true);

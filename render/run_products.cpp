@@ -1,0 +1,614 @@
+#include "render/run_products.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "core/csv.h"
+#include "core/json.h"
+#include "render/image.h"
+#include "render/plot.h"
+#include "render/report.h"
+#include "core/signal.h"
+
+namespace panto::render {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// EN 50367 limit used by the paper (§4.2.3.2): maximum contact force, AC lines.
+constexpr double kEn50367MaxContactForce_N = 350.0;
+// EN 50317/50318 evaluate contact forces up to 20 Hz; spectra are shown over this band.
+constexpr double kSpectrumMaxFrequency_Hz = 20.0;
+constexpr double kSpectrumMinFrequency_Hz = 0.2;  // skips the mean-removal leakage at DC
+constexpr int kTimePlotWidth_px = 1400, kTimePlotHeight_px = 560;
+
+[[noreturn]] void fail(const fs::path& path, const std::string& what) {
+  throw std::runtime_error("run directory " + path.string() + ": " + what);
+}
+
+struct Run {
+  fs::path dir;
+  Json summary;
+  std::string kind, case_name;
+};
+
+Run open_run(const fs::path& dir) {
+  if (!fs::is_directory(dir)) fail(dir, "not a directory (expected a run directory with summary.json)");
+  const fs::path summary_path = dir / "summary.json";
+  if (!fs::is_regular_file(summary_path)) fail(dir, "summary.json missing");
+  Run run;
+  run.dir = dir;
+  try {
+    std::ifstream in(summary_path);
+    run.summary = Json::parse(in);
+  } catch (const std::exception& e) {
+    fail(summary_path, std::string("invalid JSON: ") + e.what());
+  }
+  if (!run.summary.is_object() || !run.summary.contains("kind") || !run.summary["kind"].is_string())
+    fail(summary_path, "\"kind\" missing: expected \"pcs\" or \"sweep\"");
+  run.kind = run.summary["kind"].get<std::string>();
+  run.case_name = run.summary.value("case", std::string(dir.filename().string()));
+  return run;
+}
+
+CsvTable load_csv(const fs::path& path) {
+  if (!fs::is_regular_file(path)) fail(path.parent_path(), path.filename().string() + " missing");
+  try {
+    return read_csv(path);
+  } catch (const std::exception& e) {
+    fail(path, e.what());
+  }
+}
+
+// "contact_force.std_N" → "contact force std (N)"
+std::string pretty_name(const std::string& name) {
+  static const std::map<std::string, std::string> kUnits = {
+      {"N", "N"},       {"mm", "mm"},     {"m", "m"},         {"Hz", "Hz"},     {"percent", "%"},
+      {"ms", "ms"},     {"s", "s"},       {"kg", "kg"},       {"N_per_m", "N/m"}, {"mps", "m/s"},
+      {"kmh", "km/h"},  {"deg", "°"},     {"mps2", "m/s²"},   {"Ns_per_m", "N·s/m"}};
+  std::string base = name, unit;
+  for (const auto& [suffix, shown] : kUnits) {
+    const std::string tail = "_" + suffix;
+    if (name.size() > tail.size() && name.compare(name.size() - tail.size(), tail.size(), tail) == 0 &&
+        (unit.empty() || suffix.size() > unit.size())) {
+      base = name.substr(0, name.size() - tail.size());
+      unit = suffix;
+    }
+  }
+  std::replace(base.begin(), base.end(), '_', ' ');
+  std::replace(base.begin(), base.end(), '.', ' ');
+  return unit.empty() ? base : base + " (" + kUnits.at(unit) + ")";
+}
+
+std::string number(double v, int digits = 4) {
+  if (!std::isfinite(v)) return "–";
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+  return buf;
+}
+
+std::string json_cell(const Json& v) {
+  if (v.is_boolean()) return v.get<bool>() ? "yes" : "no";
+  if (v.is_number()) return number(v.get<double>(), 5);
+  if (v.is_string()) return v.get<std::string>();
+  if (v.is_null()) return "–";
+  return v.dump();
+}
+
+const Json* find(const Json& j, const std::string& dotted) {
+  const Json* cur = &j;
+  std::stringstream ss(dotted);
+  std::string part;
+  while (std::getline(ss, part, '.')) {
+    if (!cur->is_object() || !cur->contains(part)) return nullptr;
+    cur = &(*cur)[part];
+  }
+  return cur;
+}
+
+double json_number(const Json& j, const std::string& dotted) {
+  const Json* v = find(j, dotted);
+  return v && v->is_number() ? v->get<double>() : std::nan("");
+}
+
+std::vector<double> scaled(const std::vector<double>& v, double factor) {
+  std::vector<double> out(v.size());
+  std::transform(v.begin(), v.end(), out.begin(), [factor](double x) { return x * factor; });
+  return out;
+}
+
+double median_step(const std::vector<double>& t) {
+  std::vector<double> d;
+  for (std::size_t k = 1; k < t.size(); ++k) d.push_back(t[k] - t[k - 1]);
+  if (d.empty()) return std::nan("");
+  std::nth_element(d.begin(), d.begin() + std::ptrdiff_t(d.size() / 2), d.end());
+  return d[d.size() / 2];
+}
+
+bool varies(const std::vector<double>& v) {
+  double lo = INFINITY, hi = -INFINITY;
+  for (double x : v)
+    if (std::isfinite(x)) lo = std::min(lo, x), hi = std::max(hi, x);
+  return hi > lo;
+}
+
+PlotSeries line(std::string label, std::vector<double> x, std::vector<double> y) {
+  PlotSeries s;
+  s.label = std::move(label);
+  s.x = std::move(x);
+  s.y = std::move(y);
+  return s;
+}
+
+struct ImageEntry {
+  std::string file, caption, section;
+};
+
+class ImageWriter {
+ public:
+  explicit ImageWriter(fs::path dir) : dir_(std::move(dir)) { fs::create_directories(dir_); }
+  void add(const std::string& file, const cv::Mat& image, const std::string& caption, const std::string& section) {
+    write_png(dir_ / file, image);
+    entries_.push_back({file, caption, section});
+    paths_.push_back(dir_ / file);
+  }
+  std::vector<fs::path> finish() {
+    Json index = Json::array();
+    for (const ImageEntry& e : entries_) index.push_back({{"file", e.file}, {"caption", e.caption}, {"section", e.section}});
+    std::ofstream(dir_ / "index.json") << index.dump(2) << "\n";
+    return paths_;
+  }
+
+ private:
+  fs::path dir_;
+  std::vector<ImageEntry> entries_;
+  std::vector<fs::path> paths_;
+};
+
+// ---------------------------------------------------------------------------------------
+// pcs run images
+
+cv::Mat contact_force_plot(const CsvTable& ts, const Json& summary, const std::string& title) {
+  LinePlot p;
+  p.width_px = kTimePlotWidth_px;
+  p.height_px = kTimePlotHeight_px;
+  p.title = title;
+  p.x_label = "time (s)";
+  p.y_label = "contact force (N)";
+  const auto& t = ts.column("time_s");
+  p.series.push_back({"raw", t, ts.column("contact_force_N"), cv::Scalar(230, 190, 150), 1.0});
+  if (ts.has("contact_force_filtered_N"))
+    p.series.push_back({"filtered 0–20 Hz", t, ts.column("contact_force_filtered_N"), cv::Scalar(150, 60, 20), 2.0});
+  p.reference_lines.push_back({kEn50367MaxContactForce_N, "F_max = 350 N (EN 50367)", cv::Scalar(40, 40, 210)});
+  const double target = json_number(summary, "en50367.target_mean_N");
+  if (std::isfinite(target))
+    p.reference_lines.push_back({target, "target mean F_m = " + number(target, 4) + " N", cv::Scalar(40, 150, 40)});
+  const double mean = json_number(summary, "contact_force.mean_N");
+  if (std::isfinite(mean))
+    p.reference_lines.push_back({mean, "", cv::Scalar(80, 80, 80), LineDash::kDotted});
+  p.reference_lines.push_back({0.0, "", cv::Scalar(0, 0, 0), LineDash::kDotted});
+  return render_plot(p);
+}
+
+cv::Mat psd_plot(const std::vector<double>& t, const std::vector<double>& x, const std::string& title,
+                 const std::string& unit_sq, double dominant_Hz, const std::string& label) {
+  const double dt = median_step(t);
+  const double fs_Hz = 1.0 / dt;
+  int segment = 16;
+  while (segment * 2 <= int(x.size() / 4) && segment < 16384) segment *= 2;
+  panto::Spectrum s = welch_psd(x, fs_Hz, segment);
+  LinePlot p;
+  p.width_px = kTimePlotWidth_px;
+  p.height_px = kTimePlotHeight_px;
+  p.title = title;
+  p.x_label = "frequency (Hz)";
+  p.y_label = "PSD (" + unit_sq + "/Hz)";
+  p.log_y = true;
+  p.legend = false;
+  const double f_hi = std::min(kSpectrumMaxFrequency_Hz, 0.5 * fs_Hz);
+  std::vector<double> f, v;
+  double best = -1, f_best = std::nan("");
+  for (std::size_t k = 0; k < s.frequency_Hz.size(); ++k) {
+    if (s.frequency_Hz[k] > f_hi) break;
+    if (s.frequency_Hz[k] <= 0) continue;
+    f.push_back(s.frequency_Hz[k]);
+    v.push_back(std::max(s.amplitude[k], 1e-300));
+    if (s.frequency_Hz[k] >= kSpectrumMinFrequency_Hz && s.amplitude[k] > best) best = s.amplitude[k], f_best = s.frequency_Hz[k];
+  }
+  if (f.empty()) return {};
+  // Lower the log axis to 1e-6 of the peak so that noise floors do not squash the peaks.
+  double vmax = *std::max_element(v.begin(), v.end());
+  p.y_range = std::make_pair(std::max(vmax * 1e-6, *std::min_element(v.begin(), v.end())), vmax * 2);
+  for (double& y : v) y = std::max(y, p.y_range->first);
+  p.x_range = std::make_pair(0.0, f_hi);
+  p.series.push_back({label, f, v, palette_bgr(0), 2.0});
+  if (!std::isfinite(dominant_Hz)) dominant_Hz = f_best;
+  if (std::isfinite(dominant_Hz) && dominant_Hz > 0 && dominant_Hz <= f_hi) {
+    p.reference_lines.push_back({dominant_Hz, "dominant f = " + number(dominant_Hz, 3) + " Hz", cv::Scalar(40, 40, 210),
+                                 LineDash::kDashed, true});
+  }
+  return render_plot(p);
+}
+
+std::vector<std::string> mass_names(const CsvTable& ts) {
+  std::vector<std::string> names;
+  for (const std::string& n : ts.names)
+    if (n.size() > 4 && n.rfind("x_", 0) == 0 && n.compare(n.size() - 2, 2, "_m") == 0) names.push_back(n.substr(2, n.size() - 4));
+  return names;
+}
+
+void render_pcs(const Run& run, ImageWriter& out) {
+  const CsvTable ts = load_csv(run.dir / "timeseries" / "pcs.csv");
+  for (const char* required : {"time_s", "contact_force_N"})
+    if (!ts.has(required)) fail(run.dir / "timeseries" / "pcs.csv", std::string("column ") + required + " missing");
+  const auto& t = ts.column("time_s");
+  out.add("contact_force.png", contact_force_plot(ts, run.summary, "Contact force — " + run.case_name),
+          "Contact force, raw and 0–20 Hz filtered, with the EN 50367 maximum (350 N) and target mean.", "pcs");
+
+  const std::vector<std::string> masses = mass_names(ts);
+  if (!masses.empty()) {
+    LinePlot p;
+    p.width_px = kTimePlotWidth_px;
+    p.height_px = kTimePlotHeight_px;
+    p.title = "Displacements of the pantograph masses";
+    p.x_label = "time (s)";
+    p.y_label = "vertical displacement (mm)";
+    for (const std::string& m : masses) p.series.push_back(line(m, t, scaled(ts.column("x_" + m + "_m"), 1000.0)));
+    out.add("displacements.png", render_plot(p), "Vertical displacement of each lumped mass.", "pcs");
+  }
+  if (ts.has("contact_point_height_m") || ts.has("wire_height_m")) {
+    LinePlot p;
+    p.width_px = kTimePlotWidth_px;
+    p.height_px = kTimePlotHeight_px;
+    p.title = "Contact wire and contact point height";
+    p.x_label = "time (s)";
+    p.y_label = "height (mm)";
+    if (ts.has("wire_height_m")) p.series.push_back(line("static wire height", t, scaled(ts.column("wire_height_m"), 1000.0)));
+    if (ts.has("contact_point_height_m"))
+      p.series.push_back(line("contact point", t, scaled(ts.column("contact_point_height_m"), 1000.0)));
+    out.add("contact_point.png", render_plot(p), "Height of the contact wire (static shape) and of the contact point.", "pcs");
+  }
+  bool any_aero = false;
+  for (const std::string& m : masses) any_aero = any_aero || (ts.has("aero_" + m + "_N") && varies(ts.column("aero_" + m + "_N")));
+  if (any_aero) {
+    LinePlot p;
+    p.width_px = kTimePlotWidth_px;
+    p.height_px = kTimePlotHeight_px;
+    p.title = "Aerodynamic forces on the masses";
+    p.x_label = "time (s)";
+    p.y_label = "vertical force (N)";
+    for (const std::string& m : masses)
+      if (ts.has("aero_" + m + "_N")) p.series.push_back(line(m, t, ts.column("aero_" + m + "_N")));
+    out.add("aero_forces.png", render_plot(p), "Vertical aerodynamic force on each mass.", "pcs");
+  }
+  if (ts.has("lower_arm_angle_deg") && varies(ts.column("lower_arm_angle_deg"))) {
+    LinePlot p;
+    p.width_px = kTimePlotWidth_px;
+    p.height_px = kTimePlotHeight_px;
+    p.title = "Arm angles (four-bar kinematics)";
+    p.x_label = "time (s)";
+    p.y_label = "angle (°)";
+    p.series.push_back(line("lower arm", t, ts.column("lower_arm_angle_deg")));
+    if (ts.has("upper_frame_angle_deg")) p.series.push_back(line("upper frame", t, ts.column("upper_frame_angle_deg")));
+    out.add("angles.png", render_plot(p), "Lower-arm and upper-frame angles.", "pcs");
+  }
+  if (t.size() >= 64) {
+    cv::Mat cf = psd_plot(t, ts.column("contact_force_N"), "Contact force spectrum (Welch PSD)", "N²",
+                          json_number(run.summary, "frequencies.contact_force_Hz"), "contact force");
+    if (!cf.empty())
+      out.add("contact_force_psd.png", cf, "Welch PSD of the contact force; dashed: dominant frequency.", "pcs");
+    if (ts.has("contact_point_height_m")) {
+      cv::Mat cp = psd_plot(t, scaled(ts.column("contact_point_height_m"), 1000.0), "Contact point spectrum (Welch PSD)",
+                            "mm²", json_number(run.summary, "frequencies.contact_point_Hz"), "contact point height");
+      if (!cp.empty())
+        out.add("contact_point_psd.png", cp, "Welch PSD of the contact point height; dashed: dominant frequency.", "pcs");
+    }
+  }
+}
+
+// ---------------------------------------------------------------------------------------
+// sweep images
+
+struct SweepInfo {
+  CsvTable table;
+  std::vector<std::string> parameters, statistics;
+  std::optional<std::size_t> optimum;  // row
+  std::string objective;
+};
+
+SweepInfo read_sweep(const Run& run) {
+  SweepInfo s;
+  s.table = load_csv(run.dir / "sweep.csv");
+  const Json* params = find(run.summary, "parameters");
+  if (params && params->is_object())
+    for (auto it = params->begin(); it != params->end(); ++it)
+      if (s.table.has(it.key())) s.parameters.push_back(it.key());
+  if (s.parameters.empty())  // columns before the first statistic ("group.name_unit")
+    for (const std::string& n : s.table.names) {
+      if (n == "point") continue;
+      if (n.find('.') != std::string::npos) break;
+      s.parameters.push_back(n);
+    }
+  for (const std::string& n : s.table.names)
+    if (n != "point" && n != "en50367.pass" &&
+        std::find(s.parameters.begin(), s.parameters.end(), n) == s.parameters.end() && varies(s.table.column(n)))
+      s.statistics.push_back(n);
+  // The design objective of the paper's optimisation: the contact-force standard deviation.
+  for (const char* key : {"contact_force.std_N", "contact_force_filtered.std_N"})
+    if (s.table.has(key)) {
+      s.objective = key;
+      break;
+    }
+  if (!s.objective.empty()) {
+    const auto& obj = s.table.column(s.objective);
+    const std::vector<double>* pass = s.table.has("en50367.pass") ? &s.table.column("en50367.pass") : nullptr;
+    for (int pass_only = 1; pass_only >= 0 && !s.optimum; --pass_only)
+      for (std::size_t r = 0; r < obj.size(); ++r) {
+        if (!std::isfinite(obj[r]) || (pass_only && pass && (*pass)[r] < 0.5)) continue;
+        if (!s.optimum || obj[r] < obj[*s.optimum]) s.optimum = r;
+      }
+  }
+  return s;
+}
+
+std::string file_stem(const std::string& name) {
+  std::string f = name;
+  for (char& c : f)
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  return f;
+}
+
+void render_sweep(const Run& run, ImageWriter& out) {
+  const SweepInfo s = read_sweep(run);
+  if (s.parameters.empty()) fail(run.dir / "sweep.csv", "no swept parameter column found");
+  const std::string opt_label =
+      s.optimum ? "optimum: min σ = " + number(s.table.column(s.objective)[*s.optimum], 4) + " N" : "";
+  if (s.parameters.size() == 2) {
+    const auto& px = s.table.column(s.parameters[0]);
+    const auto& py = s.table.column(s.parameters[1]);
+    std::vector<double> xs(px.begin(), px.end()), ys(py.begin(), py.end());
+    std::sort(xs.begin(), xs.end());
+    xs.erase(std::unique(xs.begin(), xs.end()), xs.end());
+    std::sort(ys.begin(), ys.end());
+    ys.erase(std::unique(ys.begin(), ys.end()), ys.end());
+    for (const std::string& stat : s.statistics) {
+      HeatMap m;
+      m.title = pretty_name(stat) + " over the sweep";
+      m.x_label = pretty_name(s.parameters[0]);
+      m.y_label = pretty_name(s.parameters[1]);
+      m.colour_label = pretty_name(stat);
+      m.x = xs;
+      m.y = ys;
+      m.values.assign(xs.size() * ys.size(), std::nan(""));
+      const auto& v = s.table.column(stat);
+      for (std::size_t r = 0; r < v.size(); ++r) {
+        const auto i = std::size_t(std::lower_bound(xs.begin(), xs.end(), px[r]) - xs.begin());
+        const auto j = std::size_t(std::lower_bound(ys.begin(), ys.end(), py[r]) - ys.begin());
+        m.values[i + xs.size() * j] = v[r];
+      }
+      if (s.optimum) m.optimum = PlotMarker{px[*s.optimum], py[*s.optimum], opt_label, cv::Scalar(0, 0, 200)};
+      out.add("sweep_" + file_stem(stat) + ".png", render_heat_map(m),
+              pretty_name(stat) + " over " + s.parameters[0] + " × " + s.parameters[1] + "; star: optimum (min σ).",
+              "sweep");
+    }
+  } else {
+    for (const std::string& param : s.parameters) {
+      // Points sorted by this parameter so the line joins neighbours.
+      const auto& x = s.table.column(param);
+      std::vector<std::size_t> order(x.size());
+      for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+      std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return x[a] < x[b]; });
+      for (const std::string& stat : s.statistics) {
+        LinePlot p;
+        p.width_px = 1200;
+        p.height_px = 560;
+        p.title = pretty_name(stat) + " vs " + pretty_name(param);
+        p.x_label = pretty_name(param);
+        p.y_label = pretty_name(stat);
+        p.legend = false;
+        PlotSeries series;
+        series.markers = true;
+        for (std::size_t k : order) {
+          series.x.push_back(x[k]);
+          series.y.push_back(s.table.column(stat)[k]);
+        }
+        if (s.parameters.size() > 1) series.width_px = 0.0;
+        p.series.push_back(series);
+        if (s.optimum) p.markers.push_back({x[*s.optimum], s.table.column(stat)[*s.optimum], opt_label});
+        if (stat == "contact_force.max_N" || stat == "contact_force_filtered.max_N")
+          p.reference_lines.push_back({kEn50367MaxContactForce_N, "F_max = 350 N", cv::Scalar(40, 40, 210)});
+        const std::string suffix = s.parameters.size() > 1 ? "_vs_" + file_stem(param) : "";
+        out.add("sweep_" + file_stem(stat) + suffix + ".png", render_plot(p),
+                pretty_name(stat) + " against " + param + "; triangle: optimum (min σ).", "sweep");
+      }
+    }
+  }
+  if (s.optimum) {
+    const long point = s.table.has("point") ? std::lround(s.table.column("point")[*s.optimum]) : long(*s.optimum);
+    char name[16];
+    std::snprintf(name, sizeof name, "%03ld", point);
+    const fs::path point_dir = run.dir / "points" / name;
+    if (fs::is_regular_file(point_dir / "timeseries" / "pcs.csv") && fs::is_regular_file(point_dir / "summary.json")) {
+      const Run pr = open_run(point_dir);
+      const CsvTable ts = load_csv(point_dir / "timeseries" / "pcs.csv");
+      out.add("optimum_contact_force.png",
+              contact_force_plot(ts, pr.summary, "Contact force at the optimum (point " + std::string(name) + ")"),
+              "Contact force history of the optimum point, with the EN 50367 limits.", "sweep");
+    }
+  }
+}
+
+// ---------------------------------------------------------------------------------------
+// report tables
+
+void en_table(HtmlReport& r, const Json& summary) {
+  const Json* en = find(summary, "en50367");
+  if (!en || !en->is_object()) return;
+  r.heading("EN 50367 acceptance");
+  auto verdict = [&](const char* key) {
+    const Json* v = find(*en, key);
+    return v && v->is_boolean() ? (v->get<bool>() ? "PASS" : "FAIL") : "–";
+  };
+  const double mean = json_number(summary, "contact_force.mean_N");
+  const double target = json_number(*en, "target_mean_N");
+  const double std_n = json_number(summary, "contact_force.std_N");
+  const double max_n = json_number(summary, "contact_force.max_N");
+  const double amp = json_number(summary, "contact_point.amplitude_mm");
+  std::vector<std::vector<std::string>> rows = {
+      {"mean contact force", number(mean) + " N", "≈ target " + number(target) + " N", verdict("mean_ok")},
+      {"standard deviation σ", number(std_n) + " N", "< 0.3 · mean = " + number(0.3 * mean) + " N", verdict("std_ok")},
+      {"maximum contact force", number(max_n) + " N", "< 350 N", verdict("max_ok")},
+      {"contact point amplitude", number(amp) + " mm", "< 80 mm", verdict("amplitude_ok")},
+      {"overall", "", "", verdict("pass")}};
+  r.table({"criterion", "value", "limit", "verdict"}, rows);
+}
+
+void contact_force_table(HtmlReport& r, const Json& summary) {
+  const Json* raw = find(summary, "contact_force");
+  if (!raw || !raw->is_object()) return;
+  const Json* filt = find(summary, "contact_force_filtered");
+  r.heading("Contact force statistics");
+  std::vector<std::vector<std::string>> rows;
+  for (auto it = raw->begin(); it != raw->end(); ++it) {
+    std::vector<std::string> row = {pretty_name(it.key()), json_cell(*it)};
+    const Json* f = filt && filt->is_object() && filt->contains(it.key()) ? &(*filt)[it.key()] : nullptr;
+    row.push_back(f ? json_cell(*f) : "–");
+    rows.push_back(row);
+  }
+  r.table({"statistic", "raw", "filtered 0–20 Hz"}, rows);
+}
+
+void flat_rows(const Json& j, const std::string& prefix, std::vector<std::vector<std::string>>& rows) {
+  if (j.is_object()) {
+    for (auto it = j.begin(); it != j.end(); ++it) flat_rows(*it, prefix.empty() ? it.key() : prefix + "." + it.key(), rows);
+  } else if (j.is_array() && j.size() > 12) {
+    rows.push_back({prefix, std::to_string(j.size()) + " values"});
+  } else {
+    rows.push_back({prefix, json_cell(j)});
+  }
+}
+
+void json_table(HtmlReport& r, const Json& summary, const std::string& key, const std::string& title) {
+  const Json* j = find(summary, key);
+  if (!j || (j->is_object() && j->empty())) return;
+  std::vector<std::vector<std::string>> rows;
+  flat_rows(*j, "", rows);
+  r.heading(title);
+  r.table({"quantity", "value"}, rows);
+}
+
+void csv_table(HtmlReport& r, const CsvTable& t, std::optional<std::size_t> highlight, std::size_t max_rows = 400) {
+  std::vector<std::vector<std::string>> rows;
+  std::vector<std::string> cls;
+  for (std::size_t i = 0; i < std::min(t.rows(), max_rows); ++i) {
+    std::vector<std::string> row;
+    for (std::size_t c = 0; c < t.names.size(); ++c) row.push_back(number(t.columns[c][i], 5));
+    rows.push_back(row);
+    cls.push_back(highlight && *highlight == i ? "highlight" : "");
+  }
+  r.table(t.names, rows, cls);
+  if (t.rows() > max_rows) r.paragraph("(" + std::to_string(t.rows() - max_rows) + " more rows in the CSV file)");
+}
+
+std::string timestamp_utc() {
+  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
+  return buf;
+}
+
+}  // namespace
+
+std::vector<fs::path> render_run(const fs::path& run_dir) {
+  const Run run = open_run(run_dir);
+  ImageWriter out(run_dir / "images");
+  if (run.kind == "pcs")
+    render_pcs(run, out);
+  else if (run.kind == "sweep")
+    render_sweep(run, out);
+  else
+    fail(run_dir / "summary.json", "kind = \"" + run.kind + "\": expected \"pcs\" or \"sweep\"");
+  return out.finish();
+}
+
+fs::path write_report(const fs::path& run_dir) {
+  const Run run = open_run(run_dir);
+  const fs::path index_path = run_dir / "images" / "index.json";
+  if (!fs::is_regular_file(index_path)) render_run(run_dir);
+  Json index;
+  try {
+    std::ifstream in(index_path);
+    index = Json::parse(in);
+  } catch (const std::exception& e) {
+    fail(index_path, std::string("invalid JSON: ") + e.what());
+  }
+
+  HtmlReport r("panto " + run.kind + " run — " + run.case_name);
+  r.paragraph("Run directory: " + fs::absolute(run_dir).lexically_normal().string() + " · report written " +
+              timestamp_utc());
+  if (run.kind == "pcs") {
+    en_table(r, run.summary);
+    contact_force_table(r, run.summary);
+    json_table(r, run.summary, "comparison", "Comparison with reference values");
+    std::vector<std::vector<std::string>> rows;
+    for (const char* key : {"uplift", "contact_point", "frequencies", "accelerations", "parameters", "timing"}) {
+      const Json* j = find(run.summary, key);
+      if (j && !(j->is_object() && j->empty())) flat_rows(*j, key, rows);
+    }
+    if (!rows.empty()) {
+      r.heading("Other results");
+      r.table({"quantity", "value"}, rows);
+    }
+  } else if (run.kind == "sweep") {
+    const SweepInfo s = read_sweep(run);
+    r.heading("Sweep");
+    std::string params;
+    for (const std::string& p : s.parameters) params += (params.empty() ? "" : ", ") + p;
+    r.paragraph(std::to_string(s.table.rows()) + " points over " + params + ".");
+    if (s.optimum) {
+      std::string where;
+      for (const std::string& p : s.parameters) where += " " + p + " = " + number(s.table.column(p)[*s.optimum], 5);
+      r.paragraph("Optimum (smallest " + s.objective + (s.table.has("en50367.pass") ? " among EN-passing points" : "") +
+                  "):" + where + ", σ = " + number(s.table.column(s.objective)[*s.optimum], 5) + " N.");
+    }
+    csv_table(r, s.table, s.optimum);
+    json_table(r, run.summary, "comparison", "Comparison with reference values");
+    if (fs::is_regular_file(run_dir / "comparison.csv")) {
+      r.heading("Reference comparison per point (comparison.csv)");
+      csv_table(r, load_csv(run_dir / "comparison.csv"), std::nullopt);
+    }
+  }
+  std::string section;
+  r.heading("Figures");
+  for (const Json& e : index) {
+    const fs::path png = run_dir / "images" / e.value("file", std::string());
+    if (!fs::is_regular_file(png)) fail(png.parent_path(), png.filename().string() + " listed in index.json but missing");
+    r.image(png_data_uri(png), e.value("caption", png.filename().string()));
+  }
+  const fs::path toml = run_dir / "case.resolved.toml";
+  if (fs::is_regular_file(toml)) {
+    std::ifstream in(toml);
+    std::stringstream text;
+    text << in.rdbuf();
+    r.heading("Case");
+    r.preformatted(text.str(), "case.resolved.toml");
+  } else {
+    r.heading("Case");
+    r.paragraph("case.resolved.toml not found in the run directory.");
+  }
+  const fs::path out = run_dir / "report.html";
+  write_text_atomic(out, r.html());
+  return out;
+}
+
+}  // namespace panto::render
