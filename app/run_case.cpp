@@ -146,7 +146,18 @@ Json run_single(Config& config, const fs::path& dir, bool quiet, const Json& par
       pcs::run_pcs(c, *aero, [&](double t, double) { progress.update(t); });
   progress.finish();
   r.write_timeseries(dir / "timeseries" / "pcs.csv", c.output_stride);
+  if (!r.failure.empty()) {
+    // Keep what the run had: its histories up to the failure and a summary that says why.
+    Json j = {{"kind", "pcs"}, {"case", c.name}, {"status", "diverged"}, {"error", r.failure},
+              {"parameters", parameters},
+              {"timing", {{"wall_s", r.wall_s}, {"simulated_s", r.time_s.empty() ? 0.0 : r.time_s.back()},
+                          {"steps", r.steps}}}};
+    write_json_atomic(dir / "summary.json", j);
+    log.detail("error: " + r.failure);
+    throw std::runtime_error("pcs " + c.name + ": " + r.failure + "; kept " + dir.string());
+  }
   Json j = r.summary(c);
+  j["status"] = "ok";
   j["parameters"] = parameters;
   j["timing"]["us_per_step"] = 1e6 * r.wall_s / double(std::max(1L, r.steps));
   write_json_atomic(dir / "summary.json", j);
@@ -173,6 +184,7 @@ Json run_case_file(const fs::path& case_file, const fs::path& out_dir, const Run
   log.set_quiet(opt.quiet);
   log.info("panto run " + case_file.string() + " -> " + out_dir.string());
 
+  const Config pristine = base.clone();  // before any default is written into `base`
   ConfigSection root = base.root();
   const std::optional<CompareSpec> spec = read_compare_spec(root, base);
   if (!root.has("sweep")) {
@@ -203,7 +215,7 @@ Json run_case_file(const fs::path& case_file, const fs::path& out_dir, const Run
   std::vector<Config> configs;
   std::vector<Json> parameters;
   for (const auto& p : points) {
-    Config c = base.clone();
+    Config c = pristine.clone();
     c.erase("sweep");
     c.erase("compare");
     Json pj = Json::object();

@@ -71,14 +71,15 @@ std::vector<double> lowpass_zero_phase(const std::vector<double>& x, double fs, 
   const double K = std::tan(kPi * fc / fs);
   const Biquad s1 = lowpass_biquad(K, 1.0 / (2 * std::cos(kPi / 8)));
   const Biquad s2 = lowpass_biquad(K, 1.0 / (2 * std::cos(3 * kPi / 8)));
-  // Odd reflection padding of about three time constants of the filter.
+  // Even (mirror) padding of about three time constants of the filter: it keeps the local
+  // level at the ends (odd padding adds a step of 2 x_end for a signal ending on a peak).
   const std::size_t n = x.size();
   const std::size_t pad = std::min<std::size_t>(n - 1, std::size_t(std::ceil(3 * fs / fc)));
   std::vector<double> y;
   y.reserve(n + 2 * pad);
-  for (std::size_t i = pad; i >= 1; --i) y.push_back(2 * x[0] - x[i]);
+  for (std::size_t i = pad; i >= 1; --i) y.push_back(x[i]);
   y.insert(y.end(), x.begin(), x.end());
-  for (std::size_t i = 1; i <= pad; ++i) y.push_back(2 * x[n - 1] - x[n - 1 - i]);
+  for (std::size_t i = 1; i <= pad; ++i) y.push_back(x[n - 1 - i]);
   s1.run(y);
   s2.run(y);
   std::reverse(y.begin(), y.end());

@@ -8,7 +8,8 @@ namespace panto {
 /// Zero-phase low-pass filter: a 4th-order Butterworth (two bilinear-transform biquads, the
 /// RBJ cookbook form with Q = 1/(2 cos(π/8)), 1/(2 cos(3π/8))) applied forward and backward,
 /// so the magnitude response is |H|² (−6 dB at the cut-off) and the phase is zero. The ends
-/// are padded by odd reflection to suppress start-up transients. EN 50317/50318 evaluate
+/// are padded by mirror reflection to limit start-up transients; the first and last few
+/// 1/cutoff of the output are still edge-affected, so filter more than the window you judge. EN 50317/50318 evaluate
 /// contact forces low-passed at 20 Hz. Requires cutoff_Hz < sample_rate_Hz / 2.
 std::vector<double> lowpass_zero_phase(const std::vector<double>& x, double sample_rate_Hz,
                                        double cutoff_Hz);

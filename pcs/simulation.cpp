@@ -12,6 +12,9 @@
 
 namespace panto::pcs {
 
+// A pantograph displacement beyond this is no longer a vibration: the integration has blown up.
+constexpr double kDivergedDisplacement_m = 10.0;
+
 double uplift_for_mean_force(const LumpedPantograph& p, double target_N,
                              const Eigen::VectorXd& mean_aero_N, double k_mean, double yc_mean) {
   // Spring i ≥ 1 carries the load above it: (x_i − x_{i−1}) K_i = Σ_{j≥i} F_aero,j − F_c.
@@ -105,12 +108,18 @@ PcsResult run_pcs(const PcsCase& c, AeroLoad& aero,
     for (auto* v : {&r.x_m[i], &r.v_mps[i], &r.a_mps2[i], &r.aero_N[i]}) v->reserve(m);
 
   const int top = c.pantograph.top();
+  std::vector<double> fc_all;  // from t = 0, so the filter's start-up edge falls in the run-in
+  fc_all.reserve(std::size_t(total_steps));
   for (long step = 1; step <= total_steps; ++step) {
     sim.advance();
+    fc_all.push_back(sim.contact_force_N());
     if (on_progress) on_progress(sim.time_s(), c.duration_s());
-    if (!std::isfinite(sim.q()(top)))
-      throw std::runtime_error("pcs: the solution diverged at t = " + std::to_string(sim.time_s()) +
-                               " s (non-finite displacement); reduce run.time_step_s");
+    if (!std::isfinite(sim.q()(top)) || std::abs(sim.q()(top)) > kDivergedDisplacement_m) {
+      r.failure = "the solution diverged at t = " + format_value(sim.time_s()) +
+                  " s (contact-point displacement " + format_value(sim.q()(top)) +
+                  " m); reduce run.time_step_s or use newmark_beta = 0.25";
+      break;
+    }
     if (step <= run_in_steps) continue;
     r.time_s.push_back(sim.time_s());
     r.contact_force_N.push_back(sim.contact_force_N());
@@ -126,6 +135,13 @@ PcsResult run_pcs(const PcsCase& c, AeroLoad& aero,
     }
   }
   r.steps = total_steps * c.substeps;
+  if (!r.failure.empty()) {
+    r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    r.contact_force_filtered_N = r.contact_force_N;
+    r.lower_arm_angle_deg.assign(r.time_s.size(), 0.0);
+    r.upper_frame_angle_deg.assign(r.time_s.size(), 0.0);
+    return r;
+  }
   if (r.time_s.size() < 16)
     throw InputError("run.evaluation", format_value(c.evaluation_m) + " m",
                      "the evaluation window holds fewer than 16 samples; lengthen it or reduce time_step_s");
@@ -145,7 +161,10 @@ PcsResult run_pcs(const PcsCase& c, AeroLoad& aero,
   }
 
   const double fs = 1.0 / dt;
-  r.contact_force_filtered_N = lowpass_zero_phase(r.contact_force_N, fs, c.lowpass_Hz);
+  {
+    const std::vector<double> filtered = lowpass_zero_phase(fc_all, fs, c.lowpass_Hz);
+    r.contact_force_filtered_N.assign(filtered.end() - long(r.time_s.size()), filtered.end());
+  }
   r.raw = force_statistics(r.contact_force_N, dt);
   r.filtered = force_statistics(r.contact_force_filtered_N, dt);
   const auto [lo, hi] = std::minmax_element(r.contact_point_height_m.begin(), r.contact_point_height_m.end());

@@ -69,6 +69,9 @@ struct PcsResult {
   double f_contact_force_Hz = 0, f_contact_point_Hz = 0, f_lower_arm_Hz = 0;
   double wall_s = 0;
   long steps = 0;
+  /// Empty on success; otherwise why the run stopped early (the histories end there and the
+  /// statistics are not computed).
+  std::string failure;
   std::vector<std::string> mass_names;
 
   /// summary.json body (stable keys of DESIGN.md, plus case-specific ones).

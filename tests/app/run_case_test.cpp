@@ -1,0 +1,111 @@
+#include "app/run_case.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "core/csv.h"
+#include "core/error.h"
+
+namespace panto::app {
+namespace {
+namespace fs = std::filesystem;
+
+fs::path write_case(const std::string& name, const std::string& text) {
+  const fs::path p = fs::temp_directory_path() / ("panto_app_test_" + name + ".toml");
+  std::ofstream(p) << text;
+  return p;
+}
+
+fs::path out(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / ("panto_app_test_" + name);
+  fs::remove_all(p);
+  return p;
+}
+
+const char* kShortCase =
+    "[case]\nname = \"short\"\n[pantograph]\npreset = \"pombo2012\"\n"
+    "[catenary]\nk0_from = \"midspan_string\"\nspan_m = 54\ndropper_spacing_m = 6.75\n"
+    "[run]\nspeed_kmh = 300\nwindow_unit = \"span\"\nrun_in = 1\nevaluation = 2\n";
+
+TEST(RunCase, WritesACompleteRunDirectory) {
+  const fs::path dir = out("single");
+  const Json j = run_case_file(write_case("single", kShortCase), dir, {.quiet = true});
+  for (const char* f : {"case.resolved.toml", "summary.json", "log.txt", "timeseries/pcs.csv"})
+    EXPECT_TRUE(fs::exists(dir / f)) << f;
+  EXPECT_EQ(j["status"], "ok");
+  for (const char* k : {"mean_N", "std_N", "max_N", "min_N", "stat_max_N", "stat_min_N",
+                        "loss_of_contact_percent", "longest_loss_ms"}) {
+    EXPECT_TRUE(j["contact_force"].contains(k)) << k;
+    EXPECT_TRUE(j["contact_force_filtered"].contains(k)) << k;
+  }
+  EXPECT_TRUE(j["uplift"].contains("max_mm"));
+  EXPECT_GT(j["timing"]["simulated_s"].get<double>(), 0);
+  EXPECT_GT(j["timing"]["wall_s"].get<double>(), 0);
+  const CsvTable t = read_csv(dir / "timeseries" / "pcs.csv");
+  EXPECT_TRUE(t.has("contact_force_N"));
+  EXPECT_TRUE(t.has("x_pan_head_m"));
+  EXPECT_GT(t.rows(), 100u);
+  // The resolved case holds the defaults too.
+  std::ifstream in(dir / "case.resolved.toml");
+  const std::string resolved((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_NE(resolved.find("newmark_beta"), std::string::npos);
+}
+
+TEST(RunCase, SweepWritesPointsInParallelAndTheSweepTable) {
+  const std::string text = std::string(kShortCase) +
+      "[sweep]\n[[sweep.parameter]]\nkey = \"pantograph.pan_head_mass_kg\"\nvalues = [6.5, 9.5]\n"
+      "[[sweep.parameter]]\nkey = \"run.speed_kmh\"\nname = \"speed_kmh\"\nstart = 250\nstop = 300\ncount = 2\n";
+  const fs::path dir = out("sweep");
+  const Json j = run_case_file(write_case("sweep", text), dir, {.jobs = 2, .quiet = true});
+  EXPECT_EQ(j["kind"], "sweep");
+  ASSERT_EQ(j["points"].size(), 4u);
+  const CsvTable t = read_csv(dir / "sweep.csv");
+  EXPECT_EQ(t.rows(), 4u);
+  EXPECT_EQ(t.column("pan_head_mass_kg")[3], 9.5);
+  EXPECT_EQ(t.column("speed_kmh")[3], 300);
+  for (int i = 0; i < 4; ++i) {
+    const fs::path p = dir / "points" / ("00" + std::to_string(i));
+    EXPECT_TRUE(fs::exists(p / "summary.json"));
+  }
+  // Each point holds its own values, and its mean meets its own speed's target.
+  const Json p1 = read_json(dir / "points" / "001" / "summary.json");
+  EXPECT_EQ(p1["parameters"]["pan_head_mass_kg"], 6.5);
+  EXPECT_EQ(p1["parameters"]["speed_kmh"], 300);
+  EXPECT_NEAR(p1["contact_force"]["mean_N"].get<double>(), 157.3, 0.01 * 157.3);
+  const Json p0 = read_json(dir / "points" / "000" / "summary.json");
+  EXPECT_NEAR(p0["contact_force"]["mean_N"].get<double>(), 130.625, 0.01 * 130.625);
+}
+
+TEST(RunCase, OverrideOfUnknownKeyIsAnError) {
+  try {
+    run_case_file(write_case("override", kShortCase), out("override"),
+                  {.overrides = {"run.sped_kmh=300"}, .quiet = true});
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("unknown key 'run.sped_kmh'"), std::string::npos) << e.what();
+  }
+}
+
+TEST(RunCase, DivergingRunStopsWithAMessageAndKeepsItsFiles) {
+  // β = 0.01 makes Newmark conditionally stable (ω Δt < 2.04); with a 10 MN/m contact the
+  // head mode has ω Δt ≈ 11.
+  const std::string text =
+      "[pantograph]\npreset = \"pombo2012\"\n[catenary]\nk0_N_per_m = 1e7\n"
+      "[run]\ntime_step_s = 0.01\nnewmark_beta = 0.01\n";
+  const fs::path dir = out("diverge");
+  try {
+    run_case_file(write_case("diverge", text), dir, {.quiet = true});
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("diverged"), std::string::npos) << e.what();
+  }
+  const Json j = read_json(dir / "summary.json");
+  EXPECT_EQ(j["status"], "diverged");
+  EXPECT_TRUE(fs::exists(dir / "case.resolved.toml"));
+  EXPECT_TRUE(fs::exists(dir / "timeseries" / "pcs.csv"));
+}
+
+}  // namespace
+}  // namespace panto::app

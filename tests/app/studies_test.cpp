@@ -1,0 +1,47 @@
+// The studies as regression tests (short forms where the full form is long).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "app/run_case.h"
+
+namespace panto::app {
+namespace {
+namespace fs = std::filesystem;
+
+fs::path study(const std::string& name) { return fs::path(PANTO_SOURCE_DIR) / "studies" / name / "case.toml"; }
+fs::path out(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / ("panto_study_" + name);
+  fs::remove_all(p);
+  return p;
+}
+
+// Paper Table 2 (§4.2.3.1): 5 statistics × 4 pan-head masses against the paper's model
+// ("sim") and Pombo & Ambrósio 2012 ("lit"). Tolerances of the project's acceptance: mean
+// deviation from sim ≤ 5 %, worst single value ≤ 15 %, mean deviation from lit ≤ 10 %
+// (the paper's own model is at 8.61 % from lit).
+TEST(Studies, Pombo2012Table2) {
+  const fs::path dir = out("table2");
+  const Json j = run_case_file(study("pombo2012_table2"), dir, {.quiet = true});
+  const Json& c = j["comparison"];
+  EXPECT_EQ(c["sim"]["values_compared"], 20);
+  EXPECT_LE(c["sim"]["mean_deviation_percent"].get<double>(), 5.0);
+  EXPECT_LE(c["sim"]["max_deviation_percent"].get<double>(), 15.0);
+  EXPECT_LE(c["lit"]["mean_deviation_percent"].get<double>(), 10.0);
+  EXPECT_TRUE(fs::exists(dir / "comparison.csv"));
+  EXPECT_TRUE(fs::exists(dir / "points" / "003" / "summary.json"));
+}
+
+// Table 1 pantograph at 250 km/h: the EN 50367 checks are evaluated and the mean meets the
+// target 0.00097 · 250² + 70 = 130.6 N.
+TEST(Studies, En50367At250kmh) {
+  const Json j = run_case_file(study("en50367_250kmh"), out("en250"), {.quiet = true});
+  EXPECT_NEAR(j["en50367"]["target_mean_N"].get<double>(), 130.625, 1e-9);
+  EXPECT_NEAR(j["contact_force"]["mean_N"].get<double>(), 130.625, 0.01 * 130.625);
+  EXPECT_TRUE(j["en50367"]["mean_ok"].get<bool>());
+  EXPECT_TRUE(j["en50367"].contains("pass"));
+  EXPECT_GT(j["frequencies"]["contact_force_Hz"].get<double>(), 0);
+}
+
+}  // namespace
+}  // namespace panto::app
