@@ -69,6 +69,61 @@ std::vector<double> ContactWireShape::uniform_droppers(double span_m, double spa
   return d;
 }
 
+CatenaryStepper::CatenaryStepper(const StiffnessFunction& k, const ContactWireShape& w,
+                                 double x0_m, double dx_m)
+    : k_(k), w_(w), x0_(x0_m), dx_(dx_m) {
+  const double rate[3] = {2 * kPi / k.L_m, 2 * kPi / k.L1_m, kPi / k.L_m};
+  for (int i = 0; i < 3; ++i) {
+    dc_[i] = std::cos(rate[i] * dx_m);
+    ds_[i] = std::sin(rate[i] * dx_m);
+  }
+  sync();
+}
+
+void CatenaryStepper::sync() {
+  const double x = position_m();
+  const double rate[3] = {2 * kPi / k_.L_m, 2 * kPi / k_.L1_m, kPi / k_.L_m};
+  for (int i = 0; i < 3; ++i) {
+    c_[i] = std::cos(rate[i] * x);
+    s_[i] = std::sin(rate[i] * x);
+  }
+  xs_ = std::fmod(x, w_.span_m);
+  if (xs_ < 0) xs_ += w_.span_m;
+  locate_bay();
+  k_now_ = k_.at(x);
+  y_now_ = w_.height_m(x);
+}
+
+void CatenaryStepper::locate_bay() {
+  const auto& d = w_.dropper_positions_m;
+  bay_ = std::size_t(std::upper_bound(d.begin(), d.end(), xs_) - d.begin());
+  bay_a_ = bay_ == 0 ? 0.0 : d[bay_ - 1];
+  bay_b_ = bay_ < d.size() ? d[bay_] : w_.span_m;
+}
+
+void CatenaryStepper::advance() {
+  ++n_;
+  if (n_ % kResyncSteps == 0) {
+    sync();
+    return;
+  }
+  for (int i = 0; i < 3; ++i) {
+    const double c = c_[i] * dc_[i] - s_[i] * ds_[i];
+    s_[i] = s_[i] * dc_[i] + c_[i] * ds_[i];
+    c_[i] = c;
+  }
+  const auto& k = k_.k;
+  k_now_ = k_.k0_N_per_m * (1 + k[0] * c_[0] + k[1] * c_[1] + k[2] * c_[0] * c_[0] +
+                            k[3] * c_[2] * c_[2] + k[4] * c_[1] * c_[1]);
+  xs_ += dx_;
+  if (xs_ >= bay_b_) {
+    if (xs_ >= w_.span_m) xs_ -= w_.span_m;
+    locate_bay();
+  }
+  y_now_ = w_.linear_density_kg_per_m * kGravity_mps2 * (xs_ - bay_a_) * (xs_ - bay_b_) /
+           (2 * w_.tension_N);
+}
+
 double common_period_m(const std::vector<double>& lengths_m, double limit_m) {
   long long lcm = 1;
   for (double L : lengths_m) {

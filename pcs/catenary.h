@@ -40,6 +40,39 @@ struct ContactWireShape {
   static std::vector<double> uniform_droppers(double span_m, double spacing_m);
 };
 
+/// k(x) and y_c(x) at x0, x0 + dx, x0 + 2 dx, … for a pantograph moving at constant speed,
+/// without a cosine or fmod per step: the three cosines of Eq. 8 advance as unit phasors
+/// (one complex multiplication each), resynchronised with the exact values every
+/// `kResyncSteps` steps so that round-off cannot accumulate; the bay of Eq. 7 is tracked.
+class CatenaryStepper {
+ public:
+  CatenaryStepper(const StiffnessFunction& k, const ContactWireShape& w, double x0_m, double dx_m);
+  /// Moves to the next position.
+  void advance();
+  /// Back to x0.
+  void reset() {
+    n_ = 0;
+    sync();
+  }
+  double stiffness_N_per_m() const { return k_now_; }
+  double wire_height_m() const { return y_now_; }
+  double position_m() const { return x0_ + double(n_) * dx_; }
+  static constexpr long kResyncSteps = 1024;
+
+ private:
+  void sync();
+  void locate_bay();
+  const StiffnessFunction& k_;
+  const ContactWireShape& w_;
+  double x0_, dx_;
+  long n_ = 0;
+  // phasors e^{iθ} of θ = 2πx/L, 2πx/L1, πx/L, and their per-step rotations
+  double c_[3], s_[3], dc_[3], ds_[3];
+  double xs_ = 0, bay_a_ = 0, bay_b_ = 0;  // position within the span and its bay
+  std::size_t bay_ = 0;
+  double k_now_ = 0, y_now_ = 0;
+};
+
 /// Smallest length over which all the given periodic lengths repeat, found on a 1 mm lattice;
 /// returns `limit_m` if they do not repeat below it.
 double common_period_m(const std::vector<double>& lengths_m, double limit_m = 1e5);

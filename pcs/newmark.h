@@ -53,9 +53,11 @@ class NewmarkContact {
   NewmarkSettings s_;
   int contact_dof_;
   Eigen::MatrixXd A_inv_;
+  Eigen::MatrixXd G_;      // A⁻¹ [P Q R]: q_free = A⁻¹ f + G [q; v; a]
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> A_inv_rows_, G_rows_;
   Eigen::VectorXd u_;      // A⁻¹ e
   double e_u_ = 0;         // e·u
-  Eigen::VectorXd q_, v_, a_, b_, q_free_, a_next_;
+  Eigen::VectorXd q_, v_, a_;
 };
 
 }  // namespace panto::pcs

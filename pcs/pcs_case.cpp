@@ -120,6 +120,8 @@ void read_run(ConfigSection s, PcsCase& c) {
   c.newmark.gamma = s.number("newmark_gamma", 0.5, Range::between(0.5, 1.0));
   c.output_stride = int(s.integer("output_stride", 10, 1, 1000000));
   c.period_m = common_period_m({c.stiffness.L_m, c.stiffness.L1_m, c.wire.span_m});
+  c.mean_stiffness_N_per_m = c.stiffness.mean_over_period();
+  c.mean_wire_height_m = c.wire.mean_height_m();
   const std::string unit = s.string("window_unit", "period", {"period", "span"});
   const double unit_m = unit == "period" ? c.period_m : c.wire.span_m;
   c.run_in_m = s.number("run_in", 1, Range::non_negative()) * unit_m;

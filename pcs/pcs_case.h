@@ -44,6 +44,8 @@ struct PcsCase {
   int substeps = 1;
   NewmarkSettings newmark;
   double period_m = 0;        ///< repeat length of k(x) and y_c(x)
+  double mean_stiffness_N_per_m = 0;  ///< k(x) averaged over its period
+  double mean_wire_height_m = 0;      ///< y_c(x) averaged over a span
   double run_in_m = 0;        ///< discarded before the evaluation window
   double evaluation_m = 0;    ///< length of the evaluation window
   int output_stride = 10;     ///< every n-th step goes to timeseries/pcs.csv

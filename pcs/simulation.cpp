@@ -33,7 +33,8 @@ PcsSimulator::PcsSimulator(const PcsCase& c, AeroLoad& aero)
     : c_(c),
       aero_(aero),
       nm_(c.pantograph.mass_matrix(), c.pantograph.damping_matrix(), c.pantograph.stiffness_matrix(),
-          c.time_step_s, c.newmark, c.pantograph.top()) {
+          c.time_step_s, c.newmark, c.pantograph.top()),
+      cat_(c.stiffness, c.wire, c.start_position_m, c.speed_mps() * c.time_step_s) {
   const int n = c.pantograph.dof();
   f_aero_ = Eigen::VectorXd::Zero(n);
   f_ = Eigen::VectorXd::Zero(n);
@@ -49,11 +50,12 @@ void PcsSimulator::initialise() {
     const Eigen::VectorXd mean_aero =
         aero_.mean_forces(c_.run_in_m / c_.speed_mps(), c_.duration_s(), n);
     uplift_ = uplift_for_mean_force(p, c_.target_mean_force_N, mean_aero,
-                                    c_.stiffness.mean_over_period(), c_.wire.mean_height_m());
+                                    c_.mean_stiffness_N_per_m, c_.mean_wire_height_m);
   }
   t_ = 0;
-  k_ = c_.stiffness.at(position_m());
-  yc_ = c_.wire.height_m(position_m());
+  cat_.reset();
+  k_ = cat_.stiffness_N_per_m();
+  yc_ = cat_.wire_height_m();
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
   aero_.forces(0.0, zero, zero, f_aero_);
   f_ = f_aero_;
@@ -75,9 +77,9 @@ void PcsSimulator::advance() {
   f_(0) += uplift_;
   for (int s = 0; s < c_.substeps; ++s) {
     t_ += c_.time_step_s;
-    const double x = position_m();
-    k_ = c_.stiffness.at(x);
-    yc_ = c_.wire.height_m(x);
+    cat_.advance();
+    k_ = cat_.stiffness_N_per_m();
+    yc_ = cat_.wire_height_m();
     const auto r = nm_.step(f_, k_, yc_);
     fc_ = r.contact_force_N;
     in_contact_ = r.in_contact;
@@ -219,7 +221,7 @@ Json PcsResult::summary(const PcsCase& c) const {
   j["window"] = {{"start_s", time_s.front() - dt_s}, {"end_s", time_s.back()},
                  {"period_m", c.period_m}, {"run_in_m", c.run_in_m}, {"evaluation_m", c.evaluation_m}};
   j["catenary"] = {{"k0_N_per_m", c.stiffness.k0_N_per_m},
-                   {"mean_stiffness_N_per_m", c.stiffness.mean_over_period()},
+                   {"mean_stiffness_N_per_m", c.mean_stiffness_N_per_m},
                    {"min_stiffness_N_per_m", c.stiffness.min_over_period()},
                    {"max_sag_mm", -1000 * c.wire.min_height_m()}};
   j["parameters"] = Json::object();

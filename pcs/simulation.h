@@ -48,6 +48,7 @@ class PcsSimulator {
   const PcsCase& c_;
   AeroLoad& aero_;
   NewmarkContact nm_;
+  CatenaryStepper cat_;
   double uplift_ = 0;
   double t_ = 0, fc_ = 0, k_ = 0, yc_ = 0;
   bool in_contact_ = false;
