@@ -140,8 +140,9 @@ PcsResult run_pcs(const PcsCase& c, AeroLoad& aero,
   if (!r.failure.empty()) {
     r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     r.contact_force_filtered_N = r.contact_force_N;
-    r.lower_arm_angle_deg.assign(r.time_s.size(), 0.0);
-    r.upper_frame_angle_deg.assign(r.time_s.size(), 0.0);
+    r.kinematics_stride = c.output_stride;
+    r.lower_arm_angle_deg.assign(r.time_s.size() / std::size_t(c.output_stride) + 1, 0.0);
+    r.upper_frame_angle_deg = r.lower_arm_angle_deg;
     return r;
   }
   if (r.time_s.size() < 16)
@@ -154,8 +155,10 @@ PcsResult run_pcs(const PcsCase& c, AeroLoad& aero,
     if (c.pantograph.names[std::size_t(i)] == "upper_frame") frame = i;
   FourBarKinematics kin(c.kinematics);
   FourBarPose pose = kin.working_pose();
-  r.lower_arm_angle_deg.reserve(r.time_s.size());
-  for (std::size_t k = 0; k < r.time_s.size(); ++k) {
+  // Poses at the output rate: the mechanism moves below a few hertz and Newton's sines and
+  // cosines at every step would cost more than the dynamics (measured: 45 % of a run).
+  r.kinematics_stride = c.output_stride;
+  for (std::size_t k = 0; k < r.time_s.size(); k += std::size_t(r.kinematics_stride)) {
     pose = kin.solve(r.x_m[std::size_t(frame)][k], &pose);
     r.kinematics_max_residual = std::max(r.kinematics_max_residual, pose.residual);
     r.lower_arm_angle_deg.push_back(pose.delta_rad * 180 / kPi);
@@ -189,8 +192,8 @@ PcsResult run_pcs(const PcsCase& c, AeroLoad& aero,
   r.f_contact_force_Hz = dominant_frequency_Hz(fc_d, fs_d, c.force_band_Hz[0], c.force_band_Hz[1]);
   auto y_d = decimated(r.contact_point_height_m, c.contact_point_band_Hz[1], fs_d);
   r.f_contact_point_Hz = dominant_frequency_Hz(y_d, fs_d, c.contact_point_band_Hz[0], c.contact_point_band_Hz[1]);
-  auto d_d = decimated(r.lower_arm_angle_deg, c.lower_arm_band_Hz[1], fs_d);
-  r.f_lower_arm_Hz = dominant_frequency_Hz(d_d, fs_d, c.lower_arm_band_Hz[0], c.lower_arm_band_Hz[1]);
+  r.f_lower_arm_Hz = dominant_frequency_Hz(r.lower_arm_angle_deg, fs / r.kinematics_stride,
+                                           c.lower_arm_band_Hz[0], c.lower_arm_band_Hz[1]);
 
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return r;
@@ -255,8 +258,9 @@ void PcsResult::write_timeseries(const std::filesystem::path& path, int stride) 
       row[j++] = a_mps2[i][k];
       row[j++] = aero_N[i][k];
     }
-    row[j++] = lower_arm_angle_deg[k];
-    row[j++] = upper_frame_angle_deg[k];
+    const std::size_t kk = std::min(lower_arm_angle_deg.size() - 1, (k + std::size_t(kinematics_stride) / 2) / std::size_t(kinematics_stride));
+    row[j++] = lower_arm_angle_deg[kk];
+    row[j++] = upper_frame_angle_deg[kk];
     w.row(row);
   }
 }

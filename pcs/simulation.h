@@ -61,7 +61,8 @@ struct PcsResult {
   std::vector<double> time_s, contact_force_N, contact_force_filtered_N, stiffness_N_per_m,
       wire_height_m, contact_point_height_m, in_contact;
   std::vector<std::vector<double>> x_m, v_mps, a_mps2, aero_N;  ///< [mass][sample]
-  std::vector<double> lower_arm_angle_deg, upper_frame_angle_deg;
+  std::vector<double> lower_arm_angle_deg, upper_frame_angle_deg;  ///< every kinematics_stride-th sample
+  int kinematics_stride = 1;
   double kinematics_max_residual = 0;
   ForceStatistics raw, filtered;
   En50367Check en;
