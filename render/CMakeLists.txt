@@ -23,6 +23,9 @@ add_library(panto_render
   grid3d.cpp
   marching_squares.cpp
   streamlines.cpp
+  mesh.cpp
+  marching_cubes.cpp
+  scene3d.cpp
   axes.cpp
   line_batch.cpp
   field_figure.cpp

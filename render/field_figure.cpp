@@ -64,7 +64,8 @@ std::string field_label(const std::string& name) {
   return base + " (" + unit + ")";
 }
 
-cv::Mat render_field_figure(GlContext& context, const Grid2D& grid, const FieldFigureOptions& o) {
+cv::Mat render_field_figure(GlContext& context, const Grid2D& grid, const FieldFigureOptions& o,
+                            AxesFrame* frame_out) {
   if (grid.blocks.empty()) throw InputError("field figure grid.blocks", "0 blocks", "at least one block");
   std::vector<double> all_values;
   for (const Block2D& b : grid.blocks) {
@@ -99,6 +100,7 @@ cv::Mat render_field_figure(GlContext& context, const Grid2D& grid, const FieldF
   const int ph = std::max(1, static_cast<int>(std::floor(vh * scale)));
   const cv::Rect area(left + (avail_w - pw) / 2, top + (avail_h - ph) / 2, pw, ph);
   AxesFrame frame{area, view[0], view[2], view[1], view[3], false};
+  if (frame_out) *frame_out = frame;
 
   // GL coordinates relative to the view centre keep float precision on large domains.
   const double cx = 0.5 * (view[0] + view[2]), cy = 0.5 * (view[1] + view[3]);

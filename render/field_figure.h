@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "render/axes.h"
 #include "render/colormap.h"
 #include "render/field2d.h"
 #include "render/gl_context.h"
@@ -59,7 +60,9 @@ struct FieldFigureOptions {
 };
 
 /// Renders the figure; throws panto::InputError if a requested field is missing.
-cv::Mat render_field_figure(GlContext& context, const Grid2D& grid, const FieldFigureOptions& options);
+/// `frame_out` (optional) receives the data area and its world range.
+cv::Mat render_field_figure(GlContext& context, const Grid2D& grid, const FieldFigureOptions& options,
+                            AxesFrame* frame_out = nullptr);
 
 /// "velocity_magnitude_mps" → "velocity magnitude (m/s)", "q_criterion_1ps2" → "Q (1/s²)".
 std::string field_label(const std::string& field_name);

@@ -19,6 +19,14 @@ cv::Scalar palette_bgr(int k) {
   return kTab10[((k % 10) + 10) % 10];
 }
 
+PlotSeries make_series(std::string label, std::vector<double> x, std::vector<double> y) {
+  PlotSeries s;
+  s.label = std::move(label);
+  s.x = std::move(x);
+  s.y = std::move(y);
+  return s;
+}
+
 namespace {
 
 void draw_dashed(cv::Mat& img, const std::vector<cv::Point2d>& pts, const cv::Scalar& colour, int width,
@@ -88,6 +96,11 @@ PlotLayout layout_plot(const LinePlot& p) {
   }
   if (!(x_lo <= x_hi)) x_lo = 0, x_hi = 1;
   if (!(y_lo <= y_hi)) y_lo = p.log_y ? 1 : 0, y_hi = p.log_y ? 10 : 1;
+  if (!p.log_y && y_hi > y_lo) {  // headroom so that a limit line never sits on the frame
+    const double pad = 0.04 * (y_hi - y_lo);
+    y_hi += pad;
+    if (y_lo != 0.0) y_lo -= pad;
+  }
   if (p.x_range) std::tie(x_lo, x_hi) = *p.x_range;
   if (p.y_range) std::tie(y_lo, y_hi) = *p.y_range;
 

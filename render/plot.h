@@ -30,6 +30,9 @@ struct PlotSeries {
   bool markers = false;  ///< circles at the points (sweeps)
 };
 
+/// A solid line in the palette colour.
+PlotSeries make_series(std::string label, std::vector<double> x, std::vector<double> y);
+
 struct ReferenceLine {
   double value = 0.0;
   std::string label;

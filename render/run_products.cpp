@@ -142,14 +142,6 @@ bool varies(const std::vector<double>& v) {
   return hi > lo;
 }
 
-PlotSeries line(std::string label, std::vector<double> x, std::vector<double> y) {
-  PlotSeries s;
-  s.label = std::move(label);
-  s.x = std::move(x);
-  s.y = std::move(y);
-  return s;
-}
-
 struct ImageEntry {
   std::string file, caption, section;
 };
@@ -263,7 +255,7 @@ void render_pcs(const Run& run, ImageWriter& out) {
     p.title = "Displacements of the pantograph masses";
     p.x_label = "time (s)";
     p.y_label = "vertical displacement (mm)";
-    for (const std::string& m : masses) p.series.push_back(line(m, t, scaled(ts.column("x_" + m + "_m"), 1000.0)));
+    for (const std::string& m : masses) p.series.push_back(make_series(m, t, scaled(ts.column("x_" + m + "_m"), 1000.0)));
     out.add("displacements.png", render_plot(p), "Vertical displacement of each lumped mass.", "pcs");
   }
   if (ts.has("contact_point_height_m") || ts.has("wire_height_m")) {
@@ -273,9 +265,9 @@ void render_pcs(const Run& run, ImageWriter& out) {
     p.title = "Contact wire and contact point height";
     p.x_label = "time (s)";
     p.y_label = "height (mm)";
-    if (ts.has("wire_height_m")) p.series.push_back(line("static wire height", t, scaled(ts.column("wire_height_m"), 1000.0)));
+    if (ts.has("wire_height_m")) p.series.push_back(make_series("static wire height", t, scaled(ts.column("wire_height_m"), 1000.0)));
     if (ts.has("contact_point_height_m"))
-      p.series.push_back(line("contact point", t, scaled(ts.column("contact_point_height_m"), 1000.0)));
+      p.series.push_back(make_series("contact point", t, scaled(ts.column("contact_point_height_m"), 1000.0)));
     out.add("contact_point.png", render_plot(p), "Height of the contact wire (static shape) and of the contact point.", "pcs");
   }
   bool any_aero = false;
@@ -288,7 +280,7 @@ void render_pcs(const Run& run, ImageWriter& out) {
     p.x_label = "time (s)";
     p.y_label = "vertical force (N)";
     for (const std::string& m : masses)
-      if (ts.has("aero_" + m + "_N")) p.series.push_back(line(m, t, ts.column("aero_" + m + "_N")));
+      if (ts.has("aero_" + m + "_N")) p.series.push_back(make_series(m, t, ts.column("aero_" + m + "_N")));
     out.add("aero_forces.png", render_plot(p), "Vertical aerodynamic force on each mass.", "pcs");
   }
   if (ts.has("lower_arm_angle_deg") && varies(ts.column("lower_arm_angle_deg"))) {
@@ -298,8 +290,8 @@ void render_pcs(const Run& run, ImageWriter& out) {
     p.title = "Arm angles (four-bar kinematics)";
     p.x_label = "time (s)";
     p.y_label = "angle (°)";
-    p.series.push_back(line("lower arm", t, ts.column("lower_arm_angle_deg")));
-    if (ts.has("upper_frame_angle_deg")) p.series.push_back(line("upper frame", t, ts.column("upper_frame_angle_deg")));
+    p.series.push_back(make_series("lower arm", t, ts.column("lower_arm_angle_deg")));
+    if (ts.has("upper_frame_angle_deg")) p.series.push_back(make_series("upper frame", t, ts.column("upper_frame_angle_deg")));
     out.add("angles.png", render_plot(p), "Lower-arm and upper-frame angles.", "pcs");
   }
   if (t.size() >= 64) {

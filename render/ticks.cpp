@@ -28,8 +28,21 @@ Ticks nice_ticks(double lo, double hi, int target_count, bool expand_range) {
     hi += pad;
   }
   target_count = std::max(2, target_count);
-  const double range = nice_number(hi - lo, false);
-  const double step = nice_number(range / (target_count - 1), true);
+  // Heckbert's step, then its 1-2-5 neighbours: keep the one whose tick count is closest
+  // to the target (the larger step on a tie).
+  const double base = nice_number(nice_number(hi - lo, false) / (target_count - 1), true);
+  auto count = [&](double step) {
+    const double eps = 1e-9;
+    return expand_range ? std::ceil(hi / step - eps) - std::floor(lo / step + eps) + 1
+                        : std::floor(hi / step + eps) - std::ceil(lo / step - eps) + 1;
+  };
+  double step = base;
+  for (double candidate : {base / 5, base / 2.5, base / 2, base, base * 2, base * 2.5, base * 5}) {
+    const double mantissa = candidate / std::pow(10.0, std::floor(std::log10(candidate) + 1e-9));
+    if (std::abs(mantissa - 1) > 1e-6 && std::abs(mantissa - 2) > 1e-6 && std::abs(mantissa - 5) > 1e-6) continue;
+    const double d = std::abs(count(candidate) - target_count), d_best = std::abs(count(step) - target_count);
+    if (d < d_best || (d == d_best && candidate > step)) step = candidate;
+  }
   Ticks t;
   t.step = step;
   const double eps = 1e-9 * step;
@@ -40,8 +53,11 @@ Ticks nice_ticks(double lo, double hi, int target_count, bool expand_range) {
     t.lo = lo;
     t.hi = hi;
   }
-  for (double v = std::ceil((t.lo - eps) / step) * step; v <= t.hi + eps; v += step)
+  const double first = std::ceil((t.lo - eps) / step);
+  for (double k = first; k * step <= t.hi + eps; k += 1) {
+    const double v = k * step;
     t.values.push_back(std::abs(v) < eps ? 0.0 : v);
+  }
   return t;
 }
 
@@ -66,6 +82,7 @@ std::string format_tick(double value, double step) {
     return buf;
   }
   const int decimals = step >= 1.0 ? 0 : std::min(6, int(std::ceil(-std::log10(step) - 1e-9)));
+  if (std::abs(value) < 0.5 * std::pow(10.0, -decimals)) value = 0.0;  // no "-0.0"
   std::snprintf(buf, sizeof buf, "%.*f", decimals, value);
   std::string s = buf;
   if (s == "-0") s = "0";

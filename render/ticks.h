@@ -1,5 +1,6 @@
-// "Nice" axis ticks (Heckbert, Graphics Gems 1990): steps of 1, 2 or 5 × 10^k chosen so that
-// about `target_count` ticks cover [lo, hi]; the axis range is widened to whole steps.
+// "Nice" axis ticks: steps of 1, 2 or 5 × 10^k (Heckbert, "Nice numbers for graph labels",
+// Graphics Gems 1990), the step whose tick count is closest to `target_count`; the axis
+// range is widened to whole steps unless asked to keep it.
 #pragma once
 
 #include <string>

@@ -1,0 +1,142 @@
+#include "render/run_products.h"
+
+#include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
+
+#include <fstream>
+#include <sstream>
+
+#include "synthetic_run.h"
+
+namespace panto::render {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("panto_render_" + name);
+  fs::remove_all(dir);
+  return dir;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::size_t count(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (auto pos = text.find(what); pos != std::string::npos; pos = text.find(what, pos + 1)) ++n;
+  return n;
+}
+
+void expect_images(const std::vector<fs::path>& images) {
+  for (const fs::path& p : images) {
+    ASSERT_TRUE(fs::is_regular_file(p)) << p;
+    EXPECT_GT(fs::file_size(p), 5000u) << p;
+    const cv::Mat img = cv::imread(p.string());
+    ASSERT_FALSE(img.empty()) << p;
+    EXPECT_GE(img.cols, 800);
+  }
+}
+
+TEST(RunProducts, PcsRunImagesAndSelfContainedReport) {
+  const fs::path run = fresh_dir("pcs_run");
+  test::write_pcs_run(run);
+  const auto images = render_run(run);
+  ASSERT_GE(images.size(), 6u);
+  expect_images(images);
+  for (const char* name : {"contact_force.png", "displacements.png", "contact_force_psd.png", "contact_point_psd.png"})
+    EXPECT_TRUE(fs::is_regular_file(run / "images" / name)) << name;
+
+  // The 350 N line is drawn red across the contact-force plot.
+  const cv::Mat cf = cv::imread((run / "images" / "contact_force.png").string());
+  int red = 0;
+  for (int r = 0; r < cf.rows; ++r)
+    for (int c = 0; c < cf.cols; ++c) {
+      const cv::Vec3b p = cf.at<cv::Vec3b>(r, c);
+      red += p[2] > 180 && p[1] < 90 && p[0] < 90;
+    }
+  EXPECT_GT(red, 500);
+
+  const fs::path report = write_report(run);
+  EXPECT_EQ(report, run / "report.html");
+  const std::string html = slurp(report);
+  EXPECT_EQ(count(html, "src=\"data:image/png;base64,"), images.size());
+  EXPECT_EQ(count(html, "src=\"") , images.size());  // nothing linked from outside the file
+  EXPECT_NE(html.find("synthetic_250kmh"), std::string::npos);
+  EXPECT_NE(html.find("EN 50367"), std::string::npos);
+  EXPECT_NE(html.find(">PASS<"), std::string::npos);
+  EXPECT_NE(html.find("paper_sim"), std::string::npos);
+  // case.resolved.toml shown, escaped.
+  EXPECT_NE(html.find("speed_kmh = 250.0"), std::string::npos);
+  EXPECT_NE(html.find("&lt;Table 1&gt; &amp; &quot;paper&quot;"), std::string::npos);
+  fs::remove_all(run);
+}
+
+TEST(RunProducts, OneParameterSweep) {
+  const fs::path run = fresh_dir("sweep1");
+  test::write_sweep_run(run, 1);
+  const auto images = render_run(run);
+  expect_images(images);
+  EXPECT_TRUE(fs::is_regular_file(run / "images" / "sweep_contact_force_std_N.png"));
+  EXPECT_TRUE(fs::is_regular_file(run / "images" / "optimum_contact_force.png"));
+  const std::string html = slurp(write_report(run));
+  EXPECT_EQ(count(html, "data:image/png;base64,"), images.size());
+  EXPECT_NE(html.find("pan_head.mass_kg = 6"), std::string::npos);  // optimum at the centre
+  EXPECT_NE(html.find("class=\"highlight\""), std::string::npos);
+  fs::remove_all(run);
+}
+
+TEST(RunProducts, TwoParameterSweepGivesHeatMaps) {
+  const fs::path run = fresh_dir("sweep2");
+  test::write_sweep_run(run, 2);
+  const auto images = render_run(run);
+  expect_images(images);
+  const cv::Mat map = cv::imread((run / "images" / "sweep_contact_force_std_N.png").string());
+  EXPECT_EQ(map.cols, 1200);
+  const std::string html = slurp(write_report(run));
+  EXPECT_NE(html.find("pan_head.stiffness_N_per_m = 7500"), std::string::npos);
+  fs::remove_all(run);
+}
+
+TEST(RunProducts, BadRunDirectoriesAreNamed) {
+  const fs::path missing = fresh_dir("missing");
+  try {
+    render_run(missing);
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(missing.string()), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(write_report(missing), std::runtime_error);
+
+  const fs::path bad = fresh_dir("bad_json");
+  fs::create_directories(bad);
+  std::ofstream(bad / "summary.json") << "{ \"kind\": ";
+  try {
+    render_run(bad);
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("invalid JSON"), std::string::npos) << e.what();
+  }
+  std::ofstream(bad / "summary.json") << "{ \"kind\": \"warp\" }";
+  try {
+    render_run(bad);
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("\"warp\""), std::string::npos) << e.what();
+  }
+  std::ofstream(bad / "summary.json") << "{ \"kind\": \"pcs\" }";
+  try {
+    render_run(bad);
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("pcs.csv"), std::string::npos) << e.what();
+  }
+  fs::remove_all(bad);
+}
+
+}  // namespace
+}  // namespace panto::render

@@ -1,0 +1,16 @@
+// Synthetic run directories in the format pcs and sweep runs write (DESIGN.md "Files a run
+// writes"), for the run-product tests and the browser check.
+#pragma once
+
+#include <filesystem>
+
+namespace panto::render::test {
+
+/// A pcs run: 10 s at 1 kHz, contact force 160 N mean with a 1.6 Hz span-passing term and
+/// a 7 Hz term, four masses, summary.json with EN 50367 verdicts, case.resolved.toml.
+void write_pcs_run(const std::filesystem::path& dir, double mean_force_N = 160.0);
+
+/// A sweep over `parameters` (1 or 2) of pcs runs; σ has its minimum at the centre point.
+void write_sweep_run(const std::filesystem::path& dir, int parameters);
+
+}  // namespace panto::render::test
