@@ -4,4 +4,4 @@ add_library(panto::app ALIAS panto_app)
 target_link_libraries(panto_app PUBLIC panto::core panto::pcs Threads::Threads)
 
 add_executable(panto main.cpp)
-target_link_libraries(panto PRIVATE panto::app CLI11::CLI11)
+target_link_libraries(panto PRIVATE panto::app panto::render CLI11::CLI11)

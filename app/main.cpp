@@ -5,6 +5,7 @@
 
 #include "app/run_case.h"
 #include "core/error.h"
+#include "render/run_products.h"
 
 namespace {
 
@@ -16,6 +17,7 @@ A case is a TOML file. `panto run CASE --out RUN` runs it and writes the run dir
   RUN/log.txt              what the terminal showed
   RUN/timeseries/pcs.csv   time histories, units in the header
   RUN/points/NNN/, RUN/sweep.csv   one full run per point of a sweep
+`panto render RUN` writes RUN/images/*.png; `panto report RUN` writes RUN/report.html.
 Exit code 0 on success; otherwise one line saying why, and what was written is kept.)";
 
 constexpr const char* kRunHelp = R"(Run a case file into a run directory.
@@ -72,6 +74,17 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   run->add_flag("--quiet,-q", opt.quiet, "no terminal output (log.txt is still written)");
 
+  auto* render = app.add_subcommand(
+      "render", "Write the images a run calls for into RUN/images/ (off-screen, no display needed).");
+  std::string render_dir;
+  render->add_option("run", render_dir, "run directory written by `panto run`")
+      ->required()->check(CLI::ExistingDirectory);
+  auto* report = app.add_subcommand(
+      "report", "Write RUN/report.html: case, summary tables, EN checks, images; self-contained.");
+  std::string report_dir;
+  report->add_option("run", report_dir, "run directory written by `panto run`")
+      ->required()->check(CLI::ExistingDirectory);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -80,6 +93,9 @@ int main(int argc, char** argv) {
 
   try {
     if (*run) panto::app::run_case_file(case_file, out_dir, opt);
+    if (*render)
+      for (const auto& image : panto::render::render_run(render_dir)) std::cout << image.string() << "\n";
+    if (*report) std::cout << panto::render::write_report(report_dir).string() << "\n";
     return 0;
   } catch (const panto::InputError& e) {
     std::cerr << "panto: error: " << e.what() << std::endl;
