@@ -196,17 +196,18 @@ cv::Mat render_plot(const LinePlot& p) {
     draw_dashed(area, pts, r.colour_bgr, 2, r.dash);
     if (!r.label.empty()) {
       if (r.vertical)
-        draw_text(area, r.label, cv::Point(int(pts[0].x) + 6, 6), small, r.colour_bgr, HAlign::kLeft, VAlign::kTop);
+        draw_text_boxed(area, r.label, cv::Point(int(pts[0].x) + 8, 8), small, r.colour_bgr, HAlign::kLeft, VAlign::kTop);
       else
-        draw_text(area, r.label, cv::Point(8, int(pts[0].y) - 3), small, r.colour_bgr, HAlign::kLeft, VAlign::kBottom);
+        draw_text_boxed(area, r.label, cv::Point(10, int(pts[0].y) - 5), small, r.colour_bgr, HAlign::kLeft,
+                        VAlign::kBottom);
     }
   }
   for (const PlotMarker& m : p.markers) {
     const cv::Point2d c = local(m.x, m.y);
     cv::drawMarker(area, c, m.colour_bgr, cv::MARKER_TRIANGLE_DOWN, 18, 3, cv::LINE_AA);
     if (!m.label.empty())
-      draw_text(area, m.label, cv::Point(int(c.x) + 12, int(c.y) - 8), small, m.colour_bgr, HAlign::kLeft,
-                VAlign::kBottom);
+      draw_text_boxed(area, m.label, cv::Point(int(c.x) + 12, int(c.y) - 8), small, m.colour_bgr, HAlign::kLeft,
+                      VAlign::kBottom);
   }
   if (p.legend) {
     std::vector<std::size_t> entries;
@@ -303,8 +304,8 @@ cv::Mat render_heat_map(const HeatMap& m) {
     cv::drawMarker(image, c, m.optimum->colour_bgr, cv::MARKER_STAR, 30, 3, cv::LINE_AA);
     if (!m.optimum->label.empty()) {
       const bool right_half = c.x > f.area_px.x + f.area_px.width / 2;
-      draw_text(image, m.optimum->label, cv::Point(int(c.x) + (right_half ? -22 : 22), int(c.y) - 18), small + 2,
-                {0, 0, 0}, right_half ? HAlign::kRight : HAlign::kLeft, VAlign::kBottom);
+      draw_text_boxed(image, m.optimum->label, cv::Point(int(c.x) + (right_half ? -22 : 22), int(c.y) - 18), small + 2,
+                      {0, 0, 0}, right_half ? HAlign::kRight : HAlign::kLeft, VAlign::kBottom);
     }
   }
   const cv::Rect bar(f.area_px.x + f.area_px.width + fs, f.area_px.y, bar_w, f.area_px.height);

@@ -47,6 +47,20 @@ cv::Size text_size(const std::string& text, int height_px) {
   return {s.width, s.height + baseline};
 }
 
+void draw_text_boxed(cv::Mat& image_bgr, const std::string& text, cv::Point anchor_px, int height_px,
+                     cv::Scalar colour_bgr, HAlign h, VAlign v, cv::Scalar box_bgr) {
+  if (text.empty()) return;
+  const cv::Size s = text_size(text, height_px);
+  int x = anchor_px.x, y = anchor_px.y;
+  if (h == HAlign::kCenter) x -= s.width / 2;
+  if (h == HAlign::kRight) x -= s.width;
+  if (v == VAlign::kMiddle) y -= s.height / 2;
+  if (v == VAlign::kBottom) y -= s.height;
+  constexpr int kPad = 3;
+  cv::rectangle(image_bgr, cv::Rect(x - kPad, y - kPad, s.width + 2 * kPad + 2, s.height + 2 * kPad), box_bgr, -1);
+  draw_text(image_bgr, text, anchor_px, height_px, colour_bgr, h, v);
+}
+
 void draw_text(cv::Mat& image_bgr, const std::string& text, cv::Point anchor_px, int height_px,
                cv::Scalar colour_bgr, HAlign h, VAlign v, bool rotate_ccw) {
   if (text.empty()) return;

@@ -17,6 +17,11 @@ void draw_text(cv::Mat& image_bgr, const std::string& text, cv::Point anchor_px,
                cv::Scalar colour_bgr = {0, 0, 0}, HAlign h = HAlign::kLeft,
                VAlign v = VAlign::kBottom, bool rotate_ccw = false);
 
+/// draw_text on a filled box (a few pixels larger than the text), so that labels placed
+/// over data stay legible.
+void draw_text_boxed(cv::Mat& image_bgr, const std::string& text, cv::Point anchor_px, int height_px,
+                     cv::Scalar colour_bgr, HAlign h, VAlign v, cv::Scalar box_bgr = {255, 255, 255});
+
 /// Width and height in pixels that draw_text would cover (unrotated).
 cv::Size text_size(const std::string& text, int height_px);
 

@@ -66,12 +66,12 @@ TEST(RunProducts, PcsRunImagesAndSelfContainedReport) {
   const std::string html = slurp(report);
   EXPECT_EQ(count(html, "src=\"data:image/png;base64,"), images.size());
   EXPECT_EQ(count(html, "src=\"") , images.size());  // nothing linked from outside the file
-  EXPECT_NE(html.find("synthetic_250kmh"), std::string::npos);
+  EXPECT_NE(html.find("synthetic_300kmh"), std::string::npos);
   EXPECT_NE(html.find("EN 50367"), std::string::npos);
   EXPECT_NE(html.find(">PASS<"), std::string::npos);
   EXPECT_NE(html.find("paper_sim"), std::string::npos);
   // case.resolved.toml shown, escaped.
-  EXPECT_NE(html.find("speed_kmh = 250.0"), std::string::npos);
+  EXPECT_NE(html.find("speed_kmh = 300.0"), std::string::npos);
   EXPECT_NE(html.find("&lt;Table 1&gt; &amp; &quot;paper&quot;"), std::string::npos);
   fs::remove_all(run);
 }

@@ -45,10 +45,10 @@ void write_pcs_run(const fs::path& dir, double mean_force_N) {
     csv << "," << 40 + 0.5 * std::sin(2 * kPi * 1.6 * t) << "," << 75 - 0.4 * std::sin(2 * kPi * 1.6 * t) << "\n";
   }
   const double mean = sum / n, sd = std::sqrt(sum2 / n - mean * mean);
-  const double target = 0.00097 * 250 * 250 + 70;
+  const double target = 0.00097 * 300 * 300 + 70;  // EN 50367 at 300 km/h
   nlohmann::ordered_json s;
   s["kind"] = "pcs";
-  s["case"] = "synthetic_250kmh";
+  s["case"] = "synthetic_300kmh";
   auto stats = [&](double m, double d) {
     return nlohmann::ordered_json{{"mean_N", m},           {"std_N", d},
                                   {"max_N", mx},           {"min_N", mn},
@@ -62,15 +62,15 @@ void write_pcs_run(const fs::path& dir, double mean_force_N) {
   s["contact_point"] = {{"amplitude_mm", 4.0}, {"peak_to_peak_mm", 8.0}};
   s["en50367"] = {{"target_mean_N", target}, {"mean_ok", std::abs(mean - target) < 0.1 * target},
                   {"std_ok", sd < 0.3 * mean}, {"max_ok", mx < 350},
-                  {"amplitude_ok", true}, {"pass", sd < 0.3 * mean && mx < 350}};
+                  {"amplitude_ok", true}, {"pass", std::abs(mean - target) < 0.1 * target && sd < 0.3 * mean && mx < 350}};
   s["frequencies"] = {{"contact_force_Hz", 1.6}, {"contact_point_Hz", 1.6}};
   s["accelerations"] = {{"pan_head", {{"max_mps2", 12.0}, {"min_mps2", -11.0}}}};
   s["parameters"] = nlohmann::ordered_json::object();
   s["timing"] = {{"wall_s", 0.5}, {"simulated_s", 10.0}, {"steps", 10000}};
   s["comparison"] = {{"paper_sim", {{"mean_deviation_percent", 2.1}, {"max_deviation_percent", 6.3}}}};
   std::ofstream(dir / "summary.json") << s.dump(2) << "\n";
-  std::ofstream(dir / "case.resolved.toml") << "[case]\nname = \"synthetic_250kmh\"\nkind = \"pcs\"\n\n"
-                                               "[train]\nspeed_kmh = 250.0\n\n[pantograph]\n"
+  std::ofstream(dir / "case.resolved.toml") << "[case]\nname = \"synthetic_300kmh\"\nkind = \"pcs\"\n\n"
+                                               "[train]\nspeed_kmh = 300.0\n\n[pantograph]\n"
                                                "masses_kg = [7.12, 6.0, 5.8, 9.2]  # <Table 1> & \"paper\"\n";
 }
 

@@ -6,7 +6,7 @@
 
 namespace panto::render::test {
 
-/// A pcs run: 10 s at 1 kHz, contact force 160 N mean with a 1.6 Hz span-passing term and
+/// A pcs run: 10 s at 1 kHz, contact force 160 N mean (EN 50367 target at 300 km/h: 157.3 N) with a 1.6 Hz span-passing term and
 /// a 7 Hz term, four masses, summary.json with EN 50367 verdicts, case.resolved.toml.
 void write_pcs_run(const std::filesystem::path& dir, double mean_force_N = 160.0);
 
