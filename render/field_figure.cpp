@@ -105,7 +105,8 @@ cv::Mat render_field_figure(GlContext& context, const Grid2D& grid, const FieldF
   // GL coordinates relative to the view centre keep float precision on large domains.
   const double cx = 0.5 * (view[0] + view[2]), cy = 0.5 * (view[1] + view[3]);
   Framebuffer fb(context, pw, ph, o.samples);
-  fb.begin(1.f, 1.f, 1.f);
+  TextureTarget fill(context, pw, ph);
+  fill.begin(1.f, 1.f, 1.f);
   const GlFunctions& gl = context.gl();
   gl.Disable(GL_DEPTH_TEST);
   {
@@ -157,6 +158,9 @@ cv::Mat render_field_figure(GlContext& context, const Grid2D& grid, const FieldF
     }
   }
 
+  fb.begin(1.f, 1.f, 1.f);
+  fill.draw_as_quad();
+
   LineBatch lines(pw, ph);
   auto to_px = [&](const Eigen::Vector2d& p) {
     return Eigen::Vector2d((p.x() - view[0]) * scale, (p.y() - view[1]) * scale);  // GL: y up
@@ -197,7 +201,22 @@ cv::Mat render_field_figure(GlContext& context, const Grid2D& grid, const FieldF
     }
   }
 
-  // Q iso-lines.
+  // Streamlines.
+  std::vector<Streamline2D> traced_lines;
+  if (!o.streamline_seeds_m.empty())
+    traced_lines = trace_streamlines(grid, o.streamline_seeds_m, o.streamline_options, o.u_field, o.v_field);
+  const cv::Scalar sl_bgr =
+      o.streamline_colour_bgr.value_or(cmap.diverging() ? cv::Scalar(70, 70, 70) : cv::Scalar(255, 255, 255));
+  const LineStyle sl{{sl_bgr[2], sl_bgr[1], sl_bgr[0], cmap.diverging() ? 140.0 : 235.0}, o.streamline_width_px};
+  const std::vector<Streamline2D>& traced = traced_lines;
+  for (const std::vector<Streamline2D>* set : {&o.streamlines, &traced})
+    for (const Streamline2D& line : *set) {
+      std::vector<Eigen::Vector2d> px;
+      px.reserve(line.points_m.size());
+      for (const auto& p : line.points_m) px.push_back(to_px(p));
+      lines.add_polyline(px, sl);
+    }
+  // Q iso-lines over the streamlines.
   bool have_iso = false;
   for (const Block2D& b : grid.blocks) have_iso = have_iso || b.has(o.iso_field);
   std::vector<double> levels;
@@ -224,20 +243,6 @@ cv::Mat render_field_figure(GlContext& context, const Grid2D& grid, const FieldF
         lines.add_segment(to_px(s.a_m), to_px(s.b_m), {iso_rgba, o.iso_width_px});
   }
 
-  // Streamlines.
-  std::vector<Streamline2D> traced_lines;
-  if (!o.streamline_seeds_m.empty())
-    traced_lines = trace_streamlines(grid, o.streamline_seeds_m, o.streamline_options, o.u_field, o.v_field);
-  const LineStyle sl{{o.streamline_colour_bgr[2], o.streamline_colour_bgr[1], o.streamline_colour_bgr[0], 235},
-                     o.streamline_width_px};
-  const std::vector<Streamline2D>& traced = traced_lines;
-  for (const std::vector<Streamline2D>* set : {&o.streamlines, &traced})
-    for (const Streamline2D& line : *set) {
-      std::vector<Eigen::Vector2d> px;
-      px.reserve(line.points_m.size());
-      for (const auto& p : line.points_m) px.push_back(to_px(p));
-      lines.add_polyline(px, sl);
-    }
   lines.draw(context);
   cv::Mat plot = fb.read_bgr();
 

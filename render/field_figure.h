@@ -2,8 +2,9 @@
 // per-vertex scalar looked up in a colour-map texture, so colours interpolate in value,
 // not in RGB), Q-criterion iso-lines (marching squares), streamlines, body outlines,
 // optional grid and fringe outlines; axes in metres with equal aspect, a colour bar with
-// units, and a title. Lines are drawn as screen-space quads (core-profile GL has no wide
-// lines) and anti-aliased by multisampling.
+// units, and a title. The colour map is drawn single-sampled (its interior needs no
+// smoothing) and pasted into a multisampled target; lines are drawn there as screen-space
+// quads (core-profile GL has no wide lines) and anti-aliased by multisampling.
 #pragma once
 
 #include <Eigen/Core>
@@ -46,7 +47,8 @@ struct FieldFigureOptions {
   std::vector<Eigen::Vector2d> streamline_seeds_m;  ///< traced here with streamline_options
   StreamlineOptions streamline_options;
   std::string u_field = "u_mps", v_field = "v_mps";
-  cv::Scalar streamline_colour_bgr{255, 255, 255};
+  /// unset → white over sequential maps, dark grey over diverging ones (light centre)
+  std::optional<cv::Scalar> streamline_colour_bgr;
   double streamline_width_px = 1.3;
 
   std::vector<Polygon2D> bodies;  ///< filled grey, outlined black

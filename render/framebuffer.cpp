@@ -1,5 +1,7 @@
 #include "render/framebuffer.h"
 
+#include "render/gl_program.h"
+
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
@@ -87,6 +89,54 @@ cv::Mat Framebuffer::read_bgr() {
   cv::cvtColor(rgba, bgr, cv::COLOR_RGBA2BGR);
   cv::flip(bgr, bgr, 0);  // GL rows are bottom-up
   return bgr;
+}
+
+TextureTarget::TextureTarget(GlContext& context, int width_px, int height_px)
+    : context_(context), width_px_(width_px), height_px_(height_px) {
+  const GlFunctions& gl = context_.gl();
+  gl.GenTextures(1, &texture_);
+  gl.BindTexture(GL_TEXTURE_2D, texture_);
+  gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width_px, height_px, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  gl.GenFramebuffers(1, &fbo_);
+  gl.BindFramebuffer(GL_FRAMEBUFFER, fbo_);
+  gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture_, 0);
+  check_complete(gl, "texture");
+}
+
+TextureTarget::~TextureTarget() {
+  const GlFunctions& gl = context_.gl();
+  gl.DeleteFramebuffers(1, &fbo_);
+  gl.DeleteTextures(1, &texture_);
+}
+
+void TextureTarget::begin(float red, float green, float blue) {
+  const GlFunctions& gl = context_.gl();
+  gl.BindFramebuffer(GL_FRAMEBUFFER, fbo_);
+  gl.Viewport(0, 0, width_px_, height_px_);
+  gl.ClearColor(red, green, blue, 1.f);
+  gl.Clear(GL_COLOR_BUFFER_BIT);
+}
+
+void TextureTarget::draw_as_quad() {
+  static const char* kVertex = R"(#version 330 core
+in vec2 corner;
+out vec2 uv;
+void main() { uv = 0.5 * (corner + 1.0); gl_Position = vec4(corner, 0.0, 1.0); })";
+  static const char* kFragment = R"(#version 330 core
+in vec2 uv;
+uniform sampler2D layer;
+out vec4 colour;
+void main() { colour = texture(layer, uv); })";
+  const GlFunctions& gl = context_.gl();
+  GlProgram program(context_, kVertex, kFragment, {"corner"});
+  program.use();
+  gl.ActiveTexture(GL_TEXTURE0);
+  gl.BindTexture(GL_TEXTURE_2D, texture_);
+  gl.Uniform1i(program.uniform("layer"), 0);
+  GlMesh quad(context_, {-1, -1, 1, -1, 1, 1, -1, -1, 1, 1, -1, 1}, {2});
+  quad.draw(GL_TRIANGLES);
 }
 
 }  // namespace panto::render

@@ -34,4 +34,26 @@ class Framebuffer {
   GLuint resolve_fbo_ = 0, resolve_colour_ = 0;
 };
 
+/// Single-sample colour texture as a render target, to draw a layer that needs no
+/// anti-aliasing once and paste it into a multisampled Framebuffer with draw_as_quad():
+/// llvmpipe multisampling costs about 2× per filled triangle, so dense meshes whose
+/// interior edges need no smoothing (2D colour maps) are drawn here instead.
+class TextureTarget {
+ public:
+  TextureTarget(GlContext& context, int width_px, int height_px);
+  ~TextureTarget();
+  TextureTarget(const TextureTarget&) = delete;
+  TextureTarget& operator=(const TextureTarget&) = delete;
+
+  /// Binds for drawing, sets the viewport and clears to the colour (0..1).
+  void begin(float red = 1.f, float green = 1.f, float blue = 1.f);
+  /// Draws the texture over the whole viewport of the currently bound framebuffer.
+  void draw_as_quad();
+
+ private:
+  GlContext& context_;
+  int width_px_, height_px_;
+  GLuint fbo_ = 0, texture_ = 0;
+};
+
 }  // namespace panto::render

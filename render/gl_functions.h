@@ -39,6 +39,7 @@ using GlDeleteTexturesFn = void(APIENTRYP)(GLsizei n, const GLuint* textures);
   X(PFNGLDELETEFRAMEBUFFERSPROC, DeleteFramebuffers)              \
   X(PFNGLCHECKFRAMEBUFFERSTATUSPROC, CheckFramebufferStatus)      \
   X(PFNGLFRAMEBUFFERRENDERBUFFERPROC, FramebufferRenderbuffer)    \
+  X(PFNGLFRAMEBUFFERTEXTURE2DPROC, FramebufferTexture2D)          \
   X(PFNGLGENRENDERBUFFERSPROC, GenRenderbuffers)                  \
   X(PFNGLBINDRENDERBUFFERPROC, BindRenderbuffer)                  \
   X(PFNGLDELETERENDERBUFFERSPROC, DeleteRenderbuffers)            \

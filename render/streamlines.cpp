@@ -1,7 +1,9 @@
 #include "render/streamlines.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <thread>
 
 #include "core/error.h"
 
@@ -82,11 +84,12 @@ struct VelocitySampler2D::Impl {
     if (p.x() < b.x0 || p.x() > b.x1 || p.y() < b.y0 || p.y() > b.y1) return -1;
     const int nci = blk.ni - 1, ncj = blk.nj - 1;
     if (hint >= 0) {
+      if (locate_in_cell(b, hint, p, s, t)) return hint;
       const int hi = hint % nci, hj = hint / nci;
       for (int dj = -1; dj <= 1; ++dj)
         for (int di = -1; di <= 1; ++di) {
           const int ci = hi + di, cj = hj + dj;
-          if (ci < 0 || cj < 0 || ci >= nci || cj >= ncj) continue;
+          if ((di == 0 && dj == 0) || ci < 0 || cj < 0 || ci >= nci || cj >= ncj) continue;
           if (locate_in_cell(b, ci + nci * cj, p, s, t)) return ci + nci * cj;
         }
     }
@@ -193,6 +196,10 @@ struct Direction {
   double cell_size_m = 0.0;
 };
 
+// Longest step, in local cell sizes: the RK stages then sample every cell the step crosses,
+// so a line cannot jump over a hole or a body one cell thick.
+constexpr double kMaxStepCells = 1.0;
+
 template <int Dim, class Field>
 void integrate(Field& field, const Vec<Dim>& seed, double sign, const StreamlineOptions& opt,
                std::vector<Vec<Dim>>& points, StreamlineStop& stop) {
@@ -204,16 +211,12 @@ void integrate(Field& field, const Vec<Dim>& seed, double sign, const Streamline
   double h = opt.initial_step_m > 0 ? opt.initial_step_m : 0.25 * d0.cell_size_m;
   double length = 0.0;
   Vec<Dim> x = seed;
+  Direction<Dim> k1 = d0;  // direction at x, carried over from the accepted step
   for (int step = 0; step < opt.max_steps; ++step) {
-    const Direction<Dim> k1 = field(x);
-    if (!k1.ok) {
-      stop = k1.stop;
-      return;
-    }
     const double cell = k1.cell_size_m;
     const double tol = opt.tolerance_m > 0 ? opt.tolerance_m : 1e-3 * cell;
     const double h_min = 1e-3 * cell;
-    h = std::min(h, 0.5 * cell);
+    h = std::min(h, kMaxStepCells * cell);
     // One RK4 step of h from x with first stage k1; false if a stage leaves the field.
     auto rk4 = [&](const Vec<Dim>& x0, const Vec<Dim>& d1, double hh, Vec<Dim>& x_out,
                    StreamlineStop& why) {
@@ -252,10 +255,17 @@ void integrate(Field& field, const Vec<Dim>& seed, double sign, const Streamline
         continue;
       }
       const Vec<Dim> x_new = x_two + (x_two - x_full) / 15.0;
-      if (!field(x_new).ok) {  // the correction may step just outside
-        x = x_two;
-      } else {
+      k1 = field(x_new);
+      if (k1.ok) {
         x = x_new;
+      } else {  // the correction may step just outside, or onto a stagnation point
+        x = x_two;
+        k1 = field(x);
+        if (!k1.ok) {
+          points.push_back(x);
+          stop = k1.stop;
+          return;
+        }
       }
       length += h;
       points.push_back(x);
@@ -293,9 +303,13 @@ std::vector<Streamline2D> trace_streamlines(const Grid2D& grid, const std::vecto
                                             const StreamlineOptions& options, const std::string& u_name,
                                             const std::string& v_name) {
   const VelocitySampler2D sampler(grid, u_name, v_name);
-  std::vector<Streamline2D> lines;
-  lines.reserve(seeds_m.size());
-  for (const Eigen::Vector2d& seed : seeds_m) {
+  std::vector<Streamline2D> lines(seeds_m.size());
+  // Lines are independent and the sampler is read-only: trace them on all cores; each line
+  // is the same whatever the thread count.
+  std::atomic<std::size_t> next{0};
+  auto worker = [&] {
+    for (std::size_t n; (n = next++) < seeds_m.size();) {
+    const Eigen::Vector2d& seed = seeds_m[n];
     VelocitySampler2D::Hint hint;
     auto field = [&](const Eigen::Vector2d& p) {
       Direction<2> d;
@@ -314,8 +328,14 @@ std::vector<Streamline2D> trace_streamlines(const Grid2D& grid, const std::vecto
       d.cell_size_m = s.cell_size_m;
       return d;
     };
-    lines.push_back(trace_one<2>(field, seed, options));
-  }
+    lines[n] = trace_one<2>(field, seed, options);
+    }
+  };
+  const unsigned threads = std::clamp(std::thread::hardware_concurrency(), 1u, 16u);
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < std::min<std::size_t>(threads, seeds_m.size()); ++t) pool.emplace_back(worker);
+  worker();
+  for (std::thread& t : pool) t.join();
   return lines;
 }
 

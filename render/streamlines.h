@@ -2,8 +2,8 @@
 // a length and slow regions cost no more steps than fast ones), classical RK4 with step
 // doubling for error control: one step of h and two of h/2 differ by ≈ 15/16 of the
 // error of the single step; the step shrinks when the difference exceeds the tolerance and
-// grows (at most ×2) when it is well below it, and never exceeds half the local cell size
-// so a line cannot jump over a thin body or a hole. The accepted point is the two-half-step
+// grows (at most ×2) when it is well below it, and never exceeds the local cell size so a
+// line cannot jump over a thin body or a hole. The accepted point is the two-half-step
 // result with Richardson's correction (5th-order locally).
 //
 // 2D: velocity is sampled on an overset Grid2D (top-most block whose non-hole cell holds the

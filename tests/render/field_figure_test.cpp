@@ -75,7 +75,7 @@ TEST(FieldFigure, VortexFigureHasIsoLinesAndStreamlines) {
   FieldFigureOptions o;
   o.width_px = 1000;
   o.height_px = 560;
-  o.field = "vorticity_1ps";
+  o.field = "velocity_magnitude_mps";  // sequential map: streamlines drawn white
   o.streamline_seeds_m = seeds_on_line({-0.98, -0.45}, {-0.98, 0.45}, 12);
   AxesFrame frame;
   const cv::Mat img = render_field_figure(*ctx, g, o, &frame);
