@@ -4,6 +4,7 @@ include(GoogleTest)
 # One test executable per layer; each file is named after the header it tests.
 function(panto_test name)
   cmake_parse_arguments(T "" "LABEL" "SOURCES;LIBS" ${ARGN})
+  list(TRANSFORM T_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/ REGEX "^[^/]")
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE PANTO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -28,7 +29,7 @@ set_tests_properties(cli.bad_case PROPERTIES WILL_FAIL FALSE
   PASS_REGULAR_EXPRESSION "pantograph.masses_kg\\[2\\] = -1: must be > 0")
 
 foreach(layer rom hifi fit render)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt AND TARGET panto_${layer})
     add_subdirectory(${layer})
   endif()
 endforeach()

@@ -1,0 +1,15 @@
+# panto::hifi — grids, overset assembly, incompressible URANS, FSI coupling.
+find_package(MPI REQUIRED COMPONENTS CXX)
+find_library(HYPRE_LIBRARY NAMES HYPRE REQUIRED)
+find_path(HYPRE_INCLUDE_DIR NAMES HYPRE.h PATH_SUFFIXES hypre REQUIRED)
+
+set(PANTO_HIFI_SOURCES mesh.cpp pressure_solver.cpp flow_solver.cpp)
+foreach(optional grid_gen.cpp polygon.cpp)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${optional})
+    list(APPEND PANTO_HIFI_SOURCES ${optional})
+  endif()
+endforeach()
+add_library(panto_hifi ${PANTO_HIFI_SOURCES})
+add_library(panto::hifi ALIAS panto_hifi)
+target_include_directories(panto_hifi SYSTEM PRIVATE ${HYPRE_INCLUDE_DIR})
+target_link_libraries(panto_hifi PUBLIC panto::core Eigen3::Eigen PRIVATE ${HYPRE_LIBRARY} MPI::MPI_CXX)

@@ -1,0 +1,461 @@
+#include "hifi/flow_solver.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace panto::hifi {
+
+using Vec = Eigen::Vector2d;
+
+struct FlowSolver::BoundaryFace {
+  int cell;
+  Vec Sf, Cf;
+  double d;  // centroid-to-face distance along the normal, m
+  FlowBoundary::Kind kind;
+  Vec U;
+  double p;
+};
+
+FlowSolver::FlowSolver(const Mesh& mesh, FlowSettings settings,
+                       std::map<std::string, FlowBoundary> boundaries)
+    : mesh_(mesh), s_(settings), bc_(std::move(boundaries)) {
+  for (const auto& patch : mesh_.patches)
+    if (!bc_.count(patch.name))
+      throw std::invalid_argument("boundary patch '" + patch.name +
+                                  "' has no boundary condition: expected an entry for it");
+  build_boundary_faces();
+  const auto n = std::size_t(mesh_.n_cells);
+  u_.assign(n, 0.0);
+  v_ = p_ = u0_ = v0_ = u00_ = v00_ = u_;
+  phi_.assign(std::size_t(mesh_.n_faces()), 0.0);
+  phi0_ = phi00_ = phi_;
+  bphi_.assign(bfaces_.size(), 0.0);
+  bphi0_ = bphi00_ = bphi_;
+  grad_U_.assign(n, Eigen::Matrix2d::Zero());
+  cell_faces_.assign(n, {});
+  for (int f = 0; f < mesh_.n_faces(); ++f) {
+    cell_faces_[std::size_t(mesh_.owner[std::size_t(f)])].push_back({f, +1});
+    cell_faces_[std::size_t(mesh_.neighbour[std::size_t(f)])].push_back({f, -1});
+  }
+  psolver_ = std::make_unique<PressureSolver>(mesh_, s_.pressure);
+}
+
+FlowSolver::~FlowSolver() = default;
+
+void FlowSolver::build_boundary_faces() {
+  for (const auto& patch : mesh_.patches) {
+    const FlowBoundary& b = bc_.at(patch.name);
+    for (std::size_t k = 0; k < patch.size(); ++k) {
+      BoundaryFace f;
+      f.cell = patch.cell[k];
+      f.Sf = patch.Sf[k];
+      f.Cf = patch.Cf[k];
+      const Vec n = f.Sf.normalized();
+      f.d = std::max(1e-300, (f.Cf - mesh_.C[std::size_t(f.cell)]).dot(n));
+      f.kind = b.kind;
+      f.U = b.U_mps;
+      f.p = b.p_m2ps2;
+      if (b.kind == FlowBoundary::Kind::kFarfield)
+        f.kind = b.U_mps.dot(f.Sf) < 0 ? FlowBoundary::Kind::kVelocityInlet : FlowBoundary::Kind::kPressureOutlet;
+      bfaces_.push_back(f);
+    }
+  }
+}
+
+Vec FlowSolver::boundary_velocity(const BoundaryFace& b, const Vec& uP) const {
+  switch (b.kind) {
+    case FlowBoundary::Kind::kVelocityInlet:
+    case FlowBoundary::Kind::kWall: return b.U;
+    case FlowBoundary::Kind::kSlipWall: {
+      const Vec n = b.Sf.normalized();
+      return uP - uP.dot(n) * n;
+    }
+    default: return uP;
+  }
+}
+
+double FlowSolver::boundary_pressure(const BoundaryFace& b) const {
+  return b.kind == FlowBoundary::Kind::kPressureOutlet ? b.p : p_[std::size_t(b.cell)];
+}
+
+void FlowSolver::initialise(const std::function<Vec(const Vec&)>& U,
+                            const std::function<double(const Vec&)>& p) {
+  for (int c = 0; c < mesh_.n_cells; ++c) {
+    const Vec uc = U(mesh_.C[std::size_t(c)]);
+    u_[std::size_t(c)] = uc.x();
+    v_[std::size_t(c)] = uc.y();
+    p_[std::size_t(c)] = p(mesh_.C[std::size_t(c)]);
+  }
+  for (int f = 0; f < mesh_.n_faces(); ++f) phi_[std::size_t(f)] = U(mesh_.Cf[std::size_t(f)]).dot(mesh_.Sf[std::size_t(f)]);
+  for (std::size_t k = 0; k < bfaces_.size(); ++k) {
+    const auto& b = bfaces_[k];
+    const Vec uP(u_[std::size_t(b.cell)], v_[std::size_t(b.cell)]);
+    bphi_[k] = b.kind == FlowBoundary::Kind::kWall || b.kind == FlowBoundary::Kind::kSlipWall
+                   ? 0.0
+                   : boundary_velocity(b, U(b.Cf)).dot(b.Sf);
+    (void)uP;
+  }
+  u0_ = u00_ = u_;
+  v0_ = v00_ = v_;
+  phi0_ = phi00_ = phi_;
+  bphi0_ = bphi00_ = bphi_;
+  t_ = 0;
+  steps_ = 0;
+  update_gradients();
+}
+
+void FlowSolver::update_gradients() {
+  // Gauss linear: ∇u_P = (1/V) Σ_f u_f S_f.
+  const auto n = std::size_t(mesh_.n_cells);
+  std::vector<Vec> gu(n, Vec::Zero()), gv(n, Vec::Zero());
+  for (int f = 0; f < mesh_.n_faces(); ++f) {
+    const auto P = std::size_t(mesh_.owner[std::size_t(f)]), N = std::size_t(mesh_.neighbour[std::size_t(f)]);
+    const double w = mesh_.w[std::size_t(f)];
+    const Vec& S = mesh_.Sf[std::size_t(f)];
+    const double uf = w * u_[P] + (1 - w) * u_[N], vf = w * v_[P] + (1 - w) * v_[N];
+    gu[P] += uf * S;
+    gu[N] -= uf * S;
+    gv[P] += vf * S;
+    gv[N] -= vf * S;
+  }
+  for (const auto& b : bfaces_) {
+    const auto P = std::size_t(b.cell);
+    const Vec ub = boundary_velocity(b, Vec(u_[P], v_[P]));
+    gu[P] += ub.x() * b.Sf;
+    gv[P] += ub.y() * b.Sf;
+  }
+  for (std::size_t c = 0; c < n; ++c) {
+    grad_U_[c].row(0) = (gu[c] / mesh_.V[c]).transpose();
+    grad_U_[c].row(1) = (gv[c] / mesh_.V[c]).transpose();
+  }
+}
+
+void FlowSolver::pressure_gradient(std::vector<Vec>& g) const {
+  const auto n = std::size_t(mesh_.n_cells);
+  g.assign(n, Vec::Zero());
+  for (int f = 0; f < mesh_.n_faces(); ++f) {
+    const auto P = std::size_t(mesh_.owner[std::size_t(f)]), N = std::size_t(mesh_.neighbour[std::size_t(f)]);
+    const double w = mesh_.w[std::size_t(f)];
+    const double pf = w * p_[P] + (1 - w) * p_[N];
+    g[P] += pf * mesh_.Sf[std::size_t(f)];
+    g[N] -= pf * mesh_.Sf[std::size_t(f)];
+  }
+  for (const auto& b : bfaces_) g[std::size_t(b.cell)] += boundary_pressure(b) * b.Sf;
+  for (std::size_t c = 0; c < n; ++c) g[c] /= mesh_.V[c];
+}
+
+void FlowSolver::assemble_momentum(const std::vector<double>& phi_conv) {
+  const auto n = std::size_t(mesh_.n_cells);
+  const double dt = s_.dt_s;
+  const bool bdf2 = steps_ > 0;
+  aP_.assign(n, 0.0);
+  aN_owner_.assign(std::size_t(mesh_.n_faces()), 0.0);
+  aN_neigh_ = aN_owner_;
+  bu_.assign(n, 0.0);
+  bv_.assign(n, 0.0);
+  auto nu_at = [&](std::size_t c) { return s_.nu_m2ps + (nu_t_.empty() ? 0.0 : nu_t_[c]); };
+
+  // time derivative: BDF2 (3uⁿ⁺¹ − 4uⁿ + uⁿ⁻¹)/(2Δt), Euler on the first step
+  for (std::size_t c = 0; c < n; ++c) {
+    const double V = mesh_.V[c];
+    if (bdf2) {
+      aP_[c] += 1.5 * V / dt;
+      bu_[c] += V / dt * (2 * u0_[c] - 0.5 * u00_[c]);
+      bv_[c] += V / dt * (2 * v0_[c] - 0.5 * v00_[c]);
+    } else {
+      aP_[c] += V / dt;
+      bu_[c] += V / dt * u0_[c];
+      bv_[c] += V / dt * v0_[c];
+    }
+  }
+  for (int f = 0; f < mesh_.n_faces(); ++f) {
+    const auto fi = std::size_t(f);
+    const auto P = std::size_t(mesh_.owner[fi]), N = std::size_t(mesh_.neighbour[fi]);
+    const Vec& S = mesh_.Sf[fi];
+    const Vec& d = mesh_.d[fi];
+    const double F = phi_conv[fi];
+    // implicit upwind convection
+    aP_[P] += std::max(F, 0.0);
+    aN_owner_[fi] -= std::max(-F, 0.0);
+    aP_[N] += std::max(-F, 0.0);
+    aN_neigh_[fi] -= std::max(F, 0.0);
+    // deferred correction to the higher-order face value
+    if (s_.convection != ConvectionScheme::kUpwind) {
+      const double w = mesh_.w[fi];
+      const std::size_t U = F >= 0 ? P : N;
+      const double uU = u_[U], vU = v_[U];
+      double uf, vf;
+      if (s_.convection == ConvectionScheme::kCentral) {
+        uf = w * u_[P] + (1 - w) * u_[N];
+        vf = w * v_[P] + (1 - w) * v_[N];
+      } else {
+        // linear upwind: u_f = u_U + ∇u_U · (x_f − x_U), x_U made periodic-consistent via d
+        const Vec r = F >= 0 ? Vec(mesh_.Cf[fi] - mesh_.C[P]) : Vec(mesh_.Cf[fi] - (mesh_.C[P] + d));
+        uf = uU + grad_U_[U].row(0).dot(r);
+        vf = vU + grad_U_[U].row(1).dot(r);
+      }
+      bu_[P] -= F * (uf - uU);
+      bu_[N] += F * (uf - uU);
+      bv_[P] -= F * (vf - vU);
+      bv_[N] += F * (vf - vU);
+    }
+    // diffusion: over-relaxed orthogonal part implicit, non-orthogonal part explicit
+    const double w = mesh_.w[fi];
+    const double nuf = w * nu_at(P) + (1 - w) * nu_at(N);
+    const double sd = S.dot(d);
+    const double D = nuf * S.squaredNorm() / sd;
+    aP_[P] += D;
+    aP_[N] += D;
+    aN_owner_[fi] -= D;
+    aN_neigh_[fi] -= D;
+    const Vec k = S - d * (S.squaredNorm() / sd);
+    if (k.squaredNorm() > 1e-24 * S.squaredNorm()) {
+      const Vec gu = w * Vec(grad_U_[P].row(0).transpose()) + (1 - w) * Vec(grad_U_[N].row(0).transpose());
+      const Vec gv = w * Vec(grad_U_[P].row(1).transpose()) + (1 - w) * Vec(grad_U_[N].row(1).transpose());
+      bu_[P] += nuf * gu.dot(k);
+      bu_[N] -= nuf * gu.dot(k);
+      bv_[P] += nuf * gv.dot(k);
+      bv_[N] -= nuf * gv.dot(k);
+    }
+  }
+  for (std::size_t k = 0; k < bfaces_.size(); ++k) {
+    const auto& b = bfaces_[k];
+    const auto P = std::size_t(b.cell);
+    const double F = bphi_[k];
+    const double D = nu_at(P) * b.Sf.norm() / b.d;
+    switch (b.kind) {
+      case FlowBoundary::Kind::kVelocityInlet:
+      case FlowBoundary::Kind::kWall:
+        bu_[P] -= F * b.U.x();
+        bv_[P] -= F * b.U.y();
+        aP_[P] += D;
+        bu_[P] += D * b.U.x();
+        bv_[P] += D * b.U.y();
+        break;
+      case FlowBoundary::Kind::kPressureOutlet:
+        if (F >= 0) {
+          aP_[P] += F;  // outflow carries u_P
+        } else {
+          bu_[P] -= F * u_[P];  // backflow: explicit, keeps the diagonal
+          bv_[P] -= F * v_[P];
+        }
+        break;
+      case FlowBoundary::Kind::kSlipWall: {
+        const Vec nrm = b.Sf.normalized();
+        const double un = u_[P] * nrm.x() + v_[P] * nrm.y();
+        bu_[P] -= D * un * nrm.x();
+        bv_[P] -= D * un * nrm.y();
+        break;
+      }
+      default: break;
+    }
+  }
+}
+
+void FlowSolver::solve_momentum(std::vector<double>& x, const std::vector<double>& src, int& sweeps) {
+  // Symmetric Gauss–Seidel on a_P x_P + Σ a_N x_N = src.
+  const auto n = std::size_t(mesh_.n_cells);
+  double r0 = -1;
+  for (int it = 0; it < s_.momentum_sweeps; ++it) {
+    double res = 0, norm = 0;
+    auto relax = [&](std::size_t c) {
+      double s = src[c];
+      for (const auto& [f, sign] : cell_faces_[c]) {
+        const auto fi = std::size_t(f);
+        if (sign > 0)
+          s -= aN_owner_[fi] * x[std::size_t(mesh_.neighbour[fi])];
+        else
+          s -= aN_neigh_[fi] * x[std::size_t(mesh_.owner[fi])];
+      }
+      const double xn = s / aP_[c];
+      res += std::abs(xn - x[c]) * aP_[c];
+      norm += std::abs(src[c]);
+      x[c] = xn;
+    };
+    for (std::size_t c = 0; c < n; ++c) relax(c);
+    for (std::size_t c = n; c-- > 0;) relax(c);
+    ++sweeps;
+    if (r0 < 0) r0 = std::max(res, 1e-300);
+    if (res <= s_.momentum_tolerance * std::max(norm, 1e-300) || res <= 1e-3 * r0) break;
+  }
+}
+
+StepReport FlowSolver::step() {
+  StepReport rep;
+  const auto n = std::size_t(mesh_.n_cells);
+  const double dt = s_.dt_s;
+  const bool bdf2 = steps_ > 0;
+  // shift time levels
+  u00_ = u0_;
+  v00_ = v0_;
+  u0_ = u_;
+  v0_ = v_;
+  phi00_ = phi0_;
+  phi0_ = phi_;
+  bphi00_ = bphi0_;
+  bphi0_ = bphi_;
+
+  // The explicit parts of the momentum equation (deferred convection correction, the
+  // non-orthogonal diffusion correction) use the velocity extrapolated to the new level,
+  // 2uⁿ − uⁿ⁻¹: evaluated with uⁿ they would make the scheme first order in time.
+  if (bdf2) {
+    for (std::size_t c = 0; c < n; ++c) {
+      u_[c] = 2 * u0_[c] - u00_[c];
+      v_[c] = 2 * v0_[c] - v00_[c];
+    }
+    update_gradients();
+  }
+  // convecting flux at the new level, extrapolated
+  std::vector<double> phi_conv(phi_.size());
+  for (std::size_t f = 0; f < phi_.size(); ++f) phi_conv[f] = bdf2 ? 2 * phi0_[f] - phi00_[f] : phi0_[f];
+  std::vector<double> bphi_conv = bphi_;
+  if (bdf2)
+    for (std::size_t k = 0; k < bphi_.size(); ++k) bphi_conv[k] = 2 * bphi0_[k] - bphi00_[k];
+  bphi_.swap(bphi_conv);  // assemble_momentum reads bphi_ as the convecting boundary flux
+  assemble_momentum(phi_conv);
+  bphi_.swap(bphi_conv);
+
+  std::vector<Vec> gp;
+  if (s_.momentum_predictor) {
+    pressure_gradient(gp);
+    std::vector<double> su(n), sv(n);
+    for (std::size_t c = 0; c < n; ++c) {
+      su[c] = bu_[c] - mesh_.V[c] * gp[c].x();
+      sv[c] = bv_[c] - mesh_.V[c] * gp[c].y();
+    }
+    solve_momentum(u_, su, rep.momentum_sweeps);
+    solve_momentum(v_, sv, rep.momentum_sweeps);
+  }
+
+  // pressure solves only see rAU; with no fixed-pressure face the level is pinned at cell 0
+  bool has_fixed_p = false;
+  for (const auto& b : bfaces_) has_fixed_p = has_fixed_p || b.kind == FlowBoundary::Kind::kPressureOutlet;
+
+  std::vector<double> rAU(n), hu(n), hv(n), phi_star(phi_.size()), bphi_star(bphi_.size()), rhs(n);
+  FaceMatrix A;
+  A.resize(mesh_);
+  std::vector<double> face_coef(phi_.size()), bface_coef(bphi_.size(), 0.0);
+  for (int corr = 0; corr < s_.correctors; ++corr) {
+    const bool final_corr = corr + 1 == s_.correctors;
+    // HbyA = (b − Σ a_N u_N) / a_P
+    for (std::size_t c = 0; c < n; ++c) {
+      double su = bu_[c], sv = bv_[c];
+      for (const auto& [f, sign] : cell_faces_[c]) {
+        const auto fi = std::size_t(f);
+        const std::size_t o = sign > 0 ? std::size_t(mesh_.neighbour[fi]) : std::size_t(mesh_.owner[fi]);
+        const double a = sign > 0 ? aN_owner_[fi] : aN_neigh_[fi];
+        su -= a * u_[o];
+        sv -= a * v_[o];
+      }
+      hu[c] = su / aP_[c];
+      hv[c] = sv / aP_[c];
+      rAU[c] = mesh_.V[c] / aP_[c];
+    }
+    // Rhie–Chow flux with the time-step-consistent correction
+    for (std::size_t f = 0; f < phi_.size(); ++f) {
+      const auto P = std::size_t(mesh_.owner[f]), N = std::size_t(mesh_.neighbour[f]);
+      const double w = mesh_.w[f];
+      const Vec& S = mesh_.Sf[f];
+      const double rAUf = w * rAU[P] + (1 - w) * rAU[N];
+      double flux = (w * hu[P] + (1 - w) * hu[N]) * S.x() + (w * hv[P] + (1 - w) * hv[N]) * S.y();
+      const double c_old = bdf2 ? 2.0 : 1.0, c_old2 = bdf2 ? -0.5 : 0.0;
+      const double u_old_f = c_old * (w * u0_[P] + (1 - w) * u0_[N]) + c_old2 * (w * u00_[P] + (1 - w) * u00_[N]);
+      const double v_old_f = c_old * (w * v0_[P] + (1 - w) * v0_[N]) + c_old2 * (w * v00_[P] + (1 - w) * v00_[N]);
+      flux += rAUf / dt * ((c_old * phi0_[f] + c_old2 * phi00_[f]) - (u_old_f * S.x() + v_old_f * S.y()));
+      phi_star[f] = flux;
+      face_coef[f] = rAUf * S.squaredNorm() / S.dot(mesh_.d[f]);
+    }
+    for (std::size_t k = 0; k < bfaces_.size(); ++k) {
+      const auto& b = bfaces_[k];
+      const auto P = std::size_t(b.cell);
+      switch (b.kind) {
+        case FlowBoundary::Kind::kVelocityInlet: bphi_star[k] = b.U.dot(b.Sf); break;
+        case FlowBoundary::Kind::kWall:
+        case FlowBoundary::Kind::kSlipWall: bphi_star[k] = 0; break;
+        default:
+          bphi_star[k] = hu[P] * b.Sf.x() + hv[P] * b.Sf.y();
+          bface_coef[k] = rAU[P] * b.Sf.norm() / b.d;
+      }
+    }
+    // −∇·(rAU ∇p) = −∇·φ*  (SPD form)
+    std::fill(A.diag.begin(), A.diag.end(), 0.0);
+    std::fill(rhs.begin(), rhs.end(), 0.0);
+    for (std::size_t f = 0; f < phi_.size(); ++f) {
+      const auto P = std::size_t(mesh_.owner[f]), N = std::size_t(mesh_.neighbour[f]);
+      A.diag[P] += face_coef[f];
+      A.diag[N] += face_coef[f];
+      A.off[f] = -face_coef[f];
+      rhs[P] -= phi_star[f];
+      rhs[N] += phi_star[f];
+    }
+    for (std::size_t k = 0; k < bfaces_.size(); ++k) {
+      const auto P = std::size_t(bfaces_[k].cell);
+      rhs[P] -= bphi_star[k];
+      if (bfaces_[k].kind == FlowBoundary::Kind::kPressureOutlet) {
+        A.diag[P] += bface_coef[k];
+        rhs[P] += bface_coef[k] * bfaces_[k].p;
+      }
+    }
+    if (!has_fixed_p) {
+      // pin cell 0 to its current value, keeping the matrix symmetric
+      const double p_ref = p_[0];
+      for (const auto& [f, sign] : cell_faces_[0]) {
+        const auto fi = std::size_t(f);
+        const std::size_t o = sign > 0 ? std::size_t(mesh_.neighbour[fi]) : std::size_t(mesh_.owner[fi]);
+        rhs[o] -= A.off[fi] * p_ref;
+        A.off[fi] = 0;
+      }
+      A.diag[0] = 1;
+      rhs[0] = p_ref;
+    }
+    const LinearSolveReport lr =
+        psolver_->solve(A, rhs, p_, final_corr ? s_.pressure.tolerance : s_.pressure_tolerance_nonfinal);
+    rep.pressure_iterations += lr.iterations;
+    rep.pressure_residual = lr.final_residual;
+    // conservative flux and cell velocity corrections
+    for (std::size_t f = 0; f < phi_.size(); ++f) {
+      const auto P = std::size_t(mesh_.owner[f]), N = std::size_t(mesh_.neighbour[f]);
+      phi_[f] = phi_star[f] - face_coef[f] * (p_[N] - p_[P]);
+    }
+    for (std::size_t k = 0; k < bfaces_.size(); ++k) {
+      const auto& b = bfaces_[k];
+      bphi_[k] = b.kind == FlowBoundary::Kind::kPressureOutlet
+                     ? bphi_star[k] - bface_coef[k] * (b.p - p_[std::size_t(b.cell)])
+                     : bphi_star[k];
+    }
+    pressure_gradient(gp);
+    for (std::size_t c = 0; c < n; ++c) {
+      u_[c] = hu[c] - rAU[c] * gp[c].x();
+      v_[c] = hv[c] - rAU[c] * gp[c].y();
+    }
+  }
+  ++steps_;
+  t_ += dt;
+  update_gradients();
+
+  // diagnostics
+  std::vector<double> div(n, 0.0), outflow(n, 0.0);
+  for (std::size_t f = 0; f < phi_.size(); ++f) {
+    const auto P = std::size_t(mesh_.owner[f]), N = std::size_t(mesh_.neighbour[f]);
+    div[P] += phi_[f];
+    div[N] -= phi_[f];
+    outflow[P] += std::abs(phi_[f]);
+    outflow[N] += std::abs(phi_[f]);
+  }
+  for (std::size_t k = 0; k < bfaces_.size(); ++k) {
+    div[std::size_t(bfaces_[k].cell)] += bphi_[k];
+    outflow[std::size_t(bfaces_[k].cell)] += std::abs(bphi_[k]);
+  }
+  double cont = 0;
+  for (std::size_t c = 0; c < n; ++c) {
+    cont += std::abs(div[c]);
+    rep.max_courant = std::max(rep.max_courant, 0.5 * outflow[c] * dt / mesh_.V[c]);
+    if (!std::isfinite(u_[c]) || !std::isfinite(v_[c]) || !std::isfinite(p_[c])) rep.finite = false;
+  }
+  rep.continuity_error = cont;
+  rep.time_s = t_;
+  return rep;
+}
+
+}  // namespace panto::hifi

@@ -1,0 +1,117 @@
+// Incompressible Navier–Stokes on a face-based mesh (mesh.h): cell-centred collocated finite
+// volumes, BDF2 in time (implicit Euler on the first step), PISO pressure–velocity coupling.
+//
+//   ∂u/∂t + ∇·(φ u) − ∇·(ν_eff ∇u) = −∇p        (p is kinematic pressure, m²/s²)
+//   ∇·u = 0
+//
+// Per step: the momentum matrix a_P u_P + Σ a_N u_N = b_P is assembled with the convecting
+// flux extrapolated to the new time level (2φⁿ − φⁿ⁻¹, keeping second order in time),
+// upwind implicit convection with a deferred correction to linear-upwind or central,
+// over-relaxed implicit diffusion with an explicit non-orthogonal correction. The optional
+// predictor solves it with the old pressure gradient. Each PISO corrector then forms
+// HbyA = (b − Σ a_N u_N)/a_P, the Rhie–Chow face flux φ* = (HbyA)_f·S_f plus the
+// time-step-consistent correction (rAU_f/Δt)[(2φⁿ − ½φⁿ⁻¹) − (2uⁿ − ½uⁿ⁻¹)_f·S_f] (the
+// BDF2 form of OpenFOAM's ddtCorr), solves ∇·(rAU ∇p) = ∇·φ* (rAU = V/a_P, two-point
+// face gradient), and corrects φ = φ* − rAU_f ∇p·S_f (exactly conservative) and
+// u = HbyA − rAU ∇p.
+#pragma once
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "hifi/mesh.h"
+#include "hifi/pressure_solver.h"
+
+namespace panto::hifi {
+
+/// Boundary condition of a patch.
+struct FlowBoundary {
+  enum class Kind {
+    kVelocityInlet,   ///< U fixed, ∂p/∂n = 0
+    kPressureOutlet,  ///< p fixed, ∂U/∂n = 0
+    kWall,            ///< no-slip: U = wall velocity, ∂p/∂n = 0
+    kSlipWall,        ///< U·n = 0, zero shear, ∂p/∂n = 0
+    kFarfield,        ///< inflow faces (U∞·n < 0) as an inlet, outflow faces as an outlet
+  };
+  Kind kind = Kind::kWall;
+  Eigen::Vector2d U_mps = Eigen::Vector2d::Zero();
+  double p_m2ps2 = 0;
+};
+
+enum class ConvectionScheme { kUpwind, kLinearUpwind, kCentral };
+
+struct FlowSettings {
+  double nu_m2ps = 1e-5;  ///< kinematic viscosity
+  double dt_s = 1e-3;
+  int correctors = 2;     ///< PISO correctors per step
+  bool momentum_predictor = true;
+  ConvectionScheme convection = ConvectionScheme::kLinearUpwind;
+  int momentum_sweeps = 50;          ///< symmetric Gauss–Seidel sweeps, at most
+  double momentum_tolerance = 1e-8;  ///< relative residual of the momentum solve
+  PressureSolverSettings pressure;
+  double pressure_tolerance_nonfinal = 1e-3;  ///< relative tolerance of non-final correctors
+};
+
+struct StepReport {
+  double time_s = 0;
+  double max_courant = 0;
+  double continuity_error = 0;  ///< Σ|∇·φ| V-weighted after the last corrector, 1/s
+  int pressure_iterations = 0;
+  double pressure_residual = 0;
+  int momentum_sweeps = 0;
+  bool finite = true;
+};
+
+class FlowSolver {
+ public:
+  FlowSolver(const Mesh& mesh, FlowSettings settings, std::map<std::string, FlowBoundary> boundaries);
+  ~FlowSolver();
+
+  /// Sets u, p and consistent face fluxes (interpolated u·S); both old levels equal.
+  void initialise(const std::function<Eigen::Vector2d(const Eigen::Vector2d&)>& U,
+                  const std::function<double(const Eigen::Vector2d&)>& p);
+  StepReport step();
+
+  double time_s() const { return t_; }
+  const std::vector<double>& u() const { return u_; }
+  const std::vector<double>& v() const { return v_; }
+  const std::vector<double>& p() const { return p_; }
+  const std::vector<double>& face_flux() const { return phi_; }
+  const Mesh& mesh() const { return mesh_; }
+  /// Extra (eddy) viscosity per cell added to ν; empty = none. Set by a turbulence model.
+  void set_eddy_viscosity(const std::vector<double>& nu_t) { nu_t_ = nu_t; }
+  /// Velocity gradients of the last step (per cell: du/dx, du/dy, dv/dx, dv/dy).
+  const std::vector<Eigen::Matrix2d>& velocity_gradient() const { return grad_U_; }
+
+ private:
+  struct BoundaryFace;
+  void build_boundary_faces();
+  void update_gradients();
+  void assemble_momentum(const std::vector<double>& phi_conv);
+  void solve_momentum(std::vector<double>& x, const std::vector<double>& src, int& sweeps);
+  void pressure_gradient(std::vector<Eigen::Vector2d>& g) const;
+  double boundary_pressure(const BoundaryFace& b) const;
+  Eigen::Vector2d boundary_velocity(const BoundaryFace& b, const Eigen::Vector2d& uP) const;
+
+  const Mesh& mesh_;
+  FlowSettings s_;
+  std::map<std::string, FlowBoundary> bc_;
+  std::unique_ptr<PressureSolver> psolver_;
+  double t_ = 0;
+  int steps_ = 0;
+  std::vector<double> u_, v_, p_, u0_, v0_, u00_, v00_;
+  std::vector<double> phi_, phi0_, phi00_;  // internal faces
+  std::vector<BoundaryFace> bfaces_;
+  std::vector<double> bphi_, bphi0_, bphi00_;  // boundary faces
+  std::vector<double> nu_t_;
+  std::vector<Eigen::Matrix2d> grad_U_;
+  // momentum matrix
+  std::vector<double> aP_, aN_owner_, aN_neigh_;  // a_PN seen from owner row, a_NP from neighbour row
+  std::vector<double> bu_, bv_;                   // sources without the pressure gradient
+  std::vector<std::vector<std::pair<int, int>>> cell_faces_;  // (face, +1 owner / −1 neighbour)
+};
+
+}  // namespace panto::hifi

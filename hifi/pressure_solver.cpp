@@ -1,0 +1,200 @@
+#include "hifi/pressure_solver.h"
+
+#include <mpi.h>
+
+#include <HYPRE.h>
+#include <HYPRE_parcsr_ls.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <mutex>
+#include <stdexcept>
+
+namespace panto::hifi {
+
+void FaceMatrix::multiply(const Mesh& m, const std::vector<double>& x, std::vector<double>& y) const {
+  y.resize(x.size());
+  for (int c = 0; c < m.n_cells; ++c) y[std::size_t(c)] = diag[std::size_t(c)] * x[std::size_t(c)];
+  for (int f = 0; f < m.n_faces(); ++f) {
+    const auto P = std::size_t(m.owner[std::size_t(f)]), N = std::size_t(m.neighbour[std::size_t(f)]);
+    y[P] += off[std::size_t(f)] * x[N];
+    y[N] += off[std::size_t(f)] * x[P];
+  }
+}
+
+void ensure_hypre_initialised() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    int init = 0;
+    MPI_Initialized(&init);
+    if (!init) {
+      int provided = 0;
+      MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
+      std::atexit([] {
+        int fin = 0;
+        MPI_Finalized(&fin);
+        if (!fin) {
+          HYPRE_Finalize();
+          MPI_Finalize();
+        }
+      });
+    }
+    HYPRE_Init();
+  });
+}
+
+struct PressureSolver::Impl {
+  const Mesh& mesh;
+  PressureSolverSettings s;
+  // CSR structure: row c holds the diagonal first, then its neighbours.
+  std::vector<HYPRE_Int> ncols, rows, cols;
+  std::vector<std::size_t> row_start;
+  std::vector<std::size_t> pos_owner, pos_neigh;  // value slots of a_PN in row P and a_NP in row N
+  std::vector<double> values;
+  HYPRE_Solver amg = nullptr, pcg = nullptr;
+  HYPRE_IJMatrix A_ij = nullptr;
+  int solves = 0;
+
+  Impl(const Mesh& m, PressureSolverSettings st) : mesh(m), s(st) {
+    const int n = m.n_cells;
+    std::vector<int> count(std::size_t(n), 1);
+    for (int f = 0; f < m.n_faces(); ++f) {
+      ++count[std::size_t(m.owner[std::size_t(f)])];
+      ++count[std::size_t(m.neighbour[std::size_t(f)])];
+    }
+    row_start.assign(std::size_t(n) + 1, 0);
+    for (int c = 0; c < n; ++c) row_start[std::size_t(c) + 1] = row_start[std::size_t(c)] + std::size_t(count[std::size_t(c)]);
+    cols.assign(row_start.back(), 0);
+    std::vector<std::size_t> fill(static_cast<std::size_t>(n));
+    for (int c = 0; c < n; ++c) {
+      cols[row_start[std::size_t(c)]] = c;
+      fill[std::size_t(c)] = row_start[std::size_t(c)] + 1;
+    }
+    pos_owner.resize(std::size_t(m.n_faces()));
+    pos_neigh.resize(std::size_t(m.n_faces()));
+    for (int f = 0; f < m.n_faces(); ++f) {
+      const auto P = std::size_t(m.owner[std::size_t(f)]), N = std::size_t(m.neighbour[std::size_t(f)]);
+      pos_owner[std::size_t(f)] = fill[P];
+      cols[fill[P]++] = HYPRE_Int(N);
+      pos_neigh[std::size_t(f)] = fill[N];
+      cols[fill[N]++] = HYPRE_Int(P);
+    }
+    ncols.resize(std::size_t(n));
+    rows.resize(std::size_t(n));
+    for (int c = 0; c < n; ++c) {
+      ncols[std::size_t(c)] = HYPRE_Int(count[std::size_t(c)]);
+      rows[std::size_t(c)] = c;
+    }
+    values.assign(cols.size(), 0.0);
+  }
+
+  void destroy_solvers() {
+    if (pcg) HYPRE_ParCSRPCGDestroy(pcg);
+    if (amg) HYPRE_BoomerAMGDestroy(amg);
+    if (A_ij) HYPRE_IJMatrixDestroy(A_ij);
+    pcg = amg = nullptr;
+    A_ij = nullptr;
+  }
+  ~Impl() { destroy_solvers(); }
+};
+
+PressureSolver::PressureSolver(const Mesh& mesh, PressureSolverSettings settings)
+    : impl_(std::make_unique<Impl>(mesh, settings)) {
+  ensure_hypre_initialised();
+}
+
+PressureSolver::~PressureSolver() = default;
+
+LinearSolveReport PressureSolver::solve(const FaceMatrix& A, const std::vector<double>& b,
+                                        std::vector<double>& x, double rel_tol) {
+  Impl& im = *impl_;
+  const Mesh& m = im.mesh;
+  const int n = m.n_cells;
+  LinearSolveReport rep;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int c = 0; c < n; ++c) im.values[im.row_start[std::size_t(c)]] = A.diag[std::size_t(c)];
+  for (int f = 0; f < m.n_faces(); ++f) {
+    im.values[im.pos_owner[std::size_t(f)]] = A.off[std::size_t(f)];
+    im.values[im.pos_neigh[std::size_t(f)]] = A.off[std::size_t(f)];
+  }
+  const bool rebuild = im.solves % std::max(1, im.s.reuse_setup_steps) == 0 || !im.pcg;
+  if (rebuild) im.destroy_solvers();
+  if (!im.A_ij) {
+    HYPRE_IJMatrixCreate(MPI_COMM_SELF, 0, n - 1, 0, n - 1, &im.A_ij);
+    HYPRE_IJMatrixSetObjectType(im.A_ij, HYPRE_PARCSR);
+    HYPRE_IJMatrixSetRowSizes(im.A_ij, im.ncols.data());
+    HYPRE_IJMatrixInitialize(im.A_ij);
+  } else {
+    HYPRE_IJMatrixInitialize(im.A_ij);
+  }
+  HYPRE_IJMatrixSetValues(im.A_ij, n, im.ncols.data(), im.rows.data(), im.cols.data(), im.values.data());
+  HYPRE_IJMatrixAssemble(im.A_ij);
+  HYPRE_ParCSRMatrix A_par;
+  HYPRE_IJMatrixGetObject(im.A_ij, reinterpret_cast<void**>(&A_par));
+
+  HYPRE_IJVector b_ij, x_ij;
+  HYPRE_IJVectorCreate(MPI_COMM_SELF, 0, n - 1, &b_ij);
+  HYPRE_IJVectorSetObjectType(b_ij, HYPRE_PARCSR);
+  HYPRE_IJVectorInitialize(b_ij);
+  HYPRE_IJVectorSetValues(b_ij, n, im.rows.data(), b.data());
+  HYPRE_IJVectorAssemble(b_ij);
+  HYPRE_IJVectorCreate(MPI_COMM_SELF, 0, n - 1, &x_ij);
+  HYPRE_IJVectorSetObjectType(x_ij, HYPRE_PARCSR);
+  HYPRE_IJVectorInitialize(x_ij);
+  HYPRE_IJVectorSetValues(x_ij, n, im.rows.data(), x.data());
+  HYPRE_IJVectorAssemble(x_ij);
+  HYPRE_ParVector b_par, x_par;
+  HYPRE_IJVectorGetObject(b_ij, reinterpret_cast<void**>(&b_par));
+  HYPRE_IJVectorGetObject(x_ij, reinterpret_cast<void**>(&x_par));
+
+  double bnorm = 0;
+  for (double v : b) bnorm += v * v;
+  bnorm = std::sqrt(bnorm);
+  const double tol = rel_tol > 0 ? rel_tol : im.s.tolerance;
+  if (bnorm == 0) {
+    std::fill(x.begin(), x.end(), 0.0);
+    rep.converged = true;
+  } else {
+    const auto ts = std::chrono::steady_clock::now();
+    if (rebuild) {
+      HYPRE_BoomerAMGCreate(&im.amg);
+      HYPRE_BoomerAMGSetCoarsenType(im.amg, 10);  // HMIS
+      HYPRE_BoomerAMGSetInterpType(im.amg, 6);    // extended+i
+      HYPRE_BoomerAMGSetRelaxType(im.amg, 8);     // hybrid symmetric Gauss–Seidel
+      HYPRE_BoomerAMGSetNumSweeps(im.amg, 1);
+      HYPRE_BoomerAMGSetStrongThreshold(im.amg, 0.25);
+      HYPRE_BoomerAMGSetAggNumLevels(im.amg, 1);
+      HYPRE_BoomerAMGSetMaxIter(im.amg, 1);
+      HYPRE_BoomerAMGSetTol(im.amg, 0.0);
+      HYPRE_BoomerAMGSetPrintLevel(im.amg, 0);
+      HYPRE_ParCSRPCGCreate(MPI_COMM_SELF, &im.pcg);
+      HYPRE_PCGSetTwoNorm(im.pcg, 1);
+      HYPRE_PCGSetPrintLevel(im.pcg, 0);
+      HYPRE_PCGSetPrecond(im.pcg, reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSolve),
+                          reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSetup), im.amg);
+    }
+    HYPRE_PCGSetTol(im.pcg, tol);
+    HYPRE_PCGSetMaxIter(im.pcg, im.s.max_iterations);
+    if (rebuild) HYPRE_ParCSRPCGSetup(im.pcg, A_par, b_par, x_par);
+    const auto te = std::chrono::steady_clock::now();
+    HYPRE_ParCSRPCGSolve(im.pcg, A_par, b_par, x_par);
+    HYPRE_Int its = 0;
+    HYPRE_PCGGetNumIterations(im.pcg, &its);
+    double res = 0;
+    HYPRE_PCGGetFinalRelativeResidualNorm(im.pcg, &res);
+    rep.iterations = int(its);
+    rep.final_residual = res;
+    rep.converged = res <= tol * 1.0001;
+    HYPRE_IJVectorGetValues(x_ij, n, im.rows.data(), x.data());
+    rep.setup_s = std::chrono::duration<double>(te - ts).count();
+    rep.solve_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - te).count();
+  }
+  HYPRE_IJVectorDestroy(b_ij);
+  HYPRE_IJVectorDestroy(x_ij);
+  ++im.solves;
+  (void)t0;
+  return rep;
+}
+
+}  // namespace panto::hifi

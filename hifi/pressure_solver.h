@@ -1,0 +1,62 @@
+// The pressure-equation solver: a symmetric matrix on the mesh's face graph solved by
+// conjugate gradients preconditioned with one hypre BoomerAMG V-cycle (HMIS coarsening,
+// extended+i interpolation, hybrid symmetric Gauss–Seidel, strong threshold 0.25 — the
+// settings measured in HIFI_NOTES.md §3: ≈ 1 µs per unknown per solve on one core). The AMG
+// hierarchy can be kept across solves while the matrix changes slowly (it stays a valid
+// preconditioner for CG as long as it is SPD).
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "hifi/mesh.h"
+
+namespace panto::hifi {
+
+/// A = diag + off-diagonal entries a_PN = a_NP, one per internal face: (A x)_P = diag_P x_P +
+/// Σ_faces off_f x_other.
+struct FaceMatrix {
+  std::vector<double> diag;
+  std::vector<double> off;
+  void resize(const Mesh& m) {
+    diag.assign(std::size_t(m.n_cells), 0.0);
+    off.assign(std::size_t(m.n_faces()), 0.0);
+  }
+  /// y = A x
+  void multiply(const Mesh& m, const std::vector<double>& x, std::vector<double>& y) const;
+};
+
+struct LinearSolveReport {
+  int iterations = 0;
+  double initial_residual = 0;  ///< ‖b − A x0‖ / ‖b‖ (0 when b = 0)
+  double final_residual = 0;    ///< relative to ‖b‖
+  bool converged = false;
+  double setup_s = 0, solve_s = 0;
+};
+
+struct PressureSolverSettings {
+  double tolerance = 1e-8;      ///< relative residual of the final corrector
+  int max_iterations = 200;
+  int reuse_setup_steps = 1;    ///< rebuild the AMG hierarchy every n solves (1 = always)
+};
+
+class PressureSolver {
+ public:
+  PressureSolver(const Mesh& mesh, PressureSolverSettings settings);
+  ~PressureSolver();
+  PressureSolver(const PressureSolver&) = delete;
+  PressureSolver& operator=(const PressureSolver&) = delete;
+
+  /// Solves A x = b from the initial guess in x. `relative_tolerance` ≤ 0 uses the settings'.
+  LinearSolveReport solve(const FaceMatrix& A, const std::vector<double>& b, std::vector<double>& x,
+                          double relative_tolerance = 0);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// MPI and hypre are initialised once per process (MPI as a singleton, no mpirun needed).
+void ensure_hypre_initialised();
+
+}  // namespace panto::hifi

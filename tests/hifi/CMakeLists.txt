@@ -1,0 +1,7 @@
+set(PANTO_HIFI_TESTS mesh_test.cpp pressure_solver_test.cpp flow_solver_test.cpp)
+foreach(optional grid_gen_test.cpp polygon_test.cpp)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${optional})
+    list(APPEND PANTO_HIFI_TESTS ${optional})
+  endif()
+endforeach()
+panto_test(hifi_tests LABEL hifi LIBS panto::hifi SOURCES ${PANTO_HIFI_TESTS})
