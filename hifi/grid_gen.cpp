@@ -148,6 +148,11 @@ Vec corner(const StructuredBlock& b, int i, int j, int k) {
   return b.node(i + di[k], j + dj[k]);
 }
 
+// End-tangent lengths of the O-grid i-lines as fractions of |Q − P|. Full-length tangents
+// keep neighbouring lines parallel far from the wall, which concentrates a corner's fan in one
+// cell; these shorter ones gave the smallest growth ratios over square and bar sections.
+constexpr double kWallTangent = 0.4, kOuterTangent = 0.5;
+
 // Point at chord arclength s along the closed curve through pts (cum: cumulative chord lengths,
 // cum[n] = total), by Catmull–Rom interpolation with chord-length tangents.
 Vec closed_curve_at(const std::vector<Vec>& pts, const std::vector<double>& cum, double s) {
@@ -389,7 +394,7 @@ OGrid o_grid(const Polygon& body_in, int n_around, int n_radial, double first_ce
     const Vec e_r(std::cos(theta), std::sin(theta));
     const Vec Q = c + outer_radius_m * e_r;
     const double L = (Q - P).norm();
-    const ArclengthParam line(Hermite{P, L * wall.outward_normal_at(-i), Q, L * e_r});
+    const ArclengthParam line(Hermite{P, kWallTangent * L * wall.outward_normal_at(-i), Q, kOuterTangent * L * e_r});
     const double S = line.total();
     if (!(first_cell_height_m * n_radial < S))
       throw InputError("o_grid.first_cell_height_m", num(first_cell_height_m),

@@ -100,13 +100,17 @@ struct OGrid {
 /// n_radial on the circle of outer_radius_m about the body's area centroid.
 ///
 /// Method (algebraic): the body is resampled by arclength to n_around nodes keeping its sharp
-/// corners; outer node i sits at the same fraction of the circle's circumference as wall node
-/// i of the body's, starting at the polar angle of wall node 0. Each i-line is the cubic
-/// Hermite curve from wall node P (tangent L n, n = Polygon::outward_normal_at) to outer node Q
-/// (tangent L e_r, e_r radial), L = |Q − P|, so it leaves the wall orthogonally (the bisector
-/// at a corner, which makes the lines fan out) and meets the far field radially. Nodes are at
-/// arclengths of a geometric distribution along the curve with first size
-/// first_cell_height_m, so the first cell height is exact along every line.
+/// corners; i runs clockwise around the body (so that cells are counter-clockwise with j
+/// outward) and wall node 0 is the first sharp corner. Outer node i sits at the same fraction
+/// of the circle's circumference as wall node i of the body's, starting at the polar angle of
+/// wall node 0. Each i-line is the cubic Hermite curve from wall node P (tangent along
+/// n = Polygon::outward_normal_at, the bisector at a corner) to outer node Q (tangent along
+/// e_r, radial), so it leaves the wall orthogonally and meets the far field radially. Nodes
+/// are at arclengths of a geometric distribution along the curve with first size
+/// first_cell_height_m. Each layer j ≥ 1 is then redistributed along itself toward the wall's
+/// arclength fractions, by a weight d/(d + Δ) of its height d over the mean wall spacing Δ:
+/// this fans the lines at convex corners, and leaves near-wall layers (d ≪ Δ) orthogonal.
+/// The first cell height is first_cell_height_m up to that small shift.
 ///
 /// Range: bodies star-shaped about their centroid with outer_radius_m a few body sizes; the
 /// result is checked and InputError is thrown if any cell is inverted (strongly concave
