@@ -80,6 +80,10 @@ class FlowSolver {
   const std::vector<double>& v() const { return v_; }
   const std::vector<double>& p() const { return p_; }
   const std::vector<double>& face_flux() const { return phi_; }
+  /// Fluxes through the boundary faces, patch by patch in mesh order (outward positive).
+  const std::vector<double>& boundary_flux() const { return bphi_; }
+  int completed_steps() const { return steps_; }
+  double dt_s() const { return s_.dt_s; }
   const Mesh& mesh() const { return mesh_; }
   /// Extra (eddy) viscosity per cell added to ν; empty = none. Set by a turbulence model.
   void set_eddy_viscosity(const std::vector<double>& nu_t) { nu_t_ = nu_t; }

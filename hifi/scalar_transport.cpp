@@ -1,0 +1,145 @@
+#include "hifi/scalar_transport.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace panto::hifi {
+
+ScalarTransport::ScalarTransport(const Mesh& mesh, std::vector<ScalarBoundary> patch_bc, double floor)
+    : m_(mesh), bc_(std::move(patch_bc)), floor_(floor) {
+  if (bc_.size() != m_.patches.size())
+    throw std::invalid_argument("ScalarTransport: one boundary condition per patch expected");
+  cell_faces_.assign(std::size_t(m_.n_cells), {});
+  for (int f = 0; f < m_.n_faces(); ++f) {
+    cell_faces_[std::size_t(m_.owner[std::size_t(f)])].push_back({f, +1});
+    cell_faces_[std::size_t(m_.neighbour[std::size_t(f)])].push_back({f, -1});
+  }
+  initialise(floor);
+}
+
+void ScalarTransport::initialise(double value) { initialise(std::vector<double>(std::size_t(m_.n_cells), value)); }
+
+void ScalarTransport::initialise(const std::vector<double>& values) {
+  x_ = x0_ = x00_ = values;
+}
+
+double ScalarTransport::boundary_value(std::size_t p, std::size_t k, double flux) const {
+  const auto& b = bc_[p];
+  const double xP = x_[std::size_t(m_.patches[p].cell[k])];
+  switch (b.kind) {
+    case ScalarBoundary::Kind::kFixedValue: return b.value;
+    case ScalarBoundary::Kind::kInletOutlet: return flux < 0 ? b.value : xP;
+    default: return xP;
+  }
+}
+
+void ScalarTransport::gradient(std::vector<Eigen::Vector2d>& g) const {
+  g.assign(std::size_t(m_.n_cells), Eigen::Vector2d::Zero());
+  for (int f = 0; f < m_.n_faces(); ++f) {
+    const auto P = std::size_t(m_.owner[std::size_t(f)]), N = std::size_t(m_.neighbour[std::size_t(f)]);
+    const double w = m_.w[std::size_t(f)];
+    const double xf = w * x_[P] + (1 - w) * x_[N];
+    g[P] += xf * m_.Sf[std::size_t(f)];
+    g[N] -= xf * m_.Sf[std::size_t(f)];
+  }
+  for (std::size_t p = 0; p < m_.patches.size(); ++p)
+    for (std::size_t k = 0; k < m_.patches[p].size(); ++k)
+      g[std::size_t(m_.patches[p].cell[k])] += boundary_value(p, k, 0.0) * m_.patches[p].Sf[k];
+  for (int c = 0; c < m_.n_cells; ++c) g[std::size_t(c)] /= m_.V[std::size_t(c)];
+}
+
+int ScalarTransport::step(double dt, bool bdf2, const std::vector<double>& phi,
+                          const std::vector<std::vector<double>>& bphi, const std::vector<double>& gamma,
+                          const std::vector<double>& Su, const std::vector<double>& Sp,
+                          const std::vector<char>* fixed, const std::vector<double>* fixed_value) {
+  const auto n = std::size_t(m_.n_cells);
+  x00_ = x0_;
+  x0_ = x_;
+  std::vector<double> aP(n, 0.0), b(n, 0.0), aO(std::size_t(m_.n_faces())), aN(std::size_t(m_.n_faces()));
+  for (std::size_t c = 0; c < n; ++c) {
+    const double V = m_.V[c];
+    if (bdf2) {
+      aP[c] += 1.5 * V / dt;
+      b[c] += V / dt * (2 * x0_[c] - 0.5 * x00_[c]);
+    } else {
+      aP[c] += V / dt;
+      b[c] += V / dt * x0_[c];
+    }
+    aP[c] -= std::min(0.0, Sp[c]) * V;
+    b[c] += Su[c] * V;
+  }
+  for (int f = 0; f < m_.n_faces(); ++f) {
+    const auto fi = std::size_t(f);
+    const auto P = std::size_t(m_.owner[fi]), N = std::size_t(m_.neighbour[fi]);
+    const double F = phi[fi];
+    const Eigen::Vector2d& S = m_.Sf[fi];
+    const double w = m_.w[fi];
+    const double D = (w * gamma[P] + (1 - w) * gamma[N]) * S.squaredNorm() / S.dot(m_.d[fi]);
+    aP[P] += std::max(F, 0.0) + D;
+    aP[N] += std::max(-F, 0.0) + D;
+    aO[fi] = -std::max(-F, 0.0) - D;
+    aN[fi] = -std::max(F, 0.0) - D;
+    // conservative form: subtract the cell's net outflow so that a uniform field stays uniform
+  }
+  std::vector<double> net(n, 0.0);
+  for (int f = 0; f < m_.n_faces(); ++f) {
+    net[std::size_t(m_.owner[std::size_t(f)])] += phi[std::size_t(f)];
+    net[std::size_t(m_.neighbour[std::size_t(f)])] -= phi[std::size_t(f)];
+  }
+  for (std::size_t p = 0; p < m_.patches.size(); ++p) {
+    const Patch& pt = m_.patches[p];
+    for (std::size_t k = 0; k < pt.size(); ++k) {
+      const auto P = std::size_t(pt.cell[k]);
+      const double F = bphi[p][k];
+      net[P] += F;
+      const auto& bc = bc_[p];
+      const bool fixed_face = bc.kind == ScalarBoundary::Kind::kFixedValue ||
+                              (bc.kind == ScalarBoundary::Kind::kInletOutlet && F < 0);
+      if (F >= 0) {
+        aP[P] += F;
+      } else {
+        b[P] -= F * (fixed_face ? bc.value : x_[P]);
+        if (!fixed_face) aP[P] += F;  // zero gradient inflow: face value = x_P
+      }
+      if (bc.kind == ScalarBoundary::Kind::kFixedValue) {
+        const double d = std::max(1e-300, (pt.Cf[k] - m_.C[P]).dot(pt.Sf[k].normalized()));
+        const double D = gamma[P] * pt.Sf[k].norm() / d;
+        aP[P] += D;
+        b[P] += D * bc.value;
+      }
+    }
+  }
+  // −(∇·F) φ_P keeps the equation conservative for fluxes that are not exactly solenoidal
+  for (std::size_t c = 0; c < n; ++c) aP[c] -= net[c];
+  for (std::size_t c = 0; c < n; ++c) aP[c] = std::max(aP[c], 1e-300);
+
+  int sweeps = 0;
+  double r0 = -1;
+  for (int it = 0; it < 100; ++it) {
+    double res = 0, norm = 0;
+    auto relax = [&](std::size_t c) {
+      if (fixed && (*fixed)[c]) {
+        x_[c] = (*fixed_value)[c];
+        return;
+      }
+      double s = b[c];
+      for (const auto& [f, sign] : cell_faces_[c]) {
+        const auto fi = std::size_t(f);
+        s -= sign > 0 ? aO[fi] * x_[std::size_t(m_.neighbour[fi])] : aN[fi] * x_[std::size_t(m_.owner[fi])];
+      }
+      const double xn = std::max(floor_, s / aP[c]);
+      res += std::abs(xn - x_[c]) * aP[c];
+      norm += std::abs(b[c]);
+      x_[c] = xn;
+    };
+    for (std::size_t c = 0; c < n; ++c) relax(c);
+    for (std::size_t c = n; c-- > 0;) relax(c);
+    ++sweeps;
+    if (r0 < 0) r0 = std::max(res, 1e-300);
+    if (res <= 1e-10 * std::max(norm, 1e-300) || res <= 1e-4 * r0) break;
+  }
+  return sweeps;
+}
+
+}  // namespace panto::hifi

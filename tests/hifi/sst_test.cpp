@@ -1,0 +1,52 @@
+#include "hifi/sst.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "test_grids.h"
+
+namespace panto::hifi {
+namespace {
+
+using Vec = Eigen::Vector2d;
+
+// Decay of homogeneous turbulence at rest: with no walls (F1 = 0, β = β2) and no shear,
+//   dω/dt = −β2 ω²   → ω = ω0 / (1 + β2 ω0 t)
+//   dk/dt = −β* k ω  → k = k0 (1 + β2 ω0 t)^(−β*/β2)
+TEST(Sst, DecayOfTurbulenceAtRestMatchesTheClosedForm) {
+  const Mesh m = assemble_mesh({testing::uniform_block(0, 1, 0, 1, 8, 8, {"periodic", "periodic", "periodic", "periodic"})});
+  FlowSettings s;
+  s.dt_s = 0.01;
+  s.nu_m2ps = 1e-5;
+  FlowSolver flow(m, s, {});
+  flow.initialise([](const Vec&) { return Vec::Zero(); }, [](const Vec&) { return 0.0; });
+  SstInlet inlet;
+  inlet.turbulence_intensity = 0.1;
+  inlet.speed_mps = 1.0;
+  inlet.length_scale_m = 0.01;
+  SstModel sst(m, s.nu_m2ps, {}, inlet);
+  sst.initialise();
+  const double k0 = inlet.k(), w0 = inlet.omega();
+  const SstCoefficients c;
+  for (int i = 0; i < 100; ++i) {
+    flow.step();
+    sst.step(flow);
+  }
+  const double t = flow.time_s();
+  const double w_exact = w0 / (1 + c.beta2 * w0 * t);
+  const double k_exact = k0 * std::pow(1 + c.beta2 * w0 * t, -c.beta_star / c.beta2);
+  // BDF2 with Δt = 0.01 s and ω0 Δt ≈ 0.7 at the start: 1 % (time discretisation error).
+  EXPECT_NEAR(sst.omega()[10] / w_exact, 1.0, 0.01);
+  EXPECT_NEAR(sst.k()[10] / k_exact, 1.0, 0.01);
+  EXPECT_NEAR(sst.nu_t()[10], sst.k()[10] / sst.omega()[10], 1e-12);  // no shear: ν_t = k/ω
+}
+
+TEST(Sst, WallDistanceIsExact) {
+  const Mesh m = assemble_mesh({testing::uniform_block(0, 2, 0, 1, 4, 4, {"in", "out", "floor", "top"})});
+  const auto y = SstModel::wall_distance(m, {"floor"});
+  for (int c = 0; c < m.n_cells; ++c) EXPECT_NEAR(y[std::size_t(c)], m.C[std::size_t(c)].y(), 1e-15);
+}
+
+}  // namespace
+}  // namespace panto::hifi
