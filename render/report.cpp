@@ -21,7 +21,8 @@ std::string html_escape(const std::string& text) {
 HtmlReport::HtmlReport(std::string title) : title_(std::move(title)) {}
 
 void HtmlReport::heading(const std::string& text, int level) {
-  const std::string h = "h" + std::to_string(level < 1 ? 1 : level > 4 ? 4 : level);
+  const char digit = static_cast<char>('0' + (level < 1 ? 1 : level > 4 ? 4 : level));
+  const std::string h{'h', digit};
   body_ += "<" + h + ">" + html_escape(text) + "</" + h + ">\n";
 }
 

@@ -157,6 +157,22 @@ cv::Mat render_scene3d(GlContext& context, const std::vector<SceneMesh>& meshes,
       mesh.draw(GL_TRIANGLES);
     }
   }
+  auto draw_lines = [&](const std::vector<float>& v, const cv::Scalar& bgr) {
+    GlProgram program(context, kLineVertex, kLineFragment, {"position"});
+    program.use();
+    gl.UniformMatrix4fv(program.uniform("view_projection"), 1, GL_FALSE, vp.data());
+    gl.Uniform4f(program.uniform("line_colour"), float(bgr[2] / 255), float(bgr[1] / 255), float(bgr[0] / 255), 1.f);
+    GlMesh lines(context, v, {3});
+    lines.draw(GL_LINES);
+  };
+  if (!o.lines.empty()) {
+    std::vector<float> v;
+    for (const Polyline3D& line : o.lines)
+      for (std::size_t k = 1; k < line.points_m.size(); ++k)
+        for (const Eigen::Vector3d& p : {line.points_m[k - 1], line.points_m[k]})
+          v.insert(v.end(), {float(p.x()), float(p.y()), float(p.z())});
+    if (!v.empty()) draw_lines(v, o.line_colour_bgr);
+  }
   if (o.box_m) {
     const Eigen::Vector3d& lo = o.box_m->first;
     const Eigen::Vector3d& hi = o.box_m->second;
@@ -169,12 +185,7 @@ cv::Mat render_scene3d(GlContext& context, const std::vector<SceneMesh>& meshes,
             v.insert(v.end(), {float(p.x()), float(p.y()), float(p.z())});
           }
         }
-    GlProgram program(context, kLineVertex, kLineFragment, {"position"});
-    program.use();
-    gl.UniformMatrix4fv(program.uniform("view_projection"), 1, GL_FALSE, vp.data());
-    gl.Uniform4f(program.uniform("line_colour"), 0.25f, 0.25f, 0.25f, 1.f);
-    GlMesh lines(context, v, {3});
-    lines.draw(GL_LINES);
+    draw_lines(v, cv::Scalar(64, 64, 64));
   }
   gl.Disable(GL_DEPTH_TEST);
   cv::Mat gl_image = fb.read_bgr();

@@ -1,4 +1,4 @@
-// 3D scenes: lit triangle meshes (iso-surfaces, streamline tubes) coloured by a scalar
+// 3D scenes: lit triangle meshes (iso-surfaces, streamline tubes) and thin lines, meshes coloured by a scalar
 // through a colour map or in one colour, rendered with a perspective camera into a
 // multisampled framebuffer. Shading is Blinn–Phong with a head light, two-sided (iso-surface
 // orientation is not relied on). A colour bar and a title are added after read-back.
@@ -44,6 +44,9 @@ struct Scene3DOptions {
   std::optional<ValueRange> range;  ///< of the colour-mapped scalars; unset → their min–max
   std::string colour_label;         ///< "" → no colour bar
   std::optional<std::pair<Eigen::Vector3d, Eigen::Vector3d>> box_m;  ///< outlined domain box
+  /// Streamlines drawn as thin (1 px, multisampled) lines; make_tubes() gives lit tubes.
+  std::vector<Polyline3D> lines;
+  cv::Scalar line_colour_bgr{40, 40, 40};
 };
 
 cv::Mat render_scene3d(GlContext& context, const std::vector<SceneMesh>& meshes, const Scene3DOptions& options);

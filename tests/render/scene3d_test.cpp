@@ -63,6 +63,9 @@ TEST(Scene3D, ColourMappedMeshAndTubes) {
   o.camera = fit_camera({-1, -1, -1}, {1, 1, 1}, 0.0, 0.0);
   o.colour_label = "y (m)";
   o.title = "sphere";
+  Polyline3D thin;
+  thin.points_m = {{-0.9, -0.7, 0.0}, {0.9, -0.7, 0.0}};
+  o.lines = {thin};
   const cv::Mat img = render_scene3d(*ctx, {{&mesh, {}}, {&tubes, cv::Scalar(40, 40, 40)}}, o);
   ASSERT_EQ(img.size(), cv::Size(640, 400));
   // Top of the sphere takes the high end of viridis (yellow), the bottom the low end (purple).
@@ -75,6 +78,14 @@ TEST(Scene3D, ColourMappedMeshAndTubes) {
     }
   EXPECT_GT(yellow, 50);
   EXPECT_GT(purple, 50);
+  // The thin line below the sphere: grey-to-black pixels in the lower half.
+  int dark_line = 0;
+  for (int r = img.rows / 2; r < img.rows; ++r)
+    for (int c = 0; c < img.cols - 200; ++c) {
+      const cv::Vec3b p = img.at<cv::Vec3b>(r, c);
+      dark_line += p[0] < 120 && p[1] < 120 && p[2] < 120 && std::abs(int(p[0]) - int(p[2])) < 20;
+    }
+  EXPECT_GT(dark_line, 100);  // projected length ≈ 190 px, 1 px wide, blended at its edges
 }
 
 }  // namespace
