@@ -20,7 +20,10 @@ std::string to_string(GlBackend backend) {
 GlBackend default_gl_backend() {
   const char* env = std::getenv("PANTO_GL_BACKEND");
   if (env == nullptr || *env == '\0') return GlBackend::kOsmesa;
-  return parse_gl_backend(env);
+  const std::string name = env;
+  if (name == "osmesa") return GlBackend::kOsmesa;
+  if (name == "egl" || name == "egl_surfaceless") return GlBackend::kEglSurfaceless;
+  throw std::invalid_argument("PANTO_GL_BACKEND = \"" + name + "\": expected \"osmesa\" or \"egl\"");
 }
 
 std::string GlContext::description() const {
