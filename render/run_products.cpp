@@ -308,6 +308,24 @@ void render_pcs(const Run& run, ImageWriter& out) {
   }
 }
 
+// Component forces of a CFD run (timeseries/forces.csv): every column whose name ends in _N.
+void render_forces(const Run& run, ImageWriter& out) {
+  const fs::path path = run.dir / "timeseries" / "forces.csv";
+  if (!fs::is_regular_file(path)) return;
+  const CsvTable ts = load_csv(path);
+  if (!ts.has("time_s")) fail(path, "column time_s missing");
+  LinePlot p;
+  p.width_px = kTimePlotWidth_px;
+  p.height_px = kTimePlotHeight_px;
+  p.title = "Aerodynamic forces";
+  p.x_label = "time (s)";
+  p.y_label = "force (N)";
+  for (const std::string& n : ts.names)
+    if (n.size() > 2 && n.compare(n.size() - 2, 2, "_N") == 0) p.series.push_back(make_series(n, ts.column("time_s"), ts.column(n)));
+  if (p.series.empty()) return;
+  out.add("forces.png", render_plot(p), "Aerodynamic force histories from timeseries/forces.csv.", "forces");
+}
+
 // ---------------------------------------------------------------------------------------
 // sweep images
 
@@ -524,12 +542,18 @@ std::string timestamp_utc() {
 std::vector<fs::path> render_run(const fs::path& run_dir) {
   const Run run = open_run(run_dir);
   ImageWriter out(run_dir / "images");
-  if (run.kind == "pcs")
+  if (run.kind == "pcs") {
     render_pcs(run, out);
-  else if (run.kind == "sweep")
+  } else if (run.kind == "sweep") {
     render_sweep(run, out);
-  else
-    fail(run_dir / "summary.json", "kind = \"" + run.kind + "\": expected \"pcs\" or \"sweep\"");
+  } else if (run.kind == "hifi") {
+    // Field snapshots (fields/*.vts) need a VTS reader feeding render_field_figure(); the
+    // histories are drawn already.
+    render_forces(run, out);
+    if (fs::is_regular_file(run_dir / "timeseries" / "pcs.csv")) render_pcs(run, out);
+  } else {
+    fail(run_dir / "summary.json", "kind = \"" + run.kind + "\": expected \"pcs\", \"sweep\" or \"hifi\"");
+  }
   return out.finish();
 }
 
@@ -548,7 +572,8 @@ fs::path write_report(const fs::path& run_dir) {
   HtmlReport r("panto " + run.kind + " run — " + run.case_name);
   r.paragraph("Run directory: " + fs::absolute(run_dir).lexically_normal().string() + " · report written " +
               timestamp_utc());
-  if (run.kind == "pcs") {
+  if (run.kind == "pcs" || run.kind == "hifi") {
+    json_table(r, run.summary, "forces", "Aerodynamic forces");
     en_table(r, run.summary);
     contact_force_table(r, run.summary);
     json_table(r, run.summary, "comparison", "Comparison with reference values");

@@ -1,11 +1,13 @@
 // Images and the HTML report of a run directory (DESIGN.md "Files a run writes").
 //
-// Reads only files: RUN/summary.json ("kind": "pcs" or "sweep"), RUN/timeseries/pcs.csv,
+// Reads only files: RUN/summary.json ("kind": "pcs", "sweep" or "hifi"), RUN/timeseries/*.csv,
 // RUN/sweep.csv, RUN/points/NNN/, RUN/comparison.csv, RUN/case.resolved.toml. What is drawn:
 //  - pcs: contact force with the EN 50367 limits (F_max, target mean) and its 0–20 Hz
 //    filtered trace; displacements of the lumped masses; wire and contact-point heights;
 //    aerodynamic forces and arm angles when present; Welch PSD of contact force and contact
 //    point height with the dominant frequency marked.
+//  - hifi: component force histories (timeseries/forces.csv, columns ending in _N) and, when
+//    the run is coupled, the pcs images; field snapshots wait for a VTS reader.
 //  - sweep: each statistic against the swept parameter (one parameter: line plot; two: heat
 //    map), the optimum (smallest contact-force σ among EN-passing points) marked; the optimum
 //    point's contact-force history.

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -99,6 +100,27 @@ TEST(RunProducts, TwoParameterSweepGivesHeatMaps) {
   EXPECT_EQ(map.cols, 1200);
   const std::string html = slurp(write_report(run));
   EXPECT_NE(html.find("pan_head.stiffness_N_per_m = 7500"), std::string::npos);
+  fs::remove_all(run);
+}
+
+// A hifi run with component forces and a coupled pcs history.
+TEST(RunProducts, HifiRunDrawsForceHistories) {
+  const fs::path run = fresh_dir("hifi");
+  test::write_pcs_run(run);
+  {
+    std::ofstream(run / "summary.json") << R"({"kind": "hifi", "case": "pan_head_section",
+      "forces": {"pan_head": {"mean_N": 12.5, "cd_mean": 1.2, "strouhal": 0.13}}})";
+    std::ofstream csv(run / "timeseries" / "forces.csv");
+    csv << "# source: synthetic\ntime_s,pan_head_drag_N,pan_head_lift_N,cl_pan_head\n";
+    for (int k = 0; k < 400; ++k)
+      csv << 0.005 * k << "," << 12 + std::sin(0.1 * k) << "," << 3 * std::sin(0.2 * k) << "," << 0.1 << "\n";
+  }
+  const auto images = render_run(run);
+  expect_images(images);
+  EXPECT_TRUE(fs::is_regular_file(run / "images" / "forces.png"));
+  EXPECT_TRUE(fs::is_regular_file(run / "images" / "contact_force.png"));
+  const std::string html = slurp(write_report(run));
+  EXPECT_NE(html.find("pan_head.strouhal"), std::string::npos);
   fs::remove_all(run);
 }
 
