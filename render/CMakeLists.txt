@@ -4,6 +4,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.11 REQUIRED)
+find_package(Threads REQUIRED)
 
 set(PANTO_RENDER_FONT "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf"
     CACHE FILEPATH "TrueType font for image text")
@@ -40,5 +41,5 @@ target_compile_definitions(panto_render PRIVATE PANTO_RENDER_FONT="${PANTO_RENDE
 # call a silent no-op with Mesa. EGL is opened at run time (gl_context_egl.cpp).
 target_link_libraries(panto_render
   PUBLIC panto::core opencv_core opencv_imgproc Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE PkgConfig::OSMESA opencv_imgcodecs opencv_freetype
+  PRIVATE PkgConfig::OSMESA opencv_imgcodecs opencv_freetype Threads::Threads
           ${CMAKE_DL_LIBS})

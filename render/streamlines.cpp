@@ -309,26 +309,26 @@ std::vector<Streamline2D> trace_streamlines(const Grid2D& grid, const std::vecto
   std::atomic<std::size_t> next{0};
   auto worker = [&] {
     for (std::size_t n; (n = next++) < seeds_m.size();) {
-    const Eigen::Vector2d& seed = seeds_m[n];
-    VelocitySampler2D::Hint hint;
-    auto field = [&](const Eigen::Vector2d& p) {
-      Direction<2> d;
-      const auto s = sampler.sample(p, hint);
-      if (s.status != VelocitySampler2D::Status::kOk) {
-        d.stop = s.status == VelocitySampler2D::Status::kHole ? StreamlineStop::kHole : StreamlineStop::kLeftGrid;
+      const Eigen::Vector2d& seed = seeds_m[n];
+      VelocitySampler2D::Hint hint;
+      auto field = [&](const Eigen::Vector2d& p) {
+        Direction<2> d;
+        const auto s = sampler.sample(p, hint);
+        if (s.status != VelocitySampler2D::Status::kOk) {
+          d.stop = s.status == VelocitySampler2D::Status::kHole ? StreamlineStop::kHole : StreamlineStop::kLeftGrid;
+          return d;
+        }
+        const double speed = s.velocity_mps.norm();
+        if (speed < options.min_speed_mps) {
+          d.stop = StreamlineStop::kStagnation;
+          return d;
+        }
+        d.ok = true;
+        d.dir = s.velocity_mps / speed;
+        d.cell_size_m = s.cell_size_m;
         return d;
-      }
-      const double speed = s.velocity_mps.norm();
-      if (speed < options.min_speed_mps) {
-        d.stop = StreamlineStop::kStagnation;
-        return d;
-      }
-      d.ok = true;
-      d.dir = s.velocity_mps / speed;
-      d.cell_size_m = s.cell_size_m;
-      return d;
-    };
-    lines[n] = trace_one<2>(field, seed, options);
+      };
+      lines[n] = trace_one<2>(field, seed, options);
     }
   };
   const unsigned threads = std::clamp(std::thread::hardware_concurrency(), 1u, 16u);
