@@ -12,6 +12,8 @@
 #include <thread>
 
 #include "app/compare.h"
+#include "app/run_hifi.h"
+#include "hifi/hifi_case.h"
 #include "core/config.h"
 #include "core/csv.h"
 #include "core/error.h"
@@ -127,13 +129,36 @@ std::string pcs_table(const Json& j) {
   return s.str();
 }
 
+/// The case kind ("pcs" or "hifi") of a case document.
+std::string case_kind(Config& config) {
+  Config probe = config.clone();
+  return probe.root().section("case").string("kind", "pcs", {"pcs", "hifi"});
+}
+
+/// Reads every section of the case's kind into `config` and checks for unknown keys,
+/// without running (sections read before, like [sweep], count as known).
+void validate_case_in_place(Config& config) {
+  ConfigSection root = config.root();
+  if (root.section("case").string("kind", "pcs", {"pcs", "hifi"}) == "hifi")
+    hifi::HifiCase::from_config(root, config);
+  else
+    pcs::PcsCase::from_config(root, config);
+  config.check_all_keys_used();
+}
+
+void validate_case(const Config& config) {
+  Config probe = config.clone();
+  validate_case_in_place(probe);
+}
+
 /// One full pcs run into `dir`. The config must already hold the point's values.
 Json run_single(Config& config, const fs::path& dir, bool quiet, const Json& parameters,
                 Log& log) {
+  if (case_kind(config) == "hifi") return run_hifi(config, dir, quiet, parameters, log);
   fs::create_directories(dir / "timeseries");
   ConfigSection root = config.root();
   const pcs::PcsCase c = pcs::PcsCase::from_config(root, config);
-  root.section("case").string("kind", "pcs", {"pcs"});
+  root.section("case").string("kind", "pcs", {"pcs", "hifi"});
   config.check_all_keys_used();
   write_text_atomic(dir / "case.resolved.toml", config.resolved_toml() + "\n");
 
@@ -189,7 +214,7 @@ Json run_case_file(const fs::path& case_file, const fs::path& out_dir, const Run
   const std::optional<CompareSpec> spec = read_compare_spec(root, base);
   if (!root.has("sweep")) {
     const Json j = run_single(base, out_dir, opt.quiet, Json::object(), log);
-    log.info(pcs_table(j));
+    if (j["kind"] == "pcs") log.info(pcs_table(j));
     log.info("wrote " + (out_dir / "summary.json").string() + " (" +
              fmt(j["timing"]["wall_s"].get<double>(), 3) + " s wall for " +
              fmt(j["timing"]["simulated_s"].get<double>(), 2) + " s simulated)");
@@ -207,9 +232,7 @@ Json run_case_file(const fs::path& case_file, const fs::path& out_dir, const Run
   std::string mode;
   const std::vector<SweepParameter> params = read_sweep(root.section("sweep"), mode);
   const std::vector<SweepPoint> points = expand(params, mode);
-  pcs::PcsCase::from_config(root, base);  // validates the base case's own keys
-  root.section("case").string("kind", "pcs", {"pcs"});
-  base.check_all_keys_used();
+  validate_case_in_place(base);  // with [sweep] and [compare] read above
   write_text_atomic(out_dir / "case.resolved.toml", base.resolved_toml() + "\n");
 
   std::vector<Config> configs;
@@ -223,13 +246,7 @@ Json run_case_file(const fs::path& case_file, const fs::path& out_dir, const Run
       c.set(sp->key, format_value(v));
       pj[sp->name] = v;
     }
-    {  // validate now, so a bad point stops the sweep before any run
-      Config probe = c.clone();
-      ConfigSection pr = probe.root();
-      pcs::PcsCase::from_config(pr, probe);
-      pr.section("case").string("kind", "pcs", {"pcs"});
-      probe.check_all_keys_used();
-    }
+    validate_case(c);  // a bad point stops the sweep before any run
     configs.push_back(std::move(c));
     parameters.push_back(pj);
   }

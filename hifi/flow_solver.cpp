@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "hifi/binary_io.h"
+
 namespace panto::hifi {
 
 using Vec = Eigen::Vector2d;
@@ -103,6 +105,7 @@ void FlowSolver::initialise(const std::function<Vec(const Vec&)>& U,
   t_ = 0;
   steps_ = 0;
   update_gradients();
+  pressure_gradient(grad_p_);
 }
 
 void FlowSolver::update_gradients() {
@@ -281,6 +284,35 @@ void FlowSolver::solve_momentum(std::vector<double>& x, const std::vector<double
   }
 }
 
+void FlowSolver::save(std::ostream& o) const {
+  binary::write(o, t_);
+  binary::write(o, std::int64_t(steps_));
+  for (const auto* v : {&u_, &v_, &p_, &u0_, &v0_, &u00_, &v00_, &phi_, &phi0_, &phi00_, &bphi_, &bphi0_, &bphi00_, &nu_t_})
+    binary::write(o, *v);
+  binary::write(o, grad_p_);
+  binary::write(o, std::int64_t(psolver_->solves()));
+}
+
+void FlowSolver::load(std::istream& i) {
+  binary::read(i, t_);
+  std::int64_t s = 0;
+  binary::read(i, s);
+  steps_ = int(s);
+  const auto n = std::size_t(mesh_.n_cells), nf = phi_.size(), nb = bphi_.size();
+  for (auto* v : {&u_, &v_, &p_, &u0_, &v0_, &u00_, &v00_}) binary::read(i, *v, n);
+  for (auto* v : {&phi_, &phi0_, &phi00_}) binary::read(i, *v, nf);
+  for (auto* v : {&bphi_, &bphi0_, &bphi00_}) binary::read(i, *v, nb);
+  std::int64_t nt = 0;
+  binary::read(i, nt);
+  nu_t_.resize(std::size_t(nt));
+  if (nt) i.read(reinterpret_cast<char*>(nu_t_.data()), std::streamsize(nt * 8));
+  binary::read(i, grad_p_, n);
+  std::int64_t solves = 0;
+  binary::read(i, solves);
+  psolver_->set_solves(int(solves));
+  update_gradients();
+}
+
 StepReport FlowSolver::step() {
   StepReport rep;
   const auto n = std::size_t(mesh_.n_cells);
@@ -432,6 +464,7 @@ StepReport FlowSolver::step() {
   }
   ++steps_;
   t_ += dt;
+  grad_p_ = gp;
   update_gradients();
 
   // diagnostics

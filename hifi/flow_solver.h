@@ -85,10 +85,15 @@ class FlowSolver {
   int completed_steps() const { return steps_; }
   double dt_s() const { return s_.dt_s; }
   const Mesh& mesh() const { return mesh_; }
+  /// Complete solver state (all time levels), for checkpoints; `load` continues bit-identically.
+  void save(std::ostream& out) const;
+  void load(std::istream& in);
   /// Extra (eddy) viscosity per cell added to ν; empty = none. Set by a turbulence model.
   void set_eddy_viscosity(const std::vector<double>& nu_t) { nu_t_ = nu_t; }
   /// Velocity gradients of the last step (per cell: du/dx, du/dy, dv/dx, dv/dy).
   const std::vector<Eigen::Matrix2d>& velocity_gradient() const { return grad_U_; }
+  /// Pressure gradient of the last corrector (Gauss, per cell).
+  const std::vector<Eigen::Vector2d>& pressure_gradient() const { return grad_p_; }
 
  private:
   struct BoundaryFace;
@@ -112,6 +117,7 @@ class FlowSolver {
   std::vector<double> bphi_, bphi0_, bphi00_;  // boundary faces
   std::vector<double> nu_t_;
   std::vector<Eigen::Matrix2d> grad_U_;
+  std::vector<Eigen::Vector2d> grad_p_;
   // momentum matrix
   std::vector<double> aP_, aN_owner_, aN_neigh_;  // a_PN seen from owner row, a_NP from neighbour row
   std::vector<double> bu_, bv_;                   // sources without the pressure gradient

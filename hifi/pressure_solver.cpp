@@ -106,6 +106,12 @@ PressureSolver::PressureSolver(const Mesh& mesh, PressureSolverSettings settings
 
 PressureSolver::~PressureSolver() = default;
 
+int PressureSolver::solves() const { return impl_->solves; }
+void PressureSolver::set_solves(int n) {
+  impl_->solves = n;
+  impl_->destroy_solvers();  // the next solve builds the hierarchy afresh, as a fresh run would
+}
+
 LinearSolveReport PressureSolver::solve(const FaceMatrix& A, const std::vector<double>& b,
                                         std::vector<double>& x, double rel_tol) {
   Impl& im = *impl_;

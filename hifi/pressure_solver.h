@@ -50,6 +50,10 @@ class PressureSolver {
   /// Solves A x = b from the initial guess in x. `relative_tolerance` ≤ 0 uses the settings'.
   LinearSolveReport solve(const FaceMatrix& A, const std::vector<double>& b, std::vector<double>& x,
                           double relative_tolerance = 0);
+  /// Solves so far (decides when the AMG hierarchy is rebuilt); restored on restart so that
+  /// a continued run rebuilds at the same steps.
+  int solves() const;
+  void set_solves(int n);
 
  private:
   struct Impl;

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "hifi/binary_io.h"
+
 namespace panto::hifi {
 
 ScalarTransport::ScalarTransport(const Mesh& mesh, std::vector<ScalarBoundary> patch_bc, double floor)
@@ -16,6 +18,14 @@ ScalarTransport::ScalarTransport(const Mesh& mesh, std::vector<ScalarBoundary> p
     cell_faces_[std::size_t(m_.neighbour[std::size_t(f)])].push_back({f, -1});
   }
   initialise(floor);
+}
+
+void ScalarTransport::save(std::ostream& o) const {
+  for (const auto* v : {&x_, &x0_, &x00_}) binary::write(o, *v);
+}
+
+void ScalarTransport::load(std::istream& i) {
+  for (auto* v : {&x_, &x0_, &x00_}) binary::read(i, *v, std::size_t(m_.n_cells));
 }
 
 void ScalarTransport::initialise(double value) { initialise(std::vector<double>(std::size_t(m_.n_cells), value)); }

@@ -34,6 +34,8 @@ class ScalarTransport {
            const std::vector<double>& Su, const std::vector<double>& Sp,
            const std::vector<char>* fixed = nullptr, const std::vector<double>* fixed_value = nullptr);
 
+  void save(std::ostream& out) const;
+  void load(std::istream& in);
   const std::vector<double>& values() const { return x_; }
   std::vector<double>& values() { return x_; }
   /// Gauss gradient with the boundary values of the last step.

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <set>
 
+#include "hifi/binary_io.h"
+
 namespace panto::hifi {
 
 using Vec = Eigen::Vector2d;
@@ -62,6 +64,22 @@ SstModel::SstModel(const Mesh& mesh, double nu, const std::vector<std::string>& 
   w_ = std::make_unique<ScalarTransport>(mesh, wb, 1e-10);
   nu_t_.assign(n, 0.0);
   F1_.assign(n, 1.0);
+}
+
+void SstModel::save(std::ostream& o) const {
+  k_->save(o);
+  w_->save(o);
+  binary::write(o, nu_t_);
+  binary::write(o, std::int64_t(steps_));
+}
+
+void SstModel::load(std::istream& i) {
+  k_->load(i);
+  w_->load(i);
+  binary::read(i, nu_t_, std::size_t(m_.n_cells));
+  std::int64_t s = 0;
+  binary::read(i, s);
+  steps_ = int(s);
 }
 
 void SstModel::initialise() {

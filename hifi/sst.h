@@ -48,6 +48,8 @@ class SstModel {
   void initialise();
   /// Advances k and ω over the flow solver's last step and sets its eddy viscosity.
   void step(FlowSolver& flow);
+  void save(std::ostream& out) const;
+  void load(std::istream& in);
   const std::vector<double>& k() const { return k_->values(); }
   const std::vector<double>& omega() const { return w_->values(); }
   const std::vector<double>& nu_t() const { return nu_t_; }

@@ -1,0 +1,319 @@
+#include "app/run_hifi.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+
+#include "core/csv.h"
+#include "core/error.h"
+#include "core/npy.h"
+#include "core/progress.h"
+#include "core/signal.h"
+#include "core/vtk.h"
+#include "hifi/flow_solver.h"
+#include "hifi/forces.h"
+#include "hifi/grid_gen.h"
+#include "hifi/hifi_case.h"
+#include "hifi/sst.h"
+
+namespace panto::app {
+namespace fs = std::filesystem;
+using Vec = Eigen::Vector2d;
+
+namespace {
+
+constexpr std::uint32_t kCheckpointMagic = 0x70616e31;  // "pan1"
+
+std::string step_name(long step) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%08ld", step);
+  return b;
+}
+
+/// Vorticity ω_z = ∂v/∂x − ∂u/∂y and Q = ½(|Ω|² − |S|²) per cell.
+void derived_fields(const std::vector<Eigen::Matrix2d>& G, std::vector<double>& vort, std::vector<double>& Q) {
+  vort.resize(G.size());
+  Q.resize(G.size());
+  for (std::size_t c = 0; c < G.size(); ++c) {
+    const Eigen::Matrix2d S = 0.5 * (G[c] + G[c].transpose());
+    const Eigen::Matrix2d W = 0.5 * (G[c] - G[c].transpose());
+    vort[c] = G[c](1, 0) - G[c](0, 1);
+    Q[c] = 0.5 * ((W.array() * W.array()).sum() - (S.array() * S.array()).sum());
+  }
+}
+
+struct Outputs {
+  std::vector<std::tuple<double, std::string, int>> pvd;
+  Json snapshot_index = Json::array();
+};
+
+void write_fields(const fs::path& dir, const hifi::Mesh& mesh, const hifi::FlowSolver& flow,
+                  const hifi::SstModel* sst, long step, Outputs& out) {
+  std::vector<double> vort, Q;
+  derived_fields(flow.velocity_gradient(), vort, Q);
+  const int b = 0;
+  const auto& blk = mesh.blocks[std::size_t(b)];
+  std::vector<double> U(2 * std::size_t(mesh.n_cells));
+  for (int c = 0; c < mesh.n_cells; ++c) {
+    U[2 * std::size_t(c)] = flow.u()[std::size_t(c)];
+    U[2 * std::size_t(c) + 1] = flow.v()[std::size_t(c)];
+  }
+  std::vector<VtsField> fields = {{"U", 2, U}, {"p", 1, flow.p()}, {"vorticity", 1, vort}, {"Q", 1, Q}};
+  if (sst) {
+    fields.push_back({"k", 1, sst->k()});
+    fields.push_back({"omega", 1, sst->omega()});
+    fields.push_back({"nut", 1, sst->nu_t()});
+  }
+  fields.push_back({"cellType", 1, std::vector<double>(std::size_t(mesh.n_cells), 1.0)});  // 1 = calculated
+  const std::string file = "fields_" + step_name(step) + ".vts";
+  write_vts(dir / "fields" / file, blk.ni, blk.nj, blk.nodes, fields);
+  out.pvd.emplace_back(flow.time_s(), file, 0);
+  write_pvd(dir / "fields" / "fields.pvd", out.pvd);
+}
+
+void write_snapshot(const fs::path& dir, const hifi::FlowSolver& flow, long step, Outputs& out) {
+  const std::size_t n = flow.u().size();
+  std::vector<double> data(3 * n);
+  for (std::size_t c = 0; c < n; ++c) {
+    data[3 * c] = flow.u()[c];
+    data[3 * c + 1] = flow.v()[c];
+    data[3 * c + 2] = flow.p()[c];
+  }
+  const std::string file = "snapshot_" + step_name(step) + ".npy";
+  write_npy(dir / "snapshots" / file, data, n, 3);
+  out.snapshot_index.push_back({{"step", step}, {"time_s", flow.time_s()}, {"file", file}});
+  write_json_atomic(dir / "snapshots" / "index.json",
+                    Json{{"columns", {"u_mps", "v_mps", "p_m2ps2"}}, {"rows", "cells, block 0, i fastest"},
+                         {"snapshots", out.snapshot_index}});
+}
+
+void write_checkpoint(const fs::path& dir, const hifi::FlowSolver& flow, const hifi::SstModel* sst, long step,
+                      int keep) {
+  fs::create_directories(dir / "checkpoint");
+  const fs::path path = dir / "checkpoint" / ("state_" + step_name(step) + ".bin");
+  const fs::path tmp = path.string() + ".tmp";
+  {
+    std::ofstream o(tmp, std::ios::binary);
+    o.write(reinterpret_cast<const char*>(&kCheckpointMagic), sizeof kCheckpointMagic);
+    const std::int64_t s = step;
+    o.write(reinterpret_cast<const char*>(&s), sizeof s);
+    flow.save(o);
+    if (sst) sst->save(o);
+    if (!o) throw IoError("cannot write checkpoint '" + tmp.string() + "'");
+  }
+  fs::rename(tmp, path);
+  std::vector<fs::path> all;
+  for (const auto& e : fs::directory_iterator(dir / "checkpoint"))
+    if (e.path().extension() == ".bin") all.push_back(e.path());
+  std::sort(all.begin(), all.end());
+  while (int(all.size()) > keep) {
+    fs::remove(all.front());
+    all.erase(all.begin());
+  }
+}
+
+fs::path latest_checkpoint(const fs::path& dir) {
+  std::vector<fs::path> all;
+  if (fs::exists(dir / "checkpoint"))
+    for (const auto& e : fs::directory_iterator(dir / "checkpoint"))
+      if (e.path().extension() == ".bin") all.push_back(e.path());
+  if (all.empty()) throw InputError("output.restart", "\"latest\"", "no checkpoint in " + (dir / "checkpoint").string());
+  std::sort(all.begin(), all.end());
+  return all.back();
+}
+
+long read_checkpoint(const fs::path& path, hifi::FlowSolver& flow, hifi::SstModel* sst) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError("output.restart", "\"" + path.string() + "\"", "cannot open this checkpoint");
+  std::uint32_t magic = 0;
+  in.read(reinterpret_cast<char*>(&magic), sizeof magic);
+  if (magic != kCheckpointMagic) throw InputError("output.restart", "\"" + path.string() + "\"", "not a panto checkpoint");
+  std::int64_t step = 0;
+  in.read(reinterpret_cast<char*>(&step), sizeof step);
+  flow.load(in);
+  if (sst) sst->load(in);
+  return long(step);
+}
+
+}  // namespace
+
+Json run_hifi(Config& config, const fs::path& dir, bool quiet, const Json& parameters, Log& log) {
+  ConfigSection root = config.root();
+  const hifi::HifiCase c = hifi::HifiCase::from_config(root, config);
+  root.section("case").string("kind", "hifi", {"pcs", "hifi"});
+  config.check_all_keys_used();
+  fs::create_directories(dir / "timeseries");
+  write_text_atomic(dir / "case.resolved.toml", config.resolved_toml() + "\n");
+
+  // ---- grid
+  hifi::OGridOptions opt;
+  opt.name = "body";
+  const hifi::OGrid og = hifi::o_grid(c.polygon, c.cells_around, c.cells_radial, c.first_cell_height_m, c.outer_radius_m, opt);
+  const hifi::BlockQuality q = hifi::quality(og.block);
+  const hifi::Mesh mesh = hifi::assemble_mesh({og.block});
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "grid: O-grid %d x %d = %d cells around a %s, first cell %.3g m, outer radius %.3g m, growth %.3f, "
+                "max skew %.1f deg",
+                c.cells_around, c.cells_radial, mesh.n_cells, c.body.c_str(), c.first_cell_height_m, c.outer_radius_m,
+                og.growth_ratio_max, q.max_skew_deg);
+  log.info(line);
+  std::snprintf(line, sizeof line, "flow: U = %.4g m/s, Re = %.4g, %s, dt = %.3g s, %d steps", c.speed_mps,
+                c.reynolds_number(), c.sst ? "SST k-omega" : "laminar", c.flow.dt_s, c.steps());
+  log.info(line);
+
+  // ---- solver
+  hifi::FlowBoundary wall, far;
+  far.kind = hifi::FlowBoundary::Kind::kFarfield;
+  far.U_mps = Vec(c.speed_mps, 0);
+  hifi::FlowSolver flow(mesh, c.flow, {{"wall", wall}, {"farfield", far}});
+  std::unique_ptr<hifi::SstModel> sst;
+  if (c.sst) {
+    hifi::SstInlet inlet{c.turbulence_intensity, c.turbulence_length_scale_m, c.speed_mps};
+    sst = std::make_unique<hifi::SstModel>(mesh, c.nu_m2ps, std::vector<std::string>{"wall"}, inlet);
+  }
+  flow.initialise([&](const Vec&) { return Vec(c.speed_mps, 0); }, [](const Vec&) { return 0.0; });
+  if (sst) {
+    sst->initialise();
+    flow.set_eddy_viscosity(sst->nu_t());
+  }
+  long step0 = 0;
+  if (!c.restart.empty()) {
+    const fs::path cp = c.restart == "latest" ? latest_checkpoint(dir) : config.resolve_path(c.restart);
+    step0 = read_checkpoint(cp, flow, sst.get());
+    log.info("restart from " + cp.string() + " at step " + std::to_string(step0) + ", t = " + format_value(flow.time_s()) + " s");
+  }
+
+  // ---- time loop
+  const double qdyn = 0.5 * c.density_kg_per_m3 * c.speed_mps * c.speed_mps * c.reference_length_m;
+  // A continued run keeps the rows of forces.csv up to its checkpoint and appends to them.
+  CsvTable earlier;
+  if (step0 > 0 && fs::exists(dir / "timeseries" / "forces.csv")) earlier = read_csv(dir / "timeseries" / "forces.csv");
+  CsvWriter forces(dir / "timeseries" / "forces.csv",
+                   {"time_s", "Fx_N_per_m", "Fy_N_per_m", "Cd", "Cl", "max_courant", "continuity_error_m2ps",
+                    "pressure_iterations"},
+                   {{"body", c.body}, {"reference_length_m", format_value(c.reference_length_m)},
+                    {"dynamic_pressure_times_length_N_per_m", format_value(qdyn)}},
+                   100);
+  for (std::size_t r = 0; r < earlier.rows(); ++r) {
+    if (earlier.column("time_s")[r] > flow.time_s() + 0.5 * c.flow.dt_s) break;
+    std::vector<double> row;
+    for (const auto& col : earlier.columns) row.push_back(col[r]);
+    forces.row(row);
+  }
+  Outputs out;
+  const long total = c.steps();
+  Progress progress("hifi " + c.name, double(total), quiet);
+  std::vector<double> t_hist, cd_hist, cl_hist, fx_hist, fy_hist;
+  std::vector<double> p_sum;
+  long p_samples = 0;
+  const auto wall0 = std::chrono::steady_clock::now();
+  double solve_s = 0;
+  long pressure_iterations = 0;
+  std::string failure;
+  long step = step0;
+  for (; step < total;) {
+    const auto ts = std::chrono::steady_clock::now();
+    const hifi::StepReport r = flow.step();
+    if (sst) sst->step(flow);
+    solve_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - ts).count();
+    ++step;
+    pressure_iterations += r.pressure_iterations;
+    if (!r.finite) failure = "non-finite velocity or pressure";
+    else if (r.max_courant > c.max_courant)
+      failure = "Courant number " + format_value(r.max_courant) + " above solver.max_courant = " + format_value(c.max_courant);
+    if (!failure.empty()) break;
+    const hifi::BodyForce F = hifi::body_force(flow, "wall", c.density_kg_per_m3, c.nu_m2ps,
+                                               sst ? sst->nu_t() : std::vector<double>{});
+    const Vec Ft = F.total();
+    forces.row({flow.time_s(), Ft.x(), Ft.y(), Ft.x() / qdyn, Ft.y() / qdyn, r.max_courant, r.continuity_error,
+                double(r.pressure_iterations)});
+    if (flow.time_s() >= c.spin_up_s - 1e-12) {
+      t_hist.push_back(flow.time_s());
+      fx_hist.push_back(Ft.x());
+      fy_hist.push_back(Ft.y());
+      cd_hist.push_back(Ft.x() / qdyn);
+      cl_hist.push_back(Ft.y() / qdyn);
+      const hifi::SurfacePressure sp = hifi::surface_pressure(flow, "wall", 0.0, c.speed_mps);
+      if (p_sum.empty()) p_sum.assign(sp.cp.size(), 0.0);
+      for (std::size_t k = 0; k < sp.cp.size(); ++k) p_sum[k] += sp.cp[k];
+      ++p_samples;
+    }
+    if (c.fields_every > 0 && step % c.fields_every == 0) write_fields(dir, mesh, flow, sst.get(), step, out);
+    if (c.snapshots_every > 0 && step % c.snapshots_every == 0) write_snapshot(dir, flow, step, out);
+    if (c.checkpoint_every > 0 && step % c.checkpoint_every == 0) write_checkpoint(dir, flow, sst.get(), step, c.keep_checkpoints);
+    progress.update(double(step));
+  }
+  progress.finish();
+  forces.flush();
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  const long steps_done = step - step0;
+
+  Json j;
+  j["kind"] = "hifi";
+  j["case"] = c.name;
+  j["parameters"] = parameters;
+  j["timing"] = {{"wall_s", wall_s},
+                 {"simulated_s", flow.time_s()},
+                 {"steps", steps_done},
+                 {"cells", mesh.n_cells},
+                 {"us_per_cell_step", 1e6 * solve_s / std::max(1.0, double(steps_done) * mesh.n_cells)},
+                 {"pressure_iterations_per_step", double(pressure_iterations) / std::max(1L, steps_done)}};
+  j["grid"] = {{"cells", mesh.n_cells}, {"cells_around", c.cells_around}, {"cells_radial", c.cells_radial},
+               {"first_cell_height_m", c.first_cell_height_m}, {"max_growth_ratio", og.growth_ratio_max},
+               {"max_skew_deg", q.max_skew_deg}, {"max_aspect_ratio", q.max_aspect_ratio}};
+  j["flow"] = {{"reynolds_number", c.reynolds_number()}, {"speed_mps", c.speed_mps}, {"viscosity_m2ps", c.nu_m2ps},
+               {"turbulence", c.sst ? "sst" : "laminar"}};
+  if (!failure.empty()) {
+    j["status"] = "diverged";
+    j["error"] = "step " + std::to_string(step) + ", t = " + format_value(flow.time_s()) + " s: " + failure;
+    write_json_atomic(dir / "summary.json", j);
+    log.info("error: " + j["error"].get<std::string>());
+    throw std::runtime_error("hifi " + c.name + " diverged at " + j["error"].get<std::string>() +
+                             "; kept " + dir.string() + " (forces, fields and checkpoints written so far)");
+  }
+  write_fields(dir, mesh, flow, sst.get(), step, out);
+  write_checkpoint(dir, flow, sst.get(), step, c.keep_checkpoints);
+
+  // ---- statistics after spin-up
+  const double fs_Hz = 1.0 / c.flow.dt_s;
+  const double f_shed = t_hist.size() > 16 ? dominant_frequency_Hz(cl_hist, fs_Hz, 2.0 / (t_hist.back() - t_hist.front() + c.flow.dt_s), 0.5 * fs_Hz) : 0.0;
+  const double cl_mean = mean(cl_hist);
+  double cl_rms = 0;
+  for (double v : cl_hist) cl_rms += (v - cl_mean) * (v - cl_mean);
+  cl_rms = cl_hist.empty() ? 0 : std::sqrt(cl_rms / double(cl_hist.size()));
+  j["forces"]["body"] = {{"mean_N", mean(fx_hist)},
+                         {"std_N", std_dev(fx_hist)},
+                         {"lift_mean_N", mean(fy_hist)},
+                         {"lift_std_N", std_dev(fy_hist)},
+                         {"cd_mean", mean(cd_hist)},
+                         {"cl_mean", cl_mean},
+                         {"cl_rms", cl_rms},
+                         {"strouhal", f_shed * c.reference_length_m / c.speed_mps},
+                         {"shedding_frequency_Hz", f_shed},
+                         {"samples", cd_hist.size()}};
+  j["status"] = "ok";
+  if (p_samples > 0) {
+    const hifi::SurfacePressure sp = hifi::surface_pressure(flow, "wall", 0.0, c.speed_mps);
+    CsvTable t;
+    t.metadata = {{"averaged_from_s", format_value(c.spin_up_s)}, {"samples", std::to_string(p_samples)}};
+    t.add_column("arclength_m", sp.arclength_m);
+    t.add_column("x_m", sp.x_m);
+    t.add_column("y_m", sp.y_m);
+    std::vector<double> cp(p_sum.size());
+    for (std::size_t k = 0; k < cp.size(); ++k) cp[k] = p_sum[k] / double(p_samples);
+    t.add_column("cp_mean", cp);
+    write_csv(dir / "timeseries" / "surface_cp.csv", t);
+  }
+  write_json_atomic(dir / "summary.json", j);
+  std::snprintf(line, sizeof line, "forces after %.3g s: Cd %.4f, Cl mean %.4f, Cl rms %.4f, St %.4f; %.3g us per cell-step",
+                c.spin_up_s, mean(cd_hist), cl_mean, cl_rms, f_shed * c.reference_length_m / c.speed_mps,
+                j["timing"]["us_per_cell_step"].get<double>());
+  log.info(line);
+  return j;
+}
+
+}  // namespace panto::app

@@ -1,0 +1,55 @@
+// Binary state for checkpoints: raw doubles with a size prefix, read back exactly.
+#pragma once
+
+#include <cstdint>
+#include <istream>
+#include <ostream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+
+namespace panto::hifi::binary {
+
+inline void write(std::ostream& o, double v) { o.write(reinterpret_cast<const char*>(&v), sizeof v); }
+inline void write(std::ostream& o, std::int64_t v) { o.write(reinterpret_cast<const char*>(&v), sizeof v); }
+inline void write(std::ostream& o, const std::vector<double>& v) {
+  write(o, std::int64_t(v.size()));
+  o.write(reinterpret_cast<const char*>(v.data()), std::streamsize(v.size() * sizeof(double)));
+}
+inline void write(std::ostream& o, const std::vector<Eigen::Vector2d>& v) {
+  write(o, std::int64_t(v.size()));
+  for (const auto& x : v) {
+    write(o, x.x());
+    write(o, x.y());
+  }
+}
+inline void read(std::istream& i, double& v) {
+  if (!i.read(reinterpret_cast<char*>(&v), sizeof v)) throw std::runtime_error("checkpoint truncated");
+}
+inline void read(std::istream& i, std::int64_t& v) {
+  if (!i.read(reinterpret_cast<char*>(&v), sizeof v)) throw std::runtime_error("checkpoint truncated");
+}
+inline void read(std::istream& i, std::vector<double>& v, std::size_t expected) {
+  std::int64_t n = 0;
+  read(i, n);
+  if (std::size_t(n) != expected)
+    throw std::runtime_error("checkpoint holds " + std::to_string(n) + " values where the case has " +
+                             std::to_string(expected) + ": it belongs to another grid");
+  v.resize(expected);
+  if (!i.read(reinterpret_cast<char*>(v.data()), std::streamsize(expected * sizeof(double))))
+    throw std::runtime_error("checkpoint truncated");
+}
+inline void read(std::istream& i, std::vector<Eigen::Vector2d>& v, std::size_t expected) {
+  std::int64_t n = 0;
+  read(i, n);
+  if (std::size_t(n) != expected) throw std::runtime_error("checkpoint belongs to another grid");
+  v.resize(expected);
+  for (auto& x : v) {
+    read(i, x.x());
+    read(i, x.y());
+  }
+}
+
+}  // namespace panto::hifi::binary

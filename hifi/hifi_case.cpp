@@ -1,0 +1,87 @@
+#include "hifi/hifi_case.h"
+
+#include <cmath>
+
+#include "core/error.h"
+#include "core/units.h"
+#include "hifi/grid_gen.h"
+
+namespace panto::hifi {
+
+HifiCase HifiCase::from_config(ConfigSection root, const Config& config) {
+  HifiCase c;
+  ConfigSection cs = root.section("case");
+  c.name = cs.string("name", "hifi");
+
+  ConfigSection f = root.section("flow");
+  c.speed_mps = f.number("speed_mps", 1.0, Range::positive());
+  c.density_kg_per_m3 = f.number("density_kg_per_m3", 1.225, Range::positive());
+  ConfigSection g = root.section("grid");
+  c.body = g.string("body", "square", {"square", "circle", "rounded_rectangle", "polygon"});
+  const double D = g.number("size_m", 1.0, Range::positive());
+  c.reference_length_m = f.number("reference_length_m", D, Range::positive());
+  if (f.has("reynolds_number")) {
+    if (f.has("viscosity_m2ps")) f.fail("viscosity_m2ps", "give either reynolds_number or viscosity_m2ps, not both");
+    c.nu_m2ps = c.speed_mps * c.reference_length_m / f.number("reynolds_number", Range::positive());
+  } else {
+    c.nu_m2ps = f.number("viscosity_m2ps", 1.5e-5, Range::positive());
+  }
+  const std::string turb = f.string("turbulence", "sst", {"sst", "laminar"});
+  c.sst = turb == "sst";
+  c.turbulence_intensity = f.number("turbulence_intensity", 0.01, Range::positive());
+  c.turbulence_length_scale_m = f.number("turbulence_length_scale_m", 0.1 * c.reference_length_m, Range::positive());
+
+  const double angle = g.number("angle_deg", 0.0, Range::between(-180, 180)) * kPi / 180;
+  const Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  if (c.body == "square") {
+    c.polygon = Polygon::square(D, centre, angle);
+  } else if (c.body == "circle") {
+    c.polygon = Polygon::circle(0.5 * D, centre, int(g.integer("circle_points", 256, 16, 100000)));
+  } else if (c.body == "rounded_rectangle") {
+    const double w = g.number("width_m", D, Range::positive()), h = g.number("height_m", D, Range::positive());
+    const double r = g.number("corner_radius_m", 0.1 * std::min(w, h), Range::non_negative());
+    if (2 * r > std::min(w, h)) g.fail("corner_radius_m", "must be at most half the smaller of width_m and height_m");
+    c.polygon = Polygon::rounded_rectangle(w, h, r, centre, int(g.integer("points_per_corner", 8, 2, 1000)));
+  } else {
+    c.polygon = Polygon::from_csv(config.resolve_path(g.string("polygon_csv")));
+  }
+  c.cells_around = int(g.integer("cells_around", 160, 8, 100000));
+  c.cells_radial = int(g.integer("cells_radial", 100, 4, 100000));
+  if (g.has("first_cell_yplus")) {
+    if (g.has("first_cell_height_m"))
+      g.fail("first_cell_height_m", "give either first_cell_height_m or first_cell_yplus, not both");
+    c.first_cell_height_m = first_cell_height_for_yplus(g.number("first_cell_yplus", Range::positive()), c.speed_mps,
+                                                        c.reference_length_m, c.nu_m2ps);
+  } else {
+    c.first_cell_height_m = g.number("first_cell_height_m", 1e-3 * D, Range::positive());
+  }
+  c.outer_radius_m = g.number("outer_radius_m", 20 * D, Range::positive());
+  if (c.outer_radius_m <= D) g.fail("outer_radius_m", "must exceed the body size size_m");
+
+  ConfigSection s = root.section("solver");
+  c.flow.nu_m2ps = c.nu_m2ps;
+  c.flow.dt_s = s.number("time_step_s", 1e-3, Range::positive());
+  c.end_time_s = s.number("end_time_s", 1.0, Range::positive());
+  c.spin_up_s = s.number("spin_up_s", 0.0, Range::non_negative());
+  if (c.spin_up_s >= c.end_time_s) s.fail("spin_up_s", "must be below end_time_s (statistics need samples)");
+  c.flow.correctors = int(s.integer("correctors", 2, 1, 20));
+  c.flow.momentum_predictor = s.boolean("momentum_predictor", true);
+  const std::string conv = s.string("convection", "linear_upwind", {"upwind", "linear_upwind", "central"});
+  c.flow.convection = conv == "upwind" ? ConvectionScheme::kUpwind
+                      : conv == "central" ? ConvectionScheme::kCentral
+                                          : ConvectionScheme::kLinearUpwind;
+  c.flow.pressure.tolerance = s.number("pressure_tolerance", 1e-6, Range{0, 1, true, true});
+  c.flow.pressure_tolerance_nonfinal = s.number("pressure_tolerance_nonfinal", 1e-2, Range{0, 1, true, true});
+  c.flow.pressure.reuse_setup_steps = 1;
+  c.max_courant = s.number("max_courant", 50, Range::positive());
+
+  ConfigSection o = root.section("output");
+  c.fields_every = int(o.integer("fields_every", 0, 0, 100000000));
+  c.snapshots_every = int(o.integer("snapshots_every", 0, 0, 100000000));
+  c.checkpoint_every = int(o.integer("checkpoint_every", 0, 0, 100000000));
+  c.keep_checkpoints = int(o.integer("keep_checkpoints", 2, 1, 1000));
+  c.restart = o.string("restart", "");
+  return c;
+}
+
+}  // namespace panto::hifi

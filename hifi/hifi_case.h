@@ -1,0 +1,46 @@
+// The typed configuration of a high-fidelity flow case (kind = "hifi"), read once from the
+// case file: the body and its O-grid, the free stream and turbulence, the solver, output.
+#pragma once
+
+#include <string>
+
+#include "core/config.h"
+#include "hifi/flow_solver.h"
+#include "hifi/polygon.h"
+
+namespace panto::hifi {
+
+struct HifiCase {
+  std::string name = "hifi";
+  // free stream
+  double speed_mps = 1.0;            ///< U∞ along +x
+  double density_kg_per_m3 = 1.225;
+  double nu_m2ps = 1.5e-5;
+  double reference_length_m = 1.0;   ///< D: force coefficients, Strouhal and Reynolds numbers
+  bool sst = true;                   ///< turbulence = "sst" (else laminar)
+  double turbulence_intensity = 0.01;
+  double turbulence_length_scale_m = 0.01;
+  // body and grid
+  std::string body = "square";       ///< square | circle | rounded_rectangle | polygon
+  Polygon polygon;                   ///< the body outline, built from the [grid] keys
+  int cells_around = 160, cells_radial = 100;
+  double first_cell_height_m = 1e-3;
+  double outer_radius_m = 20;
+  // solver
+  FlowSettings flow;
+  double end_time_s = 1.0;
+  double spin_up_s = 0.0;            ///< statistics start here
+  double max_courant = 50;           ///< a step above it is treated as diverging
+  // output
+  int fields_every = 0;              ///< steps between ParaView fields (0: only the last)
+  int snapshots_every = 0;           ///< steps between POD snapshots (0: none)
+  int checkpoint_every = 0;          ///< steps between checkpoints (0: only the last)
+  int keep_checkpoints = 2;
+  std::string restart;               ///< "" or a checkpoint file to continue from ("latest": newest in RUN)
+
+  double reynolds_number() const { return speed_mps * reference_length_m / nu_m2ps; }
+  int steps() const { return int(std::lround(end_time_s / flow.dt_s)); }
+  static HifiCase from_config(ConfigSection root, const Config& config);
+};
+
+}  // namespace panto::hifi
