@@ -33,6 +33,7 @@ add_library(panto_render
   plot.cpp
   report.cpp
   run_products.cpp
+  vts_reader.cpp
 )
 add_library(panto::render ALIAS panto_render)
 target_include_directories(panto_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -50,6 +50,7 @@ std::string field_label(const std::string& name) {
   if (name == "vorticity_1ps") return "vorticity ω (1/s)";
   if (name == "q_criterion_1ps2") return "Q (1/s²)";
   if (name == "p_Pa" || name == "pressure_Pa") return "pressure p (Pa)";
+  if (name == "p_m2ps2") return "kinematic pressure p/ρ (m²/s²)";
   if (name == "u_mps") return "u (m/s)";
   if (name == "v_mps") return "v (m/s)";
   // Fallback: "foo_bar_unit" → "foo bar (unit)"
@@ -61,6 +62,8 @@ std::string field_label(const std::string& name) {
   if (unit == "mps") unit = "m/s";
   if (unit == "1ps") unit = "1/s";
   if (unit == "1ps2") unit = "1/s²";
+  if (unit == "m2ps2") unit = "m²/s²";
+  if (unit == "m2ps") unit = "m²/s";
   return base + " (" + unit + ")";
 }
 

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdio>
 #include <ctime>
+#include <limits>
+#include <memory>
 #include <fstream>
 #include <map>
 #include <optional>
@@ -14,9 +16,11 @@
 
 #include "core/csv.h"
 #include "core/json.h"
+#include "render/field_figure.h"
 #include "render/image.h"
 #include "render/plot.h"
 #include "render/report.h"
+#include "render/vts_reader.h"
 #include "core/signal.h"
 
 namespace panto::render {
@@ -193,7 +197,8 @@ cv::Mat contact_force_plot(const CsvTable& ts, const Json& summary, const std::s
 }
 
 cv::Mat psd_plot(const std::vector<double>& t, const std::vector<double>& x, const std::string& title,
-                 const std::string& unit_sq, double dominant_Hz, const std::string& label) {
+                 const std::string& unit_sq, double dominant_Hz, const std::string& label,
+                 double max_frequency_Hz = kSpectrumMaxFrequency_Hz) {
   const double dt = median_step(t);
   const double fs_Hz = 1.0 / dt;
   int segment = 16;
@@ -207,7 +212,7 @@ cv::Mat psd_plot(const std::vector<double>& t, const std::vector<double>& x, con
   p.y_label = "PSD (" + unit_sq + "/Hz)";
   p.log_y = true;
   p.legend = false;
-  const double f_hi = std::min(kSpectrumMaxFrequency_Hz, 0.5 * fs_Hz);
+  const double f_hi = std::min(max_frequency_Hz, 0.5 * fs_Hz);
   std::vector<double> f, v;
   double best = -1, f_best = std::nan("");
   for (std::size_t k = 0; k < s.frequency_Hz.size(); ++k) {
@@ -308,22 +313,150 @@ void render_pcs(const Run& run, ImageWriter& out) {
   }
 }
 
-// Component forces of a CFD run (timeseries/forces.csv): every column whose name ends in _N.
+bool ends_with(const std::string& s, const std::string& tail) {
+  return s.size() > tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+// Component forces of a CFD run (timeseries/forces.csv): forces (columns ending in _N or
+// _N_per_m, per unit span), force coefficients (Cd, Cl, cd_*, cl_*), and the spectrum of the
+// lift coefficient with the shedding frequency marked.
 void render_forces(const Run& run, ImageWriter& out) {
   const fs::path path = run.dir / "timeseries" / "forces.csv";
   if (!fs::is_regular_file(path)) return;
   const CsvTable ts = load_csv(path);
   if (!ts.has("time_s")) fail(path, "column time_s missing");
-  LinePlot p;
-  p.width_px = kTimePlotWidth_px;
-  p.height_px = kTimePlotHeight_px;
-  p.title = "Aerodynamic forces";
-  p.x_label = "time (s)";
-  p.y_label = "force (N)";
-  for (const std::string& n : ts.names)
-    if (n.size() > 2 && n.compare(n.size() - 2, 2, "_N") == 0) p.series.push_back(make_series(n, ts.column("time_s"), ts.column(n)));
-  if (p.series.empty()) return;
-  out.add("forces.png", render_plot(p), "Aerodynamic force histories from timeseries/forces.csv.", "forces");
+  const auto& t = ts.column("time_s");
+  LinePlot forces, coefficients;
+  for (LinePlot* p : {&forces, &coefficients}) {
+    p->width_px = kTimePlotWidth_px;
+    p->height_px = kTimePlotHeight_px;
+    p->x_label = "time (s)";
+  }
+  forces.title = "Aerodynamic forces";
+  coefficients.title = "Force coefficients";
+  coefficients.y_label = "coefficient (1)";
+  bool per_span = false;
+  std::string lift;
+  for (const std::string& n : ts.names) {
+    if (ends_with(n, "_N") || ends_with(n, "_N_per_m")) {
+      forces.series.push_back(make_series(pretty_name(n), t, ts.column(n)));
+      per_span = per_span || ends_with(n, "_N_per_m");
+    }
+    const bool coefficient = n == "Cd" || n == "Cl" || n.rfind("cd_", 0) == 0 || n.rfind("cl_", 0) == 0;
+    if (coefficient) coefficients.series.push_back(make_series(n, t, ts.column(n)));
+    if (lift.empty() && (n == "Cl" || n.rfind("cl_", 0) == 0)) lift = n;
+  }
+  forces.y_label = per_span ? "force per unit span (N/m)" : "force (N)";
+  if (!forces.series.empty())
+    out.add("forces.png", render_plot(forces), "Aerodynamic force histories (timeseries/forces.csv).", "forces");
+  if (!coefficients.series.empty())
+    out.add("force_coefficients.png", render_plot(coefficients), "Drag and lift coefficient histories.", "forces");
+  if (!lift.empty() && t.size() >= 64) {
+    double shedding_Hz = std::nan("");
+    if (const Json* forces_json = find(run.summary, "forces"); forces_json && forces_json->is_object())
+      for (auto it = forces_json->begin(); it != forces_json->end() && !std::isfinite(shedding_Hz); ++it)
+        shedding_Hz = json_number(*it, "shedding_frequency_Hz");
+    cv::Mat psd = psd_plot(t, ts.column(lift), "Lift coefficient spectrum (Welch PSD)", "1", shedding_Hz, lift,
+                           std::numeric_limits<double>::infinity());
+    if (!psd.empty())
+      out.add("lift_psd.png", psd, "Welch PSD of the lift coefficient; dashed: shedding frequency.", "forces");
+  }
+}
+
+// The wall of a body-fitted block: a closed grid line (i = 0 ≡ i = ni−1 nodes coincide, as in
+// an O-grid) at j = 0 or j = nj−1, whichever is shorter.
+std::optional<Polygon2D> body_outline(const Block2D& b) {
+  const Eigen::Vector2d first(b.x_m[b.node(0, 0)], b.y_m[b.node(0, 0)]);
+  const Eigen::Vector2d last(b.x_m[b.node(b.ni - 1, 0)], b.y_m[b.node(b.ni - 1, 0)]);
+  double size = 0;
+  for (int i = 1; i < b.ni; ++i)
+    size += std::hypot(b.x_m[b.node(i, 0)] - b.x_m[b.node(i - 1, 0)], b.y_m[b.node(i, 0)] - b.y_m[b.node(i - 1, 0)]);
+  if ((first - last).norm() > 1e-6 * size) return std::nullopt;
+  auto ring = [&](int j) {
+    Polygon2D p;
+    for (int i = 0; i < b.ni - 1; ++i) p.points_m.emplace_back(b.x_m[b.node(i, j)], b.y_m[b.node(i, j)]);
+    return p;
+  };
+  auto perimeter = [](const Polygon2D& p) {
+    double s = 0;
+    for (std::size_t k = 0; k < p.points_m.size(); ++k) s += (p.points_m[(k + 1) % p.points_m.size()] - p.points_m[k]).norm();
+    return s;
+  };
+  Polygon2D inner = ring(0), outer = ring(b.nj - 1);
+  return perimeter(inner) < perimeter(outer) ? inner : outer;
+}
+
+// The last field snapshot of a hifi run: speed with streamlines, vorticity with Q iso-lines,
+// kinematic pressure; zoomed on the body when the grid has one.
+void render_fields(const Run& run, ImageWriter& out) {
+  const fs::path pvd = run.dir / "fields" / "fields.pvd";
+  std::optional<fs::path> vts;
+  if (fs::is_regular_file(pvd)) {
+    vts = last_pvd_dataset(pvd);
+  } else if (fs::is_directory(run.dir / "fields")) {
+    for (const auto& e : fs::directory_iterator(run.dir / "fields"))
+      if (e.path().extension() == ".vts" && (!vts || e.path() > *vts)) vts = e.path();
+  }
+  if (!vts) return;
+  Grid2D grid;
+  grid.blocks.push_back(read_vts_block(*vts));
+  Block2D& b = grid.blocks[0];
+  if (!b.has("u_mps") || !b.has("v_mps")) return;
+  // Speed on cells (or nodes) as written; ω and Q from the file when present, else derived.
+  if (!b.has("vorticity_1ps") || !b.has("q_criterion_1ps2")) {
+    add_derived_fields(b);
+  } else {
+    const Field2D& u = b.field("u_mps");
+    const Field2D& v = b.field("v_mps");
+    Field2D speed{"velocity_magnitude_mps", u.location, std::vector<double>(u.values.size())};
+    for (std::size_t k = 0; k < speed.values.size(); ++k) speed.values[k] = std::hypot(u.values[k], v.values[k]);
+    b.set_field(std::move(speed));
+  }
+  const Eigen::Vector4d bounds = grid.bounds_m();
+  Eigen::Vector4d view = bounds;
+  const std::optional<Polygon2D> body = body_outline(b);
+  if (body) {
+    Eigen::Vector2d lo(INFINITY, INFINITY), hi(-INFINITY, -INFINITY);
+    for (const auto& p : body->points_m) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+    const double d = std::max(hi.x() - lo.x(), hi.y() - lo.y());
+    const Eigen::Vector2d c = 0.5 * (lo + hi);
+    // Body-relative window: 4 sizes upstream and across, 12 downstream (the wake).
+    view = Eigen::Vector4d(std::max(bounds[0], c.x() - 4 * d), std::max(bounds[1], c.y() - 4 * d),
+                           std::min(bounds[2], c.x() + 12 * d), std::min(bounds[3], c.y() + 4 * d));
+  }
+  std::unique_ptr<GlContext> gl = make_gl_context();
+  FieldFigureOptions base;
+  base.width_px = 1600;
+  base.height_px = 900;
+  base.view_m = view;
+  if (body) base.bodies = {*body};
+  const std::string when = " — " + vts->filename().string();
+  {
+    FieldFigureOptions o = base;
+    o.title = "Velocity magnitude and streamlines" + when;
+    o.field = "velocity_magnitude_mps";
+    o.iso_levels = std::vector<double>{};
+    o.streamline_seeds_m = seeds_on_line({view[0] + 0.01 * (view[2] - view[0]), view[1] + 0.02 * (view[3] - view[1])},
+                                         {view[0] + 0.01 * (view[2] - view[0]), view[3] - 0.02 * (view[3] - view[1])}, 40);
+    out.add("field_velocity.png", render_field_figure(*gl, grid, o),
+            "Velocity magnitude with streamlines seeded upstream, last snapshot (" + vts->filename().string() + ").",
+            "fields");
+  }
+  {
+    FieldFigureOptions o = base;
+    o.title = "Vorticity and Q-criterion iso-lines" + when;
+    o.field = "vorticity_1ps";
+    out.add("field_vorticity.png", render_field_figure(*gl, grid, o),
+            "Vorticity with Q iso-lines at 2, 10 and 30 % of the largest Q, last snapshot.", "fields");
+  }
+  if (b.has("p_m2ps2")) {
+    FieldFigureOptions o = base;
+    o.title = "Kinematic pressure" + when;
+    o.field = "p_m2ps2";
+    o.iso_levels = std::vector<double>{};
+    out.add("field_pressure.png", render_field_figure(*gl, grid, o), "Kinematic pressure p/ρ, last snapshot.",
+            "fields");
+  }
 }
 
 // ---------------------------------------------------------------------------------------
@@ -547,8 +680,7 @@ std::vector<fs::path> render_run(const fs::path& run_dir) {
   } else if (run.kind == "sweep") {
     render_sweep(run, out);
   } else if (run.kind == "hifi") {
-    // Field snapshots (fields/*.vts) need a VTS reader feeding render_field_figure(); the
-    // histories are drawn already.
+    render_fields(run, out);
     render_forces(run, out);
     if (fs::is_regular_file(run_dir / "timeseries" / "pcs.csv")) render_pcs(run, out);
   } else {

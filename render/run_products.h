@@ -6,8 +6,10 @@
 //    filtered trace; displacements of the lumped masses; wire and contact-point heights;
 //    aerodynamic forces and arm angles when present; Welch PSD of contact force and contact
 //    point height with the dominant frequency marked.
-//  - hifi: component force histories (timeseries/forces.csv, columns ending in _N) and, when
-//    the run is coupled, the pcs images; field snapshots wait for a VTS reader.
+//  - hifi: the last field snapshot (fields/fields.pvd → .vts): speed with streamlines,
+//    vorticity with Q iso-lines, pressure, zoomed on the body; force and force-coefficient
+//    histories (timeseries/forces.csv) and the lift spectrum with the shedding frequency;
+//    the pcs images too when the run is coupled (timeseries/pcs.csv).
 //  - sweep: each statistic against the swept parameter (one parameter: line plot; two: heat
 //    map), the optimum (smallest contact-force σ among EN-passing points) marked; the optimum
 //    point's contact-force history.

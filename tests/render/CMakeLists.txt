@@ -16,6 +16,7 @@ add_executable(render_tests
   scene3d_test.cpp
   plot_test.cpp
   run_products_test.cpp
+  vts_reader_test.cpp
   synthetic_run.cpp)
 target_link_libraries(render_tests PRIVATE panto::render GTest::gtest_main opencv_imgcodecs)
 gtest_discover_tests(render_tests PROPERTIES LABELS render DISCOVERY_TIMEOUT 60)

@@ -103,24 +103,28 @@ TEST(RunProducts, TwoParameterSweepGivesHeatMaps) {
   fs::remove_all(run);
 }
 
-// A hifi run with component forces and a coupled pcs history.
-TEST(RunProducts, HifiRunDrawsForceHistories) {
+// A hifi run: field images from the last VTS snapshot (the cylinder found as the O-grid's
+// wall and drawn grey), force and coefficient histories, lift spectrum.
+TEST(RunProducts, HifiRunFieldsAndForces) {
   const fs::path run = fresh_dir("hifi");
-  test::write_pcs_run(run);
-  {
-    std::ofstream(run / "summary.json") << R"({"kind": "hifi", "case": "pan_head_section",
-      "forces": {"pan_head": {"mean_N": 12.5, "cd_mean": 1.2, "strouhal": 0.13}}})";
-    std::ofstream csv(run / "timeseries" / "forces.csv");
-    csv << "# source: synthetic\ntime_s,pan_head_drag_N,pan_head_lift_N,cl_pan_head\n";
-    for (int k = 0; k < 400; ++k)
-      csv << 0.005 * k << "," << 12 + std::sin(0.1 * k) << "," << 3 * std::sin(0.2 * k) << "," << 0.1 << "\n";
-  }
+  test::write_hifi_run(run);
   const auto images = render_run(run);
   expect_images(images);
-  EXPECT_TRUE(fs::is_regular_file(run / "images" / "forces.png"));
-  EXPECT_TRUE(fs::is_regular_file(run / "images" / "contact_force.png"));
+  for (const char* name : {"field_velocity.png", "field_vorticity.png", "field_pressure.png", "forces.png",
+                           "force_coefficients.png", "lift_psd.png"})
+    EXPECT_TRUE(fs::is_regular_file(run / "images" / name)) << name;
+  // The view spans 4 body sizes upstream and across and 12 downstream; the body is grey.
+  const cv::Mat v = cv::imread((run / "images" / "field_velocity.png").string());
+  int grey = 0;
+  for (int r = 0; r < v.rows; ++r)
+    for (int c = 0; c < v.cols; ++c) {
+      const cv::Vec3b p = v.at<cv::Vec3b>(r, c);
+      grey += p[0] == 150 && p[1] == 150 && p[2] == 150;
+    }
+  EXPECT_GT(grey, 1000);  // a 0.1 m disc at ≈ 850 px / 1.6 m ≈ 53 px across
   const std::string html = slurp(write_report(run));
-  EXPECT_NE(html.find("pan_head.strouhal"), std::string::npos);
+  EXPECT_EQ(count(html, "data:image/png;base64,"), images.size());
+  EXPECT_NE(html.find("body.strouhal"), std::string::npos);
   fs::remove_all(run);
 }
 

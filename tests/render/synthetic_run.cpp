@@ -6,7 +6,10 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
 #include <nlohmann/json.hpp>
+
+#include "core/vtk.h"
 
 namespace panto::render::test {
 
@@ -72,6 +75,53 @@ void write_pcs_run(const fs::path& dir, double mean_force_N) {
   std::ofstream(dir / "case.resolved.toml") << "[case]\nname = \"synthetic_300kmh\"\nkind = \"pcs\"\n\n"
                                                "[train]\nspeed_kmh = 300.0\n\n[pantograph]\n"
                                                "masses_kg = [7.12, 6.0, 5.8, 9.2]  # <Table 1> & \"paper\"\n";
+}
+
+void write_hifi_run(const fs::path& dir) {
+  fs::create_directories(dir / "fields");
+  fs::create_directories(dir / "timeseries");
+  constexpr int kAround = 96, kRadial = 48;
+  constexpr double kR = 0.05, kOuter = 1.5, kU = 10.0;
+  std::vector<Eigen::Vector2d> nodes;
+  for (int j = 0; j <= kRadial; ++j) {
+    const double r = kR * std::pow(kOuter / kR, double(j) / kRadial);
+    for (int i = 0; i <= kAround; ++i) {
+      const double th = 2 * kPi * (i % kAround) / kAround;
+      nodes.emplace_back(r * std::cos(th), r * std::sin(th));
+    }
+  }
+  std::vector<double> U, p, vort, q, type;
+  for (int j = 0; j < kRadial; ++j)
+    for (int i = 0; i < kAround; ++i) {
+      const Eigen::Vector2d c = 0.25 * (nodes[i + (kAround + 1) * j] + nodes[i + 1 + (kAround + 1) * j] +
+                                        nodes[i + (kAround + 1) * (j + 1)] + nodes[i + 1 + (kAround + 1) * (j + 1)]);
+      const double x = c.x(), y = c.y(), r2 = x * x + y * y;
+      const double u = kU * (1 - kR * kR * (x * x - y * y) / (r2 * r2)), v = -kU * kR * kR * 2 * x * y / (r2 * r2);
+      U.push_back(u);
+      U.push_back(v);
+      p.push_back(0.5 * (kU * kU - u * u - v * v));
+      vort.push_back(0.0);
+      q.push_back(-std::pow(2 * kU * kR * kR / (r2 * std::sqrt(r2)) / std::sqrt(r2), 2));
+      type.push_back(1.0);
+    }
+  panto::write_vts(dir / "fields" / "fields_000100.vts", kAround, kRadial, nodes,
+                   {{"U", 2, U}, {"p", 1, p}, {"vorticity", 1, vort}, {"Q", 1, q}, {"cellType", 1, type}});
+  panto::write_pvd(dir / "fields" / "fields.pvd", {{0.01, "fields_000100.vts", 0}});
+  std::ofstream csv(dir / "timeseries" / "forces.csv");
+  csv << "# body: cylinder\ntime_s,Fx_N_per_m,Fy_N_per_m,Cd,Cl,max_courant,continuity_error_m2ps,pressure_iterations\n";
+  for (int k = 0; k < 2000; ++k) {
+    const double t = 5e-4 * k;
+    csv << t << "," << 7.0 + 0.2 * std::sin(4 * kPi * 20 * t) << "," << 3.0 * std::sin(2 * kPi * 20 * t) << ","
+        << 1.2 + 0.03 * std::sin(4 * kPi * 20 * t) << "," << 0.5 * std::sin(2 * kPi * 20 * t) << ",0.4,1e-9,12\n";
+  }
+  nlohmann::ordered_json s;
+  s["kind"] = "hifi";
+  s["case"] = "synthetic_cylinder";
+  s["forces"] = {{"body", {{"mean_N", 7.0}, {"cd_mean", 1.2}, {"cl_rms", 0.35}, {"strouhal", 0.2},
+                           {"shedding_frequency_Hz", 20.0}}}};
+  s["timing"] = {{"wall_s", 3.0}, {"simulated_s", 1.0}, {"steps", 2000}, {"cells", kAround * kRadial}};
+  std::ofstream(dir / "summary.json") << s.dump(2) << "\n";
+  std::ofstream(dir / "case.resolved.toml") << "[case]\nname = \"synthetic_cylinder\"\nkind = \"hifi\"\n";
 }
 
 void write_sweep_run(const fs::path& dir, int parameters) {

@@ -10,6 +10,11 @@ namespace panto::render::test {
 /// a 7 Hz term, four masses, summary.json with EN 50367 verdicts, case.resolved.toml.
 void write_pcs_run(const std::filesystem::path& dir, double mean_force_N = 160.0);
 
+/// A hifi run: O-grid around a cylinder of diameter 0.1 m (potential flow, 10 m/s, written
+/// through core's write_vts as the solver does), fields.pvd, forces.csv with a 20 Hz lift
+/// oscillation, and summary.json with the shedding frequency.
+void write_hifi_run(const std::filesystem::path& dir);
+
 /// A sweep over `parameters` (1 or 2) of pcs runs; σ has its minimum at the centre point.
 void write_sweep_run(const std::filesystem::path& dir, int parameters);
 
