@@ -94,7 +94,10 @@ cv::Mat render_field_figure(GlContext& context, const Grid2D& grid, const FieldF
   const double vw = view[2] - view[0], vh = view[3] - view[1];
   if (!(vw > 0) || !(vh > 0))
     throw InputError("field figure view", "empty", "xmax > xmin and ymax > ymin");
-  const int avail_w = o.width_px - left - right, avail_h = o.height_px - top - bottom;
+  const int avail_w = o.width_px - left - right;
+  int height_px = o.height_px;
+  if (o.fit_height) height_px = std::min(o.height_px, top + bottom + static_cast<int>(std::ceil(avail_w * vh / vw)) + 2);
+  const int avail_h = height_px - top - bottom;
   if (avail_w < 16 || avail_h < 16)
     throw InputError("field figure size", std::to_string(o.width_px) + "x" + std::to_string(o.height_px),
                      "large enough for axes and colour bar (at least 400x300)");
@@ -262,12 +265,12 @@ cv::Mat render_field_figure(GlContext& context, const Grid2D& grid, const FieldF
     cv::polylines(plot, std::vector<std::vector<cv::Point>>{pts}, true, cv::Scalar(0, 0, 0), 2, cv::LINE_AA, kShift);
   }
 
-  cv::Mat image(o.height_px, o.width_px, CV_8UC3, cv::Scalar(255, 255, 255));
+  cv::Mat image(height_px, o.width_px, CV_8UC3, cv::Scalar(255, 255, 255));
   plot.copyTo(image(area));
   const Ticks xt = nice_ticks(view[0], view[2], std::max(3, pw / (6 * fs)), false);
   const Ticks yt = nice_ticks(view[1], view[3], std::max(3, ph / (4 * fs)), false);
   draw_axes(image, frame, xt, yt, "x (m)", "y (m)", style);
-  const int bar_h = std::min(ph, o.height_px - top - bottom);
+  const int bar_h = std::min(ph, height_px - top - bottom);
   const cv::Rect bar(area.x + area.width + fs, area.y + (ph - bar_h) / 2, bar_w, bar_h);
   draw_colour_bar(image, bar, cmap, range, o.colour_label.empty() ? field_label(o.field) : o.colour_label, style);
   if (!o.title.empty())

@@ -29,6 +29,8 @@ struct Polygon2D {
 struct FieldFigureOptions {
   int width_px = 1600;
   int height_px = 900;
+  /// Shrink the height to the data's aspect ratio (no empty bands above and below).
+  bool fit_height = false;
   std::string title;
   std::string field = "velocity_magnitude_mps";  ///< filled field (node or cell)
   std::string colour_label;                      ///< "" → derived from the field name

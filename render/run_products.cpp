@@ -428,6 +428,7 @@ void render_fields(const Run& run, ImageWriter& out) {
   FieldFigureOptions base;
   base.width_px = 1600;
   base.height_px = 900;
+  base.fit_height = true;
   base.view_m = view;
   if (body) base.bodies = {*body};
   const std::string when = " — " + vts->filename().string();
