@@ -1,0 +1,117 @@
+#include "app/run_case.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include "core/csv.h"
+#include "core/error.h"
+#include "core/npy.h"
+
+namespace panto::app {
+namespace {
+namespace fs = std::filesystem;
+
+fs::path write_case(const std::string& name, const std::string& text) {
+  const fs::path p = fs::temp_directory_path() / ("panto_hifi_test_" + name + ".toml");
+  std::ofstream(p) << text;
+  return p;
+}
+
+fs::path out(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / ("panto_hifi_test_" + name);
+  fs::remove_all(p);
+  return p;
+}
+
+std::string bytes(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), {});
+}
+
+const char* kSmall =
+    "[case]\nname = \"small\"\nkind = \"hifi\"\n"
+    "[flow]\nspeed_mps = 1.0\ndensity_kg_per_m3 = 1.0\nreynolds_number = 100\nturbulence = \"%s\"\n"
+    "[grid]\nbody = \"square\"\nsize_m = 1.0\ncells_around = 32\ncells_radial = 20\n"
+    "first_cell_height_m = 0.02\nouter_radius_m = 10\n"
+    "[solver]\ntime_step_s = 0.05\nend_time_s = 1.0\nspin_up_s = 0.5\n"
+    "[output]\nfields_every = 10\nsnapshots_every = 5\ncheckpoint_every = 10\nkeep_checkpoints = 3\n";
+
+std::string small_case(const char* turbulence) {
+  char buf[1024];
+  std::snprintf(buf, sizeof buf, kSmall, turbulence);
+  return buf;
+}
+
+TEST(RunHifi, WritesForcesFieldsSnapshotsAndCheckpoints) {
+  const fs::path dir = out("outputs");
+  const Json j = run_case_file(write_case("outputs", small_case("sst")), dir, {.quiet = true});
+  EXPECT_EQ(j["status"], "ok");
+  EXPECT_EQ(j["timing"]["steps"], 20);
+  EXPECT_EQ(j["timing"]["cells"], 640);
+  EXPECT_GT(j["timing"]["us_per_cell_step"].get<double>(), 0);
+  for (const char* k : {"mean_N", "std_N", "cd_mean", "cl_mean", "cl_rms", "strouhal"})
+    EXPECT_TRUE(j["forces"]["body"].contains(k)) << k;
+  const CsvTable f = read_csv(dir / "timeseries" / "forces.csv");
+  EXPECT_EQ(f.rows(), 20u);
+  EXPECT_TRUE(f.has("Cd"));
+  EXPECT_TRUE(fs::exists(dir / "timeseries" / "surface_cp.csv"));
+  EXPECT_TRUE(fs::exists(dir / "fields" / "fields.pvd"));
+  EXPECT_TRUE(fs::exists(dir / "fields" / "fields_00000010.vts"));
+  EXPECT_NE(bytes(dir / "fields" / "fields_00000020.vts").find("Name=\"omega\""), std::string::npos);
+  std::vector<std::size_t> shape;
+  const auto snap = read_npy(dir / "snapshots" / "snapshot_00000005.npy", shape);
+  ASSERT_EQ(shape.size(), 2u);
+  EXPECT_EQ(shape[0], 640u);
+  EXPECT_EQ(shape[1], 3u);
+  EXPECT_TRUE(fs::exists(dir / "snapshots" / "index.json"));
+  EXPECT_TRUE(fs::exists(dir / "checkpoint" / "state_00000020.bin"));
+  EXPECT_TRUE(fs::exists(dir / "checkpoint" / "state_00000010.bin"));
+}
+
+// A run continued from its step-10 checkpoint ends in exactly the state of the uninterrupted
+// run: the final checkpoints are byte-identical.
+TEST(RunHifi, RestartContinuesBitIdentically) {
+  const fs::path a = out("restart_a");
+  run_case_file(write_case("restart_a", small_case("sst")), a, {.quiet = true});
+  const fs::path b = out("restart_b");
+  fs::create_directories(b / "checkpoint");
+  fs::copy_file(a / "checkpoint" / "state_00000010.bin", b / "checkpoint" / "state_00000010.bin");
+  run_case_file(write_case("restart_b", small_case("sst")), b,
+                {.overrides = {"output.restart=\"latest\""}, .quiet = true});
+  const std::string sa = bytes(a / "checkpoint" / "state_00000020.bin");
+  const std::string sb = bytes(b / "checkpoint" / "state_00000020.bin");
+  ASSERT_FALSE(sa.empty());
+  EXPECT_TRUE(sa == sb) << "restarted state differs";
+}
+
+TEST(RunHifi, DivergenceStopsWithAMessageAndKeepsTheFiles) {
+  const fs::path dir = out("diverge");
+  try {
+    run_case_file(write_case("diverge", small_case("laminar")), dir,
+                  {.overrides = {"solver.max_courant=0.01"}, .quiet = true});
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("Courant number"), std::string::npos) << e.what();
+  }
+  const Json j = read_json(dir / "summary.json");
+  EXPECT_EQ(j["status"], "diverged");
+  EXPECT_TRUE(fs::exists(dir / "case.resolved.toml"));
+  EXPECT_TRUE(fs::exists(dir / "timeseries" / "forces.csv"));
+}
+
+TEST(RunHifi, BadGridInputNamesTheField) {
+  try {
+    run_case_file(write_case("bad", small_case("sst")), out("bad"),
+                  {.overrides = {"grid.outer_radius_m=0.5"}, .quiet = true});
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("grid.outer_radius_m = 0.5: must exceed the body size"), std::string::npos)
+        << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace panto::app
