@@ -101,6 +101,12 @@ PlotLayout layout_plot(const LinePlot& p) {
     y_hi += pad;
     if (y_lo != 0.0) y_lo -= pad;
   }
+  const bool markers = std::any_of(p.series.begin(), p.series.end(), [](const PlotSeries& s) { return s.markers; });
+  if (markers && x_hi > x_lo) {  // room for the marker discs at the ends
+    const double pad = 0.03 * (x_hi - x_lo);
+    x_lo -= pad;
+    x_hi += pad;
+  }
   if (p.x_range) std::tie(x_lo, x_hi) = *p.x_range;
   if (p.y_range) std::tie(y_lo, y_hi) = *p.y_range;
 

@@ -202,7 +202,8 @@ cv::Mat psd_plot(const std::vector<double>& t, const std::vector<double>& x, con
   const double dt = median_step(t);
   const double fs_Hz = 1.0 / dt;
   int segment = 16;
-  while (segment * 2 <= int(x.size() / 4) && segment < 16384) segment *= 2;
+  // Segments of up to half the record: three or more overlapping averages, fine resolution.
+  while (segment * 2 <= int(x.size() / 2) && segment < 16384) segment *= 2;
   panto::Spectrum s = welch_psd(x, fs_Hz, segment);
   LinePlot p;
   p.width_px = kTimePlotWidth_px;
