@@ -125,7 +125,11 @@ cv::Mat render_field_figure(GlContext& context, const Grid2D& grid, const FieldF
                  float(view[3] - cy));
     gl.Uniform2f(program.uniform("range"), float(range.lo), float(range.hi));
     for (const Block2D& b : grid.blocks) {
-      const Field2D& f = b.field(o.field);
+      const Field2D& given = b.field(o.field);
+      const bool to_nodes = given.location == FieldLocation::kCell && o.smooth_cell_fields;
+      const Field2D smoothed =
+          to_nodes ? Field2D{given.name, FieldLocation::kNode, node_values(b, given)} : Field2D{};
+      const Field2D& f = to_nodes ? smoothed : given;
       std::vector<float> vertices;
       std::vector<unsigned> indices;
       if (f.location == FieldLocation::kNode) {

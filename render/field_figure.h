@@ -37,6 +37,8 @@ struct FieldFigureOptions {
   std::optional<ColormapKind> colormap;          ///< unset → diverging for signed fields
   std::optional<ValueRange> range;               ///< unset → auto_range()
   double range_percentile = 0.995;
+  /// Cell fields are averaged to the nodes and shaded smoothly; false draws each cell flat.
+  bool smooth_cell_fields = true;
 
   std::string iso_field = "q_criterion_1ps2";
   /// Iso-line levels of iso_field; unset → 2 %, 10 % and 30 % of the 99.5th-percentile

@@ -44,6 +44,7 @@ TEST(FieldFigure, ColoursAppearWhereTheFieldPutsThem) {
   o.colormap = ColormapKind::kViridis;
   o.range = ValueRange{0.0, 1.0};
   o.iso_levels = std::vector<double>{};
+  o.smooth_cell_fields = false;  // the component block's cells are drawn flat
   Polygon2D body;
   body.points_m = {{0.1, 0.3}, {0.2, 0.3}, {0.2, 0.4}, {0.1, 0.4}};
   o.bodies = {body};
