@@ -83,7 +83,13 @@ PlotLayout layout_plot(const LinePlot& p) {
       throw InputError("plot \"" + p.title + "\" series \"" + s.label + "\" sizes",
                        std::to_string(s.x.size()) + " x, " + std::to_string(s.y.size()) + " y", "equal");
     finite_range(s.x, x_lo, x_hi, false);
-    finite_range(s.y, y_lo, y_hi, p.log_y);
+    if (p.y_range_fraction < 1.0) {
+      const ValueRange r = auto_range(s.y, false, 0.5 + 0.5 * p.y_range_fraction);
+      y_lo = std::min(y_lo, r.lo);
+      y_hi = std::max(y_hi, r.hi);
+    } else {
+      finite_range(s.y, y_lo, y_hi, p.log_y);
+    }
   }
   for (const ReferenceLine& r : p.reference_lines) {
     if (r.vertical) {

@@ -56,6 +56,9 @@ struct LinePlot {
   std::vector<PlotMarker> markers;
   bool log_y = false;
   std::optional<std::pair<double, double>> x_range, y_range;  ///< unset → data (+ nice rounding)
+  /// < 1: the automatic y range spans this central fraction of each series' values (e.g.
+  /// 0.99), so a start-up transient does not flatten the rest; the transient is clipped.
+  double y_range_fraction = 1.0;
   bool legend = true;
 };
 

@@ -332,6 +332,7 @@ void render_forces(const Run& run, ImageWriter& out) {
     p->width_px = kTimePlotWidth_px;
     p->height_px = kTimePlotHeight_px;
     p->x_label = "time (s)";
+    p->y_range_fraction = 0.99;  // the impulsive start of a CFD run would flatten the rest
   }
   forces.title = "Aerodynamic forces";
   coefficients.title = "Force coefficients";

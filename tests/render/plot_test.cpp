@@ -92,6 +92,20 @@ TEST(Plot, LogAxisAndErrors) {
   EXPECT_THROW(layout_plot(p), InputError);
 }
 
+// An impulsive start (one sample of 100 among 1000 of order 1) is left out of the range.
+TEST(Plot, RangeFractionIgnoresAStartUpSpike) {
+  LinePlot p;
+  std::vector<double> t, y;
+  for (int k = 0; k < 1000; ++k) {
+    t.push_back(k);
+    y.push_back(k == 2 ? 100.0 : 1.0 + 0.001 * k);
+  }
+  p.series.push_back(make_series("Cd", t, y));
+  EXPECT_GE(layout_plot(p).frame.y_hi, 100.0);
+  p.y_range_fraction = 0.99;
+  EXPECT_LE(layout_plot(p).frame.y_hi, 3.0);
+}
+
 TEST(HeatMap, CornersTakeTheColourMapEnds) {
   HeatMap m;
   m.width_px = 800;
