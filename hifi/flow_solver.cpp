@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <stdexcept>
 
 #include "hifi/binary_io.h"
@@ -290,7 +292,6 @@ void FlowSolver::save(std::ostream& o) const {
   for (const auto* v : {&u_, &v_, &p_, &u0_, &v0_, &u00_, &v00_, &phi_, &phi0_, &phi00_, &bphi_, &bphi0_, &bphi00_, &nu_t_})
     binary::write(o, *v);
   binary::write(o, grad_p_);
-  binary::write(o, std::int64_t(psolver_->solves()));
 }
 
 void FlowSolver::load(std::istream& i) {
@@ -307,9 +308,6 @@ void FlowSolver::load(std::istream& i) {
   nu_t_.resize(std::size_t(nt));
   if (nt) i.read(reinterpret_cast<char*>(nu_t_.data()), std::streamsize(nt * 8));
   binary::read(i, grad_p_, n);
-  std::int64_t solves = 0;
-  binary::read(i, solves);
-  psolver_->set_solves(int(solves));
   update_gradients();
 }
 

@@ -72,7 +72,6 @@ HifiCase HifiCase::from_config(ConfigSection root, const Config& config) {
                                           : ConvectionScheme::kLinearUpwind;
   c.flow.pressure.tolerance = s.number("pressure_tolerance", 1e-6, Range{0, 1, true, true});
   c.flow.pressure_tolerance_nonfinal = s.number("pressure_tolerance_nonfinal", 1e-2, Range{0, 1, true, true});
-  c.flow.pressure.reuse_setup_steps = 1;
   c.max_courant = s.number("max_courant", 50, Range::positive());
 
   ConfigSection o = root.section("output");

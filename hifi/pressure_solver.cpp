@@ -4,6 +4,7 @@
 
 #include <HYPRE.h>
 #include <HYPRE_parcsr_ls.h>
+#include <_hypre_parcsr_mv.h>
 
 #include <chrono>
 #include <cmath>
@@ -54,6 +55,7 @@ struct PressureSolver::Impl {
   std::vector<double> values;
   HYPRE_Solver amg = nullptr, pcg = nullptr;
   HYPRE_IJMatrix A_ij = nullptr;
+  std::vector<HYPRE_Int> data_slot;  // position in hypre's CSR data of each of our value slots
   int solves = 0;
 
   Impl(const Mesh& m, PressureSolverSettings st) : mesh(m), s(st) {
@@ -92,11 +94,12 @@ struct PressureSolver::Impl {
   void destroy_solvers() {
     if (pcg) HYPRE_ParCSRPCGDestroy(pcg);
     if (amg) HYPRE_BoomerAMGDestroy(amg);
-    if (A_ij) HYPRE_IJMatrixDestroy(A_ij);
     pcg = amg = nullptr;
-    A_ij = nullptr;
   }
-  ~Impl() { destroy_solvers(); }
+  ~Impl() {
+    destroy_solvers();
+    if (A_ij) HYPRE_IJMatrixDestroy(A_ij);
+  }
 };
 
 PressureSolver::PressureSolver(const Mesh& mesh, PressureSolverSettings settings)
@@ -106,11 +109,7 @@ PressureSolver::PressureSolver(const Mesh& mesh, PressureSolverSettings settings
 
 PressureSolver::~PressureSolver() = default;
 
-int PressureSolver::solves() const { return impl_->solves; }
-void PressureSolver::set_solves(int n) {
-  impl_->solves = n;
-  impl_->destroy_solvers();  // the next solve builds the hierarchy afresh, as a fresh run would
-}
+
 
 LinearSolveReport PressureSolver::solve(const FaceMatrix& A, const std::vector<double>& b,
                                         std::vector<double>& x, double rel_tol) {
@@ -124,20 +123,38 @@ LinearSolveReport PressureSolver::solve(const FaceMatrix& A, const std::vector<d
     im.values[im.pos_owner[std::size_t(f)]] = A.off[std::size_t(f)];
     im.values[im.pos_neigh[std::size_t(f)]] = A.off[std::size_t(f)];
   }
-  const bool rebuild = im.solves % std::max(1, im.s.reuse_setup_steps) == 0 || !im.pcg;
-  if (rebuild) im.destroy_solvers();
+  // A kept hierarchy would save the setup (a third of a solve), but hypre's PCG with a
+  // BoomerAMG preconditioner set up for other values returned a zero correction here; the
+  // hierarchy is rebuilt for every matrix until that is understood.
+  const bool rebuild = true;
+  im.destroy_solvers();
+  HYPRE_ParCSRMatrix A_par;
   if (!im.A_ij) {
     HYPRE_IJMatrixCreate(MPI_COMM_SELF, 0, n - 1, 0, n - 1, &im.A_ij);
     HYPRE_IJMatrixSetObjectType(im.A_ij, HYPRE_PARCSR);
     HYPRE_IJMatrixSetRowSizes(im.A_ij, im.ncols.data());
     HYPRE_IJMatrixInitialize(im.A_ij);
+    HYPRE_IJMatrixSetValues(im.A_ij, n, im.ncols.data(), im.rows.data(), im.cols.data(), im.values.data());
+    HYPRE_IJMatrixAssemble(im.A_ij);
+    HYPRE_IJMatrixGetObject(im.A_ij, reinterpret_cast<void**>(&A_par));
+    // Map our value slots to hypre's storage (one process: everything is in `diag`).
+    hypre_CSRMatrix* diag = hypre_ParCSRMatrixDiag(A_par);
+    const HYPRE_Int* I = hypre_CSRMatrixI(diag);
+    const HYPRE_Int* J = hypre_CSRMatrixJ(diag);
+    im.data_slot.assign(im.values.size(), -1);
+    for (int r = 0; r < n; ++r)
+      for (std::size_t s = im.row_start[std::size_t(r)]; s < im.row_start[std::size_t(r) + 1]; ++s)
+        for (HYPRE_Int q = I[r]; q < I[r + 1]; ++q)
+          if (J[q] == im.cols[s]) {
+            im.data_slot[s] = q;
+            break;
+          }
   } else {
-    HYPRE_IJMatrixInitialize(im.A_ij);
+    // Same sparsity: overwrite the values in place (no reallocation per solve).
+    HYPRE_IJMatrixGetObject(im.A_ij, reinterpret_cast<void**>(&A_par));
+    HYPRE_Real* data = hypre_CSRMatrixData(hypre_ParCSRMatrixDiag(A_par));
+    for (std::size_t s = 0; s < im.values.size(); ++s) data[im.data_slot[s]] = im.values[s];
   }
-  HYPRE_IJMatrixSetValues(im.A_ij, n, im.ncols.data(), im.rows.data(), im.cols.data(), im.values.data());
-  HYPRE_IJMatrixAssemble(im.A_ij);
-  HYPRE_ParCSRMatrix A_par;
-  HYPRE_IJMatrixGetObject(im.A_ij, reinterpret_cast<void**>(&A_par));
 
   HYPRE_IJVector b_ij, x_ij;
   HYPRE_IJVectorCreate(MPI_COMM_SELF, 0, n - 1, &b_ij);

@@ -1,9 +1,8 @@
 // The pressure-equation solver: a symmetric matrix on the mesh's face graph solved by
 // conjugate gradients preconditioned with one hypre BoomerAMG V-cycle (HMIS coarsening,
 // extended+i interpolation, hybrid symmetric Gauss–Seidel, strong threshold 0.25 — the
-// settings measured in HIFI_NOTES.md §3: ≈ 1 µs per unknown per solve on one core). The AMG
-// hierarchy can be kept across solves while the matrix changes slowly (it stays a valid
-// preconditioner for CG as long as it is SPD).
+// settings measured in HIFI_NOTES.md §3: ≈ 1 µs per unknown per solve on one core), set up
+// afresh for every matrix.
 #pragma once
 
 #include <memory>
@@ -37,7 +36,6 @@ struct LinearSolveReport {
 struct PressureSolverSettings {
   double tolerance = 1e-8;      ///< relative residual of the final corrector
   int max_iterations = 200;
-  int reuse_setup_steps = 1;    ///< rebuild the AMG hierarchy every n solves (1 = always)
 };
 
 class PressureSolver {
@@ -50,10 +48,6 @@ class PressureSolver {
   /// Solves A x = b from the initial guess in x. `relative_tolerance` ≤ 0 uses the settings'.
   LinearSolveReport solve(const FaceMatrix& A, const std::vector<double>& b, std::vector<double>& x,
                           double relative_tolerance = 0);
-  /// Solves so far (decides when the AMG hierarchy is rebuilt); restored on restart so that
-  /// a continued run rebuilds at the same steps.
-  int solves() const;
-  void set_solves(int n);
 
  private:
   struct Impl;
