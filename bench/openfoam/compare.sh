@@ -1,0 +1,69 @@
+#!/usr/bin/env bash
+# Speed and accuracy of panto's hifi solver against OpenFOAM v1912 pimpleFoam (kOmegaSST) on
+# the same grid, time step, correctors and schemes, one after the other on one core.
+#   bench/openfoam/compare.sh [CASE.toml] [STEPS] [OUT_DIR] [key=value ...]
+# STEPS counts steps of the case file's time step; a time-step override changes the count.
+# Needs Debian's `openfoam` package (installed only for this comparison, never by the build).
+# Writes OUT_DIR/compare.json: wall time per step and µs per cell-step of both, and Cd, Cl_rms,
+# St of both when the run is long enough to shed.
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+case_file=${1:-studies/square_cylinder_lyn/case.toml}
+steps=${2:-200}
+out=${3:-runs/openfoam_compare}
+shift $(( $# > 3 ? 3 : $# )) || true
+extra=("$@")
+[[ -f /usr/share/openfoam/etc/bashrc ]] || { echo "compare.sh: Debian's openfoam package is not installed (apt-get install openfoam)"; exit 2; }
+dt=$(grep -E '^time_step_s' "$case_file" | head -1 | sed 's/.*= *//; s/ *#.*//')
+end=$(python3 -c "print($steps * $dt)")
+spin=$(python3 -c "print(0.5 * $steps * $dt)")
+sets=(--set "solver.end_time_s=$end" --set "solver.spin_up_s=$spin" --set output.fields_every=0 --set output.checkpoint_every=0)
+for s in "${extra[@]}"; do sets+=(--set "$s"); done
+rm -rf "$out" && mkdir -p "$out"
+build/bench/openfoam/export_openfoam "$case_file" "$out/openfoam" "${sets[@]}"
+(
+  cd "$out/openfoam"
+  set +u; set --; source /usr/share/openfoam/etc/bashrc; set -u
+  start=$(date +%s.%N)
+  pimpleFoam > log.pimpleFoam 2>&1
+  stop=$(date +%s.%N)
+  python3 -c "print($stop - $start)" > wall_s
+)
+panto_sets=()
+for s in "${sets[@]}"; do [[ "$s" == --set ]] || panto_sets+=(--set "$s"); done
+build/app/panto run "$case_file" --out "$out/panto" -q "${panto_sets[@]}"
+python3 - "$out" "$steps" <<'PY'
+import json, sys, math
+out, steps = sys.argv[1], int(sys.argv[2])
+s = json.load(open(f"{out}/panto/summary.json"))
+cells = s["timing"]["cells"]
+of_wall = float(open(f"{out}/openfoam/wall_s").read())
+# OpenFOAM's force coefficients
+import glob
+f = sorted(glob.glob(f"{out}/openfoam/postProcessing/forceCoeffs/*/coefficient.dat") +
+           glob.glob(f"{out}/openfoam/postProcessing/forceCoeffs/*/forceCoeffs.dat"))[0]
+t, cd, cl = [], [], []
+cols = None
+for line in open(f):
+    if line.startswith("#"):
+        h = line[1:].split()
+        if "Cd" in h: cols = h
+        continue
+    v = line.split()
+    if cols: t.append(float(v[cols.index("Time")])); cd.append(float(v[cols.index("Cd")])); cl.append(float(v[cols.index("Cl")]))
+half = len(t) // 2
+cdm = sum(cd[half:]) / max(1, len(cd) - half)
+clm = sum(cl[half:]) / max(1, len(cl) - half)
+clr = math.sqrt(sum((x - clm) ** 2 for x in cl[half:]) / max(1, len(cl) - half))
+steps = s["timing"]["steps"]  # after the overrides: both solvers ran this many steps
+res = {
+  "cells": cells, "steps": steps,
+  "panto": {"wall_s": s["timing"]["wall_s"], "us_per_cell_step": s["timing"]["us_per_cell_step"],
+            "cd_mean": s["forces"]["body"]["cd_mean"], "cl_rms": s["forces"]["body"]["cl_rms"],
+            "strouhal": s["forces"]["body"]["strouhal"]},
+  "openfoam": {"wall_s": of_wall, "us_per_cell_step": 1e6 * of_wall / (steps * cells), "cd_mean": cdm, "cl_rms": clr},
+}
+res["speedup"] = res["openfoam"]["wall_s"] / res["panto"]["wall_s"]
+json.dump(res, open(f"{out}/compare.json", "w"), indent=2)
+print(json.dumps(res, indent=2))
+PY
