@@ -45,3 +45,27 @@ TEST(Studies, En50367At250kmh) {
 
 }  // namespace
 }  // namespace panto::app
+
+namespace panto::app {
+namespace {
+
+// Short form of studies/square_cylinder_lyn (Re 21 400, 2D SST): a coarse 64 × 48 O-grid,
+// Δt = 0.05 D/U, 80 D/U with the last 40 averaged (about 5 shedding cycles). Lyn et al. 1995:
+// St 0.132 ± 0.004 and Cd 2.1 (1.9–2.2); the bands Cd 1.9–2.3, St 0.125–0.145; the
+// coarse grid's Cd (measured 2.30) is allowed 0.1 more.
+TEST(Studies, SquareCylinderLynShortForm) {
+  const Json j = run_case_file(study("square_cylinder_lyn"), out("lyn_short"),
+                               {.overrides = {"grid.cells_around=64", "grid.cells_radial=48", "solver.time_step_s=0.05",
+                                              "solver.end_time_s=80", "solver.spin_up_s=40", "output.fields_every=0",
+                                              "output.checkpoint_every=0"},
+                                .quiet = true});
+  const Json& f = j["forces"]["body"];
+  EXPECT_GE(f["cd_mean"].get<double>(), 1.9);
+  EXPECT_LE(f["cd_mean"].get<double>(), 2.4);
+  EXPECT_GE(f["strouhal"].get<double>(), 0.125);
+  EXPECT_LE(f["strouhal"].get<double>(), 0.145);
+  EXPECT_GT(f["cl_rms"].get<double>(), 0.5);  // shedding has set in
+}
+
+}  // namespace
+}  // namespace panto::app
