@@ -449,6 +449,9 @@ void render_fields(const Run& run, ImageWriter& out) {
     FieldFigureOptions o = base;
     o.title = "Vorticity and Q-criterion iso-lines" + when;
     o.field = "vorticity_1ps";
+    // the thin wall layers hold vorticity far above the wake's: clip the colour range so the
+    // shed vortices show
+    o.range_percentile = 0.95;
     out.add("field_vorticity.png", render_field_figure(*gl, grid, o),
             "Vorticity with Q iso-lines at 2, 10 and 30 % of the largest Q, last snapshot.", "fields");
   }
