@@ -26,6 +26,8 @@ using Vec = Eigen::Vector2d;
 namespace {
 
 constexpr std::uint32_t kCheckpointMagic = 0x70616e31;  // "pan1"
+// A pressure solve that misses its tolerance step after step means a diverging run.
+constexpr int kMaxUnconvergedSteps = 5;
 
 std::string step_name(long step) {
   char b[32];
@@ -214,6 +216,7 @@ Json run_hifi(Config& config, const fs::path& dir, bool quiet, const Json& param
   double solve_s = 0;
   long pressure_iterations = 0;
   std::string failure;
+  int unconverged = 0;
   long step = step0;
   for (; step < total;) {
     const auto ts = std::chrono::steady_clock::now();
@@ -222,7 +225,11 @@ Json run_hifi(Config& config, const fs::path& dir, bool quiet, const Json& param
     solve_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - ts).count();
     ++step;
     pressure_iterations += r.pressure_iterations;
+    unconverged = r.pressure_converged ? 0 : unconverged + 1;
     if (!r.finite) failure = "non-finite velocity or pressure";
+    else if (unconverged >= kMaxUnconvergedSteps)
+      failure = "the pressure solve has not converged for " + std::to_string(unconverged) +
+                " steps (last relative residual " + format_value(r.pressure_residual) + ")";
     else if (r.max_courant > c.max_courant)
       failure = "Courant number " + format_value(r.max_courant) + " above solver.max_courant = " + format_value(c.max_courant);
     if (!failure.empty()) break;

@@ -443,6 +443,7 @@ StepReport FlowSolver::step() {
         psolver_->solve(A, rhs, p_, final_corr ? s_.pressure.tolerance : s_.pressure_tolerance_nonfinal);
     rep.pressure_iterations += lr.iterations;
     rep.pressure_residual = lr.final_residual;
+    if (final_corr) rep.pressure_converged = lr.converged;
     // conservative flux and cell velocity corrections
     for (std::size_t f = 0; f < phi_.size(); ++f) {
       const auto P = std::size_t(mesh_.owner[f]), N = std::size_t(mesh_.neighbour[f]);

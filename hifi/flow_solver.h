@@ -60,7 +60,8 @@ struct StepReport {
   double max_courant = 0;
   double continuity_error = 0;  ///< Σ|∇·φ| V-weighted after the last corrector, 1/s
   int pressure_iterations = 0;
-  double pressure_residual = 0;
+  double pressure_residual = 0;      ///< relative residual of the final corrector's solve
+  bool pressure_converged = true;    ///< the final corrector's solve reached its tolerance
   int momentum_sweeps = 0;
   bool finite = true;
 };
