@@ -56,23 +56,26 @@ void write_fields(const fs::path& dir, const hifi::Mesh& mesh, const hifi::FlowS
                   const hifi::SstModel* sst, long step, Outputs& out) {
   std::vector<double> vort, Q;
   derived_fields(flow.velocity_gradient(), vort, Q);
-  const int b = 0;
-  const auto& blk = mesh.blocks[std::size_t(b)];
-  std::vector<double> U(2 * std::size_t(mesh.n_cells));
-  for (int c = 0; c < mesh.n_cells; ++c) {
-    U[2 * std::size_t(c)] = flow.u()[std::size_t(c)];
-    U[2 * std::size_t(c) + 1] = flow.v()[std::size_t(c)];
+  for (std::size_t b = 0; b < mesh.blocks.size(); ++b) {
+    const auto& blk = mesh.blocks[b];
+    const std::size_t off = std::size_t(mesh.block_offset[b]), n = std::size_t(blk.cells());
+    auto part = [&](const std::vector<double>& v) { return std::vector<double>(v.begin() + long(off), v.begin() + long(off + n)); };
+    std::vector<double> U(2 * n);
+    for (std::size_t c = 0; c < n; ++c) {
+      U[2 * c] = flow.u()[off + c];
+      U[2 * c + 1] = flow.v()[off + c];
+    }
+    std::vector<VtsField> fields = {{"U", 2, U}, {"p", 1, part(flow.p())}, {"vorticity", 1, part(vort)}, {"Q", 1, part(Q)}};
+    if (sst) {
+      fields.push_back({"k", 1, part(sst->k())});
+      fields.push_back({"omega", 1, part(sst->omega())});
+      fields.push_back({"nut", 1, part(sst->nu_t())});
+    }
+    fields.push_back({"cellType", 1, std::vector<double>(n, 1.0)});  // 1 = calculated (no overset yet)
+    const std::string file = "fields_" + step_name(step) + (mesh.blocks.size() > 1 ? "_" + blk.name : "") + ".vts";
+    write_vts(dir / "fields" / file, blk.ni, blk.nj, blk.nodes, fields);
+    out.pvd.emplace_back(flow.time_s(), file, int(b));
   }
-  std::vector<VtsField> fields = {{"U", 2, U}, {"p", 1, flow.p()}, {"vorticity", 1, vort}, {"Q", 1, Q}};
-  if (sst) {
-    fields.push_back({"k", 1, sst->k()});
-    fields.push_back({"omega", 1, sst->omega()});
-    fields.push_back({"nut", 1, sst->nu_t()});
-  }
-  fields.push_back({"cellType", 1, std::vector<double>(std::size_t(mesh.n_cells), 1.0)});  // 1 = calculated
-  const std::string file = "fields_" + step_name(step) + ".vts";
-  write_vts(dir / "fields" / file, blk.ni, blk.nj, blk.nodes, fields);
-  out.pvd.emplace_back(flow.time_s(), file, 0);
   write_pvd(dir / "fields" / "fields.pvd", out.pvd);
 }
 
@@ -151,31 +154,53 @@ Json run_hifi(Config& config, const fs::path& dir, bool quiet, const Json& param
   write_text_atomic(dir / "case.resolved.toml", config.resolved_toml() + "\n");
 
   // ---- grid
-  hifi::OGridOptions opt;
-  opt.name = "body";
-  const hifi::OGrid og = hifi::o_grid(c.polygon, c.cells_around, c.cells_radial, c.first_cell_height_m, c.outer_radius_m, opt);
-  const hifi::BlockQuality q = hifi::quality(og.block);
-  const hifi::Mesh mesh = hifi::assemble_mesh({og.block});
+  std::vector<hifi::StructuredBlock> blocks = c.blocks;
+  double growth = 0;
   char line[256];
-  std::snprintf(line, sizeof line,
-                "grid: O-grid %d x %d = %d cells around a %s, first cell %.3g m, outer radius %.3g m, growth %.3f, "
-                "max skew %.1f deg",
-                c.cells_around, c.cells_radial, mesh.n_cells, c.body.c_str(), c.first_cell_height_m, c.outer_radius_m,
-                og.growth_ratio_max, q.max_skew_deg);
+  if (c.grid_type == "o_grid") {
+    hifi::OGridOptions opt;
+    opt.name = "o_grid";
+    opt.wall_patch = "body";
+    const hifi::OGrid og = hifi::o_grid(c.polygon, c.cells_around, c.cells_radial, c.first_cell_height_m, c.outer_radius_m, opt);
+    growth = og.growth_ratio_max;
+    blocks = {og.block};
+  }
+  hifi::BlockQuality q;
+  for (const auto& b : blocks) {
+    const hifi::BlockQuality qb = hifi::quality(b);
+    q.max_skew_deg = std::max(q.max_skew_deg, qb.max_skew_deg);
+    q.max_aspect_ratio = std::max(q.max_aspect_ratio, qb.max_aspect_ratio);
+    growth = std::max(growth, qb.max_growth_ratio);
+  }
+  const hifi::Mesh mesh = hifi::assemble_mesh(blocks);
+  if (c.grid_type == "o_grid")
+    std::snprintf(line, sizeof line,
+                  "grid: O-grid %d x %d = %d cells around a %s, first cell %.3g m, outer radius %.3g m, growth %.3f, "
+                  "max skew %.1f deg",
+                  c.cells_around, c.cells_radial, mesh.n_cells, c.body.c_str(), c.first_cell_height_m, c.outer_radius_m,
+                  growth, q.max_skew_deg);
+  else
+    std::snprintf(line, sizeof line, "grid: %zu Cartesian blocks, %d cells, %zu patches, growth %.3f", blocks.size(),
+                  mesh.n_cells, mesh.patches.size(), growth);
   log.info(line);
+  for (const auto& p : mesh.patches)
+    if (!c.boundaries.count(p.name))
+      throw InputError("boundary." + p.name, "(missing)", "patch '" + p.name + "' needs a boundary condition");
+  std::vector<std::string> walls;
+  for (const auto& p : mesh.patches)
+    if (c.boundaries.at(p.name).kind == hifi::FlowBoundary::Kind::kWall) walls.push_back(p.name);
   std::snprintf(line, sizeof line, "flow: U = %.4g m/s, Re = %.4g, %s, dt = %.3g s, %d steps", c.speed_mps,
                 c.reynolds_number(), c.sst ? "SST k-omega" : "laminar", c.flow.dt_s, c.steps());
   log.info(line);
 
   // ---- solver
-  hifi::FlowBoundary wall, far;
-  far.kind = hifi::FlowBoundary::Kind::kFarfield;
-  far.U_mps = Vec(c.speed_mps, 0);
-  hifi::FlowSolver flow(mesh, c.flow, {{"wall", wall}, {"farfield", far}});
+  std::map<std::string, hifi::FlowBoundary> bcs;
+  for (const auto& p : mesh.patches) bcs[p.name] = c.boundaries.at(p.name);
+  hifi::FlowSolver flow(mesh, c.flow, bcs);
   std::unique_ptr<hifi::SstModel> sst;
   if (c.sst) {
     hifi::SstInlet inlet{c.turbulence_intensity, c.turbulence_length_scale_m, c.speed_mps};
-    sst = std::make_unique<hifi::SstModel>(mesh, c.nu_m2ps, std::vector<std::string>{"wall"}, inlet);
+    sst = std::make_unique<hifi::SstModel>(mesh, c.nu_m2ps, walls, inlet);
   }
   flow.initialise([&](const Vec&) { return Vec(c.speed_mps, 0); }, [](const Vec&) { return 0.0; });
   if (sst) {
@@ -210,6 +235,7 @@ Json run_hifi(Config& config, const fs::path& dir, bool quiet, const Json& param
   const long total = c.steps();
   Progress progress("hifi " + c.name, double(total), quiet);
   std::vector<double> t_hist, cd_hist, cl_hist, fx_hist, fy_hist;
+  std::vector<std::vector<double>> patch_fx(walls.size()), patch_fy(walls.size());
   std::vector<double> p_sum;
   long p_samples = 0;
   const auto wall0 = std::chrono::steady_clock::now();
@@ -233,9 +259,17 @@ Json run_hifi(Config& config, const fs::path& dir, bool quiet, const Json& param
     else if (r.max_courant > c.max_courant)
       failure = "Courant number " + format_value(r.max_courant) + " above solver.max_courant = " + format_value(c.max_courant);
     if (!failure.empty()) break;
-    const hifi::BodyForce F = hifi::body_force(flow, "wall", c.density_kg_per_m3, c.nu_m2ps,
-                                               sst ? sst->nu_t() : std::vector<double>{});
-    const Vec Ft = F.total();
+    Vec Ft = Vec::Zero();
+    for (std::size_t w = 0; w < walls.size(); ++w) {
+      const Vec Fw = hifi::body_force(flow, walls[w], c.density_kg_per_m3, c.nu_m2ps,
+                                      sst ? sst->nu_t() : std::vector<double>{})
+                         .total();
+      Ft += Fw;
+      if (flow.time_s() >= c.spin_up_s - 1e-12) {
+        patch_fx[w].push_back(Fw.x());
+        patch_fy[w].push_back(Fw.y());
+      }
+    }
     forces.row({flow.time_s(), Ft.x(), Ft.y(), Ft.x() / qdyn, Ft.y() / qdyn, r.max_courant, r.continuity_error,
                 double(r.pressure_iterations)});
     if (flow.time_s() >= c.spin_up_s - 1e-12) {
@@ -244,10 +278,12 @@ Json run_hifi(Config& config, const fs::path& dir, bool quiet, const Json& param
       fy_hist.push_back(Ft.y());
       cd_hist.push_back(Ft.x() / qdyn);
       cl_hist.push_back(Ft.y() / qdyn);
-      const hifi::SurfacePressure sp = hifi::surface_pressure(flow, "wall", 0.0, c.speed_mps);
-      if (p_sum.empty()) p_sum.assign(sp.cp.size(), 0.0);
-      for (std::size_t k = 0; k < sp.cp.size(); ++k) p_sum[k] += sp.cp[k];
-      ++p_samples;
+      if (!walls.empty()) {
+        const hifi::SurfacePressure sp = hifi::surface_pressure(flow, walls.front(), 0.0, c.speed_mps);
+        if (p_sum.empty()) p_sum.assign(sp.cp.size(), 0.0);
+        for (std::size_t k = 0; k < sp.cp.size(); ++k) p_sum[k] += sp.cp[k];
+        ++p_samples;
+      }
     }
     if (c.fields_every > 0 && step % c.fields_every == 0) write_fields(dir, mesh, flow, sst.get(), step, out);
     if (c.snapshots_every > 0 && step % c.snapshots_every == 0) write_snapshot(dir, flow, step, out);
@@ -269,9 +305,13 @@ Json run_hifi(Config& config, const fs::path& dir, bool quiet, const Json& param
                  {"cells", mesh.n_cells},
                  {"us_per_cell_step", 1e6 * solve_s / std::max(1.0, double(steps_done) * mesh.n_cells)},
                  {"pressure_iterations_per_step", double(pressure_iterations) / std::max(1L, steps_done)}};
-  j["grid"] = {{"cells", mesh.n_cells}, {"cells_around", c.cells_around}, {"cells_radial", c.cells_radial},
-               {"first_cell_height_m", c.first_cell_height_m}, {"max_growth_ratio", og.growth_ratio_max},
+  j["grid"] = {{"type", c.grid_type}, {"blocks", blocks.size()}, {"cells", mesh.n_cells}, {"max_growth_ratio", growth},
                {"max_skew_deg", q.max_skew_deg}, {"max_aspect_ratio", q.max_aspect_ratio}};
+  if (c.grid_type == "o_grid") {
+    j["grid"]["cells_around"] = c.cells_around;
+    j["grid"]["cells_radial"] = c.cells_radial;
+    j["grid"]["first_cell_height_m"] = c.first_cell_height_m;
+  }
   j["flow"] = {{"reynolds_number", c.reynolds_number()}, {"speed_mps", c.speed_mps}, {"viscosity_m2ps", c.nu_m2ps},
                {"turbulence", c.sst ? "sst" : "laminar"}};
   if (!failure.empty()) {
@@ -292,7 +332,27 @@ Json run_hifi(Config& config, const fs::path& dir, bool quiet, const Json& param
   double cl_rms = 0;
   for (double v : cl_hist) cl_rms += (v - cl_mean) * (v - cl_mean);
   cl_rms = cl_hist.empty() ? 0 : std::sqrt(cl_rms / double(cl_hist.size()));
-  j["forces"]["body"] = {{"mean_N", mean(fx_hist)},
+  // per wall patch: drag and lift statistics; the shedding frequency is the total's
+  j["forces"] = Json::object();
+  for (std::size_t w = 0; w < walls.size(); ++w) {
+    std::vector<double> cl_w(patch_fy[w].size());
+    for (std::size_t k = 0; k < cl_w.size(); ++k) cl_w[k] = patch_fy[w][k] / qdyn;
+    const double clm = mean(cl_w);
+    double clr = 0;
+    for (double v : cl_w) clr += (v - clm) * (v - clm);
+    clr = cl_w.empty() ? 0 : std::sqrt(clr / double(cl_w.size()));
+    j["forces"][walls[w]] = {{"mean_N", mean(patch_fx[w])},
+                             {"std_N", std_dev(patch_fx[w])},
+                             {"lift_mean_N", mean(patch_fy[w])},
+                             {"lift_std_N", std_dev(patch_fy[w])},
+                             {"cd_mean", mean(patch_fx[w]) / qdyn},
+                             {"cl_mean", clm},
+                             {"cl_rms", clr},
+                             {"strouhal", f_shed * c.reference_length_m / c.speed_mps},
+                             {"shedding_frequency_Hz", f_shed},
+                             {"samples", cl_w.size()}};
+  }
+  j["forces_total"] = {{"mean_N", mean(fx_hist)},
                          {"std_N", std_dev(fx_hist)},
                          {"lift_mean_N", mean(fy_hist)},
                          {"lift_std_N", std_dev(fy_hist)},
@@ -304,7 +364,7 @@ Json run_hifi(Config& config, const fs::path& dir, bool quiet, const Json& param
                          {"samples", cd_hist.size()}};
   j["status"] = "ok";
   if (p_samples > 0) {
-    const hifi::SurfacePressure sp = hifi::surface_pressure(flow, "wall", 0.0, c.speed_mps);
+    const hifi::SurfacePressure sp = hifi::surface_pressure(flow, walls.front(), 0.0, c.speed_mps);
     CsvTable t;
     t.metadata = {{"averaged_from_s", format_value(c.spin_up_s)}, {"samples", std::to_string(p_samples)}};
     t.add_column("arclength_m", sp.arclength_m);

@@ -235,6 +235,34 @@ std::string ConfigSection::string(const std::string& key) const {
   return string(key, "");
 }
 
+std::vector<std::string> ConfigSection::strings(const std::string& key,
+                                               const std::vector<std::string>& default_value) const {
+  if (!has(key)) {
+    toml::array arr;
+    for (const auto& d : default_value) arr.push_back(d);
+    find_node(config_->doc_->table, path_)->as_table()->insert(key, std::move(arr));
+  }
+  const toml::node* n = find_node(config_->doc_->table, key_path(key));
+  mark_used(key);
+  const toml::array* arr = n->as_array();
+  if (!arr) fail(key, "expected an array of strings, got " + type_name(*n));
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < arr->size(); ++i) {
+    auto v = arr->get(i)->value_exact<std::string>();
+    if (!v) fail(key + "[" + std::to_string(i) + "]", "expected a string, got " + type_name(*arr->get(i)));
+    out.push_back(*v);
+  }
+  return out;
+}
+
+std::vector<std::string> ConfigSection::keys() const {
+  std::vector<std::string> out;
+  const toml::node* n = find_node(config_->doc_->table, path_);
+  if (n && n->is_table())
+    for (const auto& [k, v] : *n->as_table()) out.emplace_back(k.str());
+  return out;
+}
+
 std::optional<std::vector<double>> ConfigSection::optional_numbers(const std::string& key,
                                                                    Range range) const {
   const toml::node* n = find_node(config_->doc_->table, key_path(key));

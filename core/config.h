@@ -49,6 +49,10 @@ class ConfigSection {
   std::string string(const std::string& key, const std::string& default_value,
                      const std::vector<std::string>& allowed = {}) const;
   std::string string(const std::string& key) const;  ///< required
+  /// Array of strings; absent: the default is used and recorded.
+  std::vector<std::string> strings(const std::string& key, const std::vector<std::string>& default_value) const;
+  /// Names of the keys of this section (sub-tables included), in file order.
+  std::vector<std::string> keys() const;
   std::vector<double> numbers(const std::string& key, const std::vector<double>& default_value,
                               Range range = Range::any()) const;
   std::vector<double> numbers(const std::string& key, Range range = Range::any()) const;

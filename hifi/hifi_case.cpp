@@ -5,32 +5,15 @@
 #include "core/error.h"
 #include "core/units.h"
 #include "hifi/grid_gen.h"
+#include "hifi/structured_block.h"
 
 namespace panto::hifi {
 
-HifiCase HifiCase::from_config(ConfigSection root, const Config& config) {
-  HifiCase c;
-  ConfigSection cs = root.section("case");
-  c.name = cs.string("name", "hifi");
+namespace {
 
-  ConfigSection f = root.section("flow");
-  c.speed_mps = f.number("speed_mps", 1.0, Range::positive());
-  c.density_kg_per_m3 = f.number("density_kg_per_m3", 1.225, Range::positive());
-  ConfigSection g = root.section("grid");
+void read_o_grid(ConfigSection g, const Config& config, HifiCase& c) {
   c.body = g.string("body", "square", {"square", "circle", "rounded_rectangle", "polygon"});
   const double D = g.number("size_m", 1.0, Range::positive());
-  c.reference_length_m = f.number("reference_length_m", D, Range::positive());
-  if (f.has("reynolds_number")) {
-    if (f.has("viscosity_m2ps")) f.fail("viscosity_m2ps", "give either reynolds_number or viscosity_m2ps, not both");
-    c.nu_m2ps = c.speed_mps * c.reference_length_m / f.number("reynolds_number", Range::positive());
-  } else {
-    c.nu_m2ps = f.number("viscosity_m2ps", 1.5e-5, Range::positive());
-  }
-  const std::string turb = f.string("turbulence", "sst", {"sst", "laminar"});
-  c.sst = turb == "sst";
-  c.turbulence_intensity = f.number("turbulence_intensity", 0.01, Range::positive());
-  c.turbulence_length_scale_m = f.number("turbulence_length_scale_m", 0.1 * c.reference_length_m, Range::positive());
-
   const double angle = g.number("angle_deg", 0.0, Range::between(-180, 180)) * kPi / 180;
   const Eigen::Vector2d centre = Eigen::Vector2d::Zero();
   if (c.body == "square") {
@@ -51,12 +34,102 @@ HifiCase HifiCase::from_config(ConfigSection root, const Config& config) {
     if (g.has("first_cell_height_m"))
       g.fail("first_cell_height_m", "give either first_cell_height_m or first_cell_yplus, not both");
     c.first_cell_height_m = first_cell_height_for_yplus(g.number("first_cell_yplus", Range::positive()), c.speed_mps,
-                                                        c.reference_length_m, c.nu_m2ps);
+                                                        D, c.nu_m2ps);
   } else {
     c.first_cell_height_m = g.number("first_cell_height_m", 1e-3 * D, Range::positive());
   }
   c.outer_radius_m = g.number("outer_radius_m", 20 * D, Range::positive());
   if (c.outer_radius_m <= D) g.fail("outer_radius_m", "must exceed the body size size_m");
+}
+
+AxisSpacing read_spacing(ConfigSection b, const std::string& axis) {
+  if (!b.has(axis + "_cluster_m")) return AxisSpacing::uniform();
+  return AxisSpacing::clustered(b.number(axis + "_cluster_m"), b.number(axis + "_min_spacing_m", Range::positive()));
+}
+
+void read_blocks(ConfigSection g, HifiCase& c) {
+  for (ConfigSection b : g.sections("block")) {
+    const auto x = b.numbers("x_m"), y = b.numbers("y_m");
+    if (x.size() != 2 || !(x[1] > x[0])) b.fail("x_m", "expected [x0, x1] with x1 > x0");
+    if (y.size() != 2 || !(y[1] > y[0])) b.fail("y_m", "expected [y0, y1] with y1 > y0");
+    const auto n = b.numbers("cells", Range::at_least(1));
+    if (n.size() != 2) b.fail("cells", "expected [ni, nj]");
+    const auto p = b.strings("patches", {"inlet", "outlet", "slip", "slip"});
+    if (p.size() != 4)
+      b.fail("patches", "expected 4 names: i-min, i-max, j-min, j-max (\"\" joins a coincident block side)");
+    StructuredBlock blk = cartesian_block(x[0], x[1], y[0], y[1], int(n[0]), int(n[1]), read_spacing(b, "x"),
+                                          read_spacing(b, "y"), {p[0], p[1], p[2], p[3]});
+    blk.name = b.string("name", "block" + std::to_string(c.blocks.size()));
+    c.blocks.push_back(blk);
+  }
+  if (c.blocks.empty()) g.fail("block", "type = \"blocks\" needs at least one [[grid.block]]");
+}
+
+}  // namespace
+
+HifiCase HifiCase::from_config(ConfigSection root, const Config& config) {
+  HifiCase c;
+  ConfigSection cs = root.section("case");
+  c.name = cs.string("name", "hifi");
+
+  ConfigSection f = root.section("flow");
+  c.speed_mps = f.number("speed_mps", 1.0, Range::positive());
+  c.density_kg_per_m3 = f.number("density_kg_per_m3", 1.225, Range::positive());
+  ConfigSection g = root.section("grid");
+  c.grid_type = g.string("type", "o_grid", {"o_grid", "blocks"});
+  // the body size sets the reference length, which sets ν from a Reynolds number, which
+  // sets a first cell from a y⁺: read in that order
+  const double D = c.grid_type == "blocks" ? 1.0 : g.number("size_m", 1.0, Range::positive());
+  c.reference_length_m = f.number("reference_length_m", D, Range::positive());
+  if (f.has("reynolds_number")) {
+    if (f.has("viscosity_m2ps")) f.fail("viscosity_m2ps", "give either reynolds_number or viscosity_m2ps, not both");
+    c.nu_m2ps = c.speed_mps * c.reference_length_m / f.number("reynolds_number", Range::positive());
+  } else {
+    c.nu_m2ps = f.number("viscosity_m2ps", 1.5e-5, Range::positive());
+  }
+  const std::string turb = f.string("turbulence", "sst", {"sst", "laminar"});
+  c.sst = turb == "sst";
+  c.turbulence_intensity = f.number("turbulence_intensity", 0.01, Range::positive());
+  c.turbulence_length_scale_m = f.number("turbulence_length_scale_m", 0.1 * c.reference_length_m, Range::positive());
+  if (c.grid_type == "blocks")
+    read_blocks(g, c);
+  else
+    read_o_grid(g, config, c);
+
+
+  // boundary conditions per patch
+  if (c.grid_type == "o_grid") {
+    FlowBoundary far;
+    far.kind = FlowBoundary::Kind::kFarfield;
+    far.U_mps = Eigen::Vector2d(c.speed_mps, 0);
+    c.boundaries = {{"body", FlowBoundary{}}, {"farfield", far}};
+  }
+  ConfigSection bs = root.section("boundary");
+  for (const std::string& name : bs.keys()) {
+    ConfigSection b = bs.section(name);
+    FlowBoundary fb;
+    const std::string type = b.string("type", "wall", {"inlet", "outlet", "wall", "slip", "farfield"});
+    fb.kind = type == "inlet"      ? FlowBoundary::Kind::kVelocityInlet
+              : type == "outlet"   ? FlowBoundary::Kind::kPressureOutlet
+              : type == "slip"     ? FlowBoundary::Kind::kSlipWall
+              : type == "farfield" ? FlowBoundary::Kind::kFarfield
+                                   : FlowBoundary::Kind::kWall;
+    const auto dflt = type == "wall" ? std::vector<double>{0.0, 0.0} : std::vector<double>{c.speed_mps, 0.0};
+    if (type != "outlet" && type != "slip") {
+      const auto U = b.numbers("velocity_mps", dflt);
+      if (U.size() != 2) b.fail("velocity_mps", "expected [u, v] in m/s");
+      fb.U_mps = Eigen::Vector2d(U[0], U[1]);
+    }
+    if (type == "outlet") fb.p_m2ps2 = b.number("pressure_m2ps2", 0.0, Range::any());
+    c.boundaries[name] = fb;
+  }
+  std::vector<std::string> patch_names;
+  if (c.grid_type == "blocks") {
+    for (const auto& blk : c.blocks)
+      for (const auto& p : blk.side_patch)
+        if (!p.empty() && p != "periodic" && !c.boundaries.count(p))
+          bs.fail(p, "patch '" + p + "' of block '" + blk.name + "' needs a [boundary." + p + "] table with its type");
+  }
 
   ConfigSection s = root.section("solver");
   c.flow.nu_m2ps = c.nu_m2ps;

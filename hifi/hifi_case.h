@@ -2,11 +2,14 @@
 // case file: the body and its O-grid, the free stream and turbulence, the solver, output.
 #pragma once
 
+#include <map>
 #include <string>
+#include <vector>
 
 #include "core/config.h"
 #include "hifi/flow_solver.h"
 #include "hifi/polygon.h"
+#include "hifi/structured_block.h"
 
 namespace panto::hifi {
 
@@ -20,7 +23,11 @@ struct HifiCase {
   bool sst = true;                   ///< turbulence = "sst" (else laminar)
   double turbulence_intensity = 0.01;
   double turbulence_length_scale_m = 0.01;
-  // body and grid
+  // grid: a body-fitted O-grid, or Cartesian blocks joined where their sides coincide
+  std::string grid_type = "o_grid";  ///< o_grid | blocks
+  std::vector<StructuredBlock> blocks;  ///< grid_type = blocks
+  /// Boundary condition per patch. O-grid defaults: "body" no-slip wall, "farfield" U∞.
+  std::map<std::string, FlowBoundary> boundaries;
   std::string body = "square";       ///< square | circle | rounded_rectangle | polygon
   Polygon polygon;                   ///< the body outline, built from the [grid] keys
   int cells_around = 160, cells_radial = 100;

@@ -115,3 +115,35 @@ TEST(RunHifi, BadGridInputNamesTheField) {
 
 }  // namespace
 }  // namespace panto::app
+
+namespace panto::app {
+namespace {
+
+// A case built from two Cartesian blocks joined at x = 2 m, with inlet, outlet and wall
+// patches named in [boundary.*]: each block writes its own field file; the wall drag is
+// the developed channel's 2 walls × 6 μU/H per length plus the entrance excess.
+TEST(RunHifi, CartesianBlocksFromTheCaseFile) {
+  const fs::path dir = out("blocks");
+  const Json j = run_case_file(fs::path(PANTO_SOURCE_DIR) / "tests/data/channel_blocks.toml", dir, {.quiet = true});
+  EXPECT_EQ(j["grid"]["blocks"], 2);
+  EXPECT_EQ(j["timing"]["cells"], 1600);
+  EXPECT_TRUE(fs::exists(dir / "fields" / "fields_00000400_upstream.vts"));
+  EXPECT_TRUE(fs::exists(dir / "fields" / "fields_00000400_downstream.vts"));
+  const double drag = j["forces"]["wall"]["mean_N"].get<double>();
+  EXPECT_GT(drag, 2 * 4 * 6 * 0.1 * 1.0);  // developed flow alone: 4.8 N
+  EXPECT_LT(drag, 1.3 * 4.8);
+}
+
+TEST(RunHifi, PatchWithoutBoundaryConditionIsNamed) {
+  try {
+    run_case_file(fs::path(PANTO_SOURCE_DIR) / "tests/data/channel_blocks.toml", out("nobc"),
+                  {.overrides = {"grid.block[1].patches=[\"\", \"exit\", \"wall\", \"wall\"]"}, .quiet = true});
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("patch 'exit' of block 'downstream' needs a [boundary.exit]"), std::string::npos)
+        << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace panto::app
