@@ -94,11 +94,9 @@ void FlowSolver::initialise(const std::function<Vec(const Vec&)>& U,
   for (int f = 0; f < mesh_.n_faces(); ++f) phi_[std::size_t(f)] = U(mesh_.Cf[std::size_t(f)]).dot(mesh_.Sf[std::size_t(f)]);
   for (std::size_t k = 0; k < bfaces_.size(); ++k) {
     const auto& b = bfaces_[k];
-    const Vec uP(u_[std::size_t(b.cell)], v_[std::size_t(b.cell)]);
     bphi_[k] = b.kind == FlowBoundary::Kind::kWall || b.kind == FlowBoundary::Kind::kSlipWall
                    ? 0.0
                    : boundary_velocity(b, U(b.Cf)).dot(b.Sf);
-    (void)uP;
   }
   u0_ = u00_ = u_;
   v0_ = v00_ = v_;

@@ -117,7 +117,6 @@ LinearSolveReport PressureSolver::solve(const FaceMatrix& A, const std::vector<d
   const Mesh& m = im.mesh;
   const int n = m.n_cells;
   LinearSolveReport rep;
-  const auto t0 = std::chrono::steady_clock::now();
   for (int c = 0; c < n; ++c) im.values[im.row_start[std::size_t(c)]] = A.diag[std::size_t(c)];
   for (int f = 0; f < m.n_faces(); ++f) {
     im.values[im.pos_owner[std::size_t(f)]] = A.off[std::size_t(f)];
@@ -216,7 +215,6 @@ LinearSolveReport PressureSolver::solve(const FaceMatrix& A, const std::vector<d
   HYPRE_IJVectorDestroy(b_ij);
   HYPRE_IJVectorDestroy(x_ij);
   ++im.solves;
-  (void)t0;
   return rep;
 }
 
