@@ -37,11 +37,7 @@ FlowSolver::FlowSolver(const Mesh& mesh, FlowSettings settings,
   bphi_.assign(bfaces_.size(), 0.0);
   bphi0_ = bphi00_ = bphi_;
   grad_U_.assign(n, Eigen::Matrix2d::Zero());
-  cell_faces_.assign(n, {});
-  for (int f = 0; f < mesh_.n_faces(); ++f) {
-    cell_faces_[std::size_t(mesh_.owner[std::size_t(f)])].push_back({f, +1});
-    cell_faces_[std::size_t(mesh_.neighbour[std::size_t(f)])].push_back({f, -1});
-  }
+  cell_faces_ = cell_face_adjacency(mesh_);
   psolver_ = std::make_unique<PressureSolver>(mesh_, s_.pressure);
 }
 
@@ -257,31 +253,11 @@ void FlowSolver::assemble_momentum(const std::vector<double>& phi_conv) {
 }
 
 void FlowSolver::solve_momentum(std::vector<double>& x, const std::vector<double>& src, int& sweeps) {
-  // Symmetric Gauss–Seidel on a_P x_P + Σ a_N x_N = src.
-  const auto n = std::size_t(mesh_.n_cells);
-  double r0 = -1;
-  for (int it = 0; it < s_.momentum_sweeps; ++it) {
-    double res = 0, norm = 0;
-    auto relax = [&](std::size_t c) {
-      double s = src[c];
-      for (const auto& [f, sign] : cell_faces_[c]) {
-        const auto fi = std::size_t(f);
-        if (sign > 0)
-          s -= aN_owner_[fi] * x[std::size_t(mesh_.neighbour[fi])];
-        else
-          s -= aN_neigh_[fi] * x[std::size_t(mesh_.owner[fi])];
-      }
-      const double xn = s / aP_[c];
-      res += std::abs(xn - x[c]) * aP_[c];
-      norm += std::abs(src[c]);
-      x[c] = xn;
-    };
-    for (std::size_t c = 0; c < n; ++c) relax(c);
-    for (std::size_t c = n; c-- > 0;) relax(c);
-    ++sweeps;
-    if (r0 < 0) r0 = std::max(res, 1e-300);
-    if (res <= s_.momentum_tolerance * std::max(norm, 1e-300) || res <= 1e-3 * r0) break;
-  }
+  GaussSeidelControl ctl;
+  ctl.max_sweeps = s_.momentum_sweeps;
+  ctl.tolerance = s_.momentum_tolerance;
+  ctl.drop = 1e-3;
+  sweeps += symmetric_gauss_seidel(mesh_, cell_faces_, aP_, aN_owner_, aN_neigh_, src, x, ctl);
 }
 
 void FlowSolver::save(std::ostream& o) const {

@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "hifi/face_matrix_solve.h"
 #include "hifi/mesh.h"
 #include "hifi/pressure_solver.h"
 
@@ -122,7 +123,7 @@ class FlowSolver {
   // momentum matrix
   std::vector<double> aP_, aN_owner_, aN_neigh_;  // a_PN seen from owner row, a_NP from neighbour row
   std::vector<double> bu_, bv_;                   // sources without the pressure gradient
-  std::vector<std::vector<std::pair<int, int>>> cell_faces_;  // (face, +1 owner / −1 neighbour)
+  CellFaces cell_faces_;
 };
 
 }  // namespace panto::hifi

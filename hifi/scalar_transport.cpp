@@ -12,11 +12,7 @@ ScalarTransport::ScalarTransport(const Mesh& mesh, std::vector<ScalarBoundary> p
     : m_(mesh), bc_(std::move(patch_bc)), floor_(floor) {
   if (bc_.size() != m_.patches.size())
     throw std::invalid_argument("ScalarTransport: one boundary condition per patch expected");
-  cell_faces_.assign(std::size_t(m_.n_cells), {});
-  for (int f = 0; f < m_.n_faces(); ++f) {
-    cell_faces_[std::size_t(m_.owner[std::size_t(f)])].push_back({f, +1});
-    cell_faces_[std::size_t(m_.neighbour[std::size_t(f)])].push_back({f, -1});
-  }
+  cell_faces_ = cell_face_adjacency(m_);
   initialise(floor);
 }
 
@@ -124,31 +120,14 @@ int ScalarTransport::step(double dt, bool bdf2, const std::vector<double>& phi,
   for (std::size_t c = 0; c < n; ++c) aP[c] -= net[c];
   for (std::size_t c = 0; c < n; ++c) aP[c] = std::max(aP[c], 1e-300);
 
-  int sweeps = 0;
-  double r0 = -1;
-  for (int it = 0; it < 100; ++it) {
-    double res = 0, norm = 0;
-    auto relax = [&](std::size_t c) {
-      if (fixed && (*fixed)[c]) {
-        x_[c] = (*fixed_value)[c];
-        return;
-      }
-      double s = b[c];
-      for (const auto& [f, sign] : cell_faces_[c]) {
-        const auto fi = std::size_t(f);
-        s -= sign > 0 ? aO[fi] * x_[std::size_t(m_.neighbour[fi])] : aN[fi] * x_[std::size_t(m_.owner[fi])];
-      }
-      const double xn = std::max(floor_, s / aP[c]);
-      res += std::abs(xn - x_[c]) * aP[c];
-      norm += std::abs(b[c]);
-      x_[c] = xn;
-    };
-    for (std::size_t c = 0; c < n; ++c) relax(c);
-    for (std::size_t c = n; c-- > 0;) relax(c);
-    ++sweeps;
-    if (r0 < 0) r0 = std::max(res, 1e-300);
-    if (res <= 1e-10 * std::max(norm, 1e-300) || res <= 1e-4 * r0) break;
-  }
+  GaussSeidelControl ctl;
+  ctl.max_sweeps = 100;
+  ctl.tolerance = 1e-10;
+  ctl.drop = 1e-4;
+  ctl.floor = floor_;
+  ctl.fixed = fixed;
+  ctl.fixed_value = fixed_value;
+  const int sweeps = symmetric_gauss_seidel(m_, cell_faces_, aP, aO, aN, b, x_, ctl);
   return sweeps;
 }
 

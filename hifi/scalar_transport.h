@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "hifi/face_matrix_solve.h"
 #include "hifi/mesh.h"
 
 namespace panto::hifi {
@@ -47,7 +48,7 @@ class ScalarTransport {
   std::vector<ScalarBoundary> bc_;
   double floor_;
   std::vector<double> x_, x0_, x00_;
-  std::vector<std::vector<std::pair<int, int>>> cell_faces_;
+  CellFaces cell_faces_;
 };
 
 }  // namespace panto::hifi
