@@ -55,6 +55,7 @@ struct PressureSolver::Impl {
   std::vector<double> values;
   HYPRE_Solver amg = nullptr, pcg = nullptr;
   HYPRE_IJMatrix A_ij = nullptr;
+  HYPRE_IJVector b_ij = nullptr, x_ij = nullptr;
   std::vector<HYPRE_Int> data_slot;  // position in hypre's CSR data of each of our value slots
   int solves = 0;
 
@@ -99,6 +100,8 @@ struct PressureSolver::Impl {
   ~Impl() {
     destroy_solvers();
     if (A_ij) HYPRE_IJMatrixDestroy(A_ij);
+    if (b_ij) HYPRE_IJVectorDestroy(b_ij);
+    if (x_ij) HYPRE_IJVectorDestroy(x_ij);
   }
 };
 
@@ -122,11 +125,12 @@ LinearSolveReport PressureSolver::solve(const FaceMatrix& A, const std::vector<d
     im.values[im.pos_owner[std::size_t(f)]] = A.off[std::size_t(f)];
     im.values[im.pos_neigh[std::size_t(f)]] = A.off[std::size_t(f)];
   }
-  // A kept hierarchy would save the setup (a third of a solve), but hypre's PCG with a
-  // BoomerAMG preconditioner set up for other values returned a zero correction here; the
-  // hierarchy is rebuilt for every matrix until that is understood.
+  // Keeping the hierarchy of an earlier matrix (values updated in place, same sparsity) did
+  // not precondition the next step's matrix here: CG broke down after one iteration and
+  // GMRES stagnated at the initial residual, while hypre alone with a uniformly scaled
+  // matrix reuses it fine. Until that is understood the hierarchy is rebuilt every solve.
   const bool rebuild = true;
-  im.destroy_solvers();
+  if (rebuild) im.destroy_solvers();
   HYPRE_ParCSRMatrix A_par;
   if (!im.A_ij) {
     HYPRE_IJMatrixCreate(MPI_COMM_SELF, 0, n - 1, 0, n - 1, &im.A_ij);
@@ -155,20 +159,25 @@ LinearSolveReport PressureSolver::solve(const FaceMatrix& A, const std::vector<d
     for (std::size_t s = 0; s < im.values.size(); ++s) data[im.data_slot[s]] = im.values[s];
   }
 
-  HYPRE_IJVector b_ij, x_ij;
-  HYPRE_IJVectorCreate(MPI_COMM_SELF, 0, n - 1, &b_ij);
-  HYPRE_IJVectorSetObjectType(b_ij, HYPRE_PARCSR);
-  HYPRE_IJVectorInitialize(b_ij);
-  HYPRE_IJVectorSetValues(b_ij, n, im.rows.data(), b.data());
-  HYPRE_IJVectorAssemble(b_ij);
-  HYPRE_IJVectorCreate(MPI_COMM_SELF, 0, n - 1, &x_ij);
-  HYPRE_IJVectorSetObjectType(x_ij, HYPRE_PARCSR);
-  HYPRE_IJVectorInitialize(x_ij);
-  HYPRE_IJVectorSetValues(x_ij, n, im.rows.data(), x.data());
-  HYPRE_IJVectorAssemble(x_ij);
+  // The right-hand side and solution vectors live as long as the solver: the AMG hierarchy
+  // keeps pointers to the vectors it was set up with, so vectors made per solve and freed
+  // afterwards left a kept hierarchy reading freed memory (it returned zero corrections).
+  if (!im.b_ij) {
+    for (HYPRE_IJVector* v : {&im.b_ij, &im.x_ij}) {
+      HYPRE_IJVectorCreate(MPI_COMM_SELF, 0, n - 1, v);
+      HYPRE_IJVectorSetObjectType(*v, HYPRE_PARCSR);
+      HYPRE_IJVectorInitialize(*v);
+      HYPRE_IJVectorSetValues(*v, n, im.rows.data(), b.data());
+      HYPRE_IJVectorAssemble(*v);
+    }
+  }
   HYPRE_ParVector b_par, x_par;
-  HYPRE_IJVectorGetObject(b_ij, reinterpret_cast<void**>(&b_par));
-  HYPRE_IJVectorGetObject(x_ij, reinterpret_cast<void**>(&x_par));
+  HYPRE_IJVectorGetObject(im.b_ij, reinterpret_cast<void**>(&b_par));
+  HYPRE_IJVectorGetObject(im.x_ij, reinterpret_cast<void**>(&x_par));
+  double* b_data = hypre_VectorData(hypre_ParVectorLocalVector(b_par));
+  double* x_data = hypre_VectorData(hypre_ParVectorLocalVector(x_par));
+  std::copy(b.begin(), b.end(), b_data);
+  std::copy(x.begin(), x.end(), x_data);
 
   double bnorm = 0;
   for (double v : b) bnorm += v * v;
@@ -208,12 +217,10 @@ LinearSolveReport PressureSolver::solve(const FaceMatrix& A, const std::vector<d
     rep.iterations = int(its);
     rep.final_residual = res;
     rep.converged = res <= tol * 1.0001;
-    HYPRE_IJVectorGetValues(x_ij, n, im.rows.data(), x.data());
+    std::copy(x_data, x_data + n, x.begin());
     rep.setup_s = std::chrono::duration<double>(te - ts).count();
     rep.solve_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - te).count();
   }
-  HYPRE_IJVectorDestroy(b_ij);
-  HYPRE_IJVectorDestroy(x_ij);
   ++im.solves;
   return rep;
 }

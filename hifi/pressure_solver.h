@@ -2,7 +2,7 @@
 // conjugate gradients preconditioned with one hypre BoomerAMG V-cycle (HMIS coarsening,
 // extended+i interpolation, hybrid symmetric Gauss–Seidel, strong threshold 0.25 — the
 // settings measured in HIFI_NOTES.md §3: ≈ 1 µs per unknown per solve on one core), set up
-// afresh for every matrix.
+// for every matrix.
 #pragma once
 
 #include <memory>
