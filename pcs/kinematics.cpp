@@ -5,9 +5,6 @@
 #include "core/error.h"
 
 namespace panto::pcs {
-namespace {
-// β of the working pose: the closure alone, for a given δ, by Newton on |C − B|² = BC².
-}  // namespace
 
 FourBarGeometry FourBarGeometry::reference() {
   FourBarGeometry g;
