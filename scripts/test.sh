@@ -4,7 +4,13 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build_dir=$(./scripts/build.sh "$@" | tail -n 1)
-export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1} UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1}
-# full stacks at malloc, so the suppressions (third-party start-up allocations) can match
-export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/scripts/lsan.supp:fast_unwind_on_malloc=0}
-ctest --test-dir "$build_dir" --output-on-failure -j "$(nproc)"
+if [[ "${1:-}" != "--sanitize" ]]; then
+  exec ctest --test-dir "$build_dir" --output-on-failure -j "$(nproc)"
+fi
+# Sanitized: leaks checked with full malloc stacks, so that scripts/lsan.supp can match the
+# start-up allocations Open MPI keeps until exit. The GL tests run without the leak check
+# (Mesa and LLVM keep theirs, from stacks too deep to unwind at every allocation).
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS="suppressions=$PWD/scripts/lsan.supp:fast_unwind_on_malloc=0" \
+  ctest --test-dir "$build_dir" --output-on-failure -j "$(nproc)" --timeout 3000 -LE render
+ASAN_OPTIONS=detect_leaks=0 ctest --test-dir "$build_dir" --output-on-failure -j "$(nproc)" -L render

@@ -19,15 +19,7 @@ add_executable(render_tests
   vts_reader_test.cpp
   synthetic_run.cpp)
 target_link_libraries(render_tests PRIVATE panto::render GTest::gtest_main opencv_imgcodecs)
-# Mesa and LLVM keep their allocations until exit, from stacks too deep for the fast
-# unwinder the suppressions need: under the sanitizers the GL tests check memory errors and
-# undefined behaviour, not leaks.
-if(PANTO_SANITIZE)
-  gtest_discover_tests(render_tests PROPERTIES LABELS render DISCOVERY_TIMEOUT 60
-                       ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
-else()
-  gtest_discover_tests(render_tests PROPERTIES LABELS render DISCOVERY_TIMEOUT 60)
-endif()
+gtest_discover_tests(render_tests PROPERTIES LABELS render DISCOVERY_TIMEOUT 60)
 
 # Not a test: writes a synthetic run with its images and report (for eyes and the browser check).
 add_executable(render_synthetic_run synthetic_run_main.cpp synthetic_run.cpp)
