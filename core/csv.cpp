@@ -16,7 +16,9 @@ std::string trim(const std::string& s) {
   return s.substr(b, e - b + 1);
 }
 
-std::vector<std::string> split(const std::string& line) {
+}  // namespace
+
+std::vector<std::string> split_csv_line(const std::string& line) {
   std::vector<std::string> out;
   std::string cell;
   std::istringstream in(line);
@@ -24,6 +26,8 @@ std::vector<std::string> split(const std::string& line) {
   if (!line.empty() && line.back() == ',') out.emplace_back();
   return out;
 }
+
+namespace {
 
 std::string format_number(double v) {
   char buf[32];
@@ -70,7 +74,7 @@ CsvTable read_csv(const std::filesystem::path& path) {
         t.metadata.emplace_back(trim(body.substr(0, colon)), trim(body.substr(colon + 1)));
       continue;
     }
-    auto cells = split(s);
+    auto cells = split_csv_line(s);
     if (t.names.empty()) {
       t.names = cells;
       t.columns.assign(cells.size(), {});

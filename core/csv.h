@@ -25,6 +25,9 @@ struct CsvTable {
   void add_column(std::string name, std::vector<double> values);
 };
 
+/// Splits one CSV line at commas, trimming blanks around each cell ("a, b," → a, b, "").
+std::vector<std::string> split_csv_line(const std::string& line);
+
 /// Reads a numeric CSV (comma separated, '#' lines are metadata "key: value" or comments).
 /// Errors name the file, the line and what was expected.
 CsvTable read_csv(const std::filesystem::path& path);

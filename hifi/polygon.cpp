@@ -9,6 +9,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "core/csv.h"
 #include "core/error.h"
 
 namespace panto::hifi {
@@ -104,14 +105,6 @@ std::string trim(const std::string& s) {
   return s.substr(b, e - b + 1);
 }
 
-std::vector<std::string> split_commas(const std::string& s) {
-  std::vector<std::string> out;
-  std::string field;
-  std::istringstream in(s);
-  while (std::getline(in, field, ',')) out.push_back(trim(field));
-  if (!s.empty() && s.back() == ',') out.push_back("");
-  return out;
-}
 
 }  // namespace
 
@@ -186,7 +179,7 @@ Polygon Polygon::from_csv(const std::filesystem::path& path) {
     ++line_no;
     const std::string t = trim(line);
     if (t.empty() || t[0] == '#') continue;
-    const auto fields = split_commas(t);
+    const auto fields = split_csv_line(t);
     const std::string where = file + ":" + std::to_string(line_no);
     if (!header_seen) {
       if (fields.size() != 2 || fields[0] != "x_m" || fields[1] != "y_m")
