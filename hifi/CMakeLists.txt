@@ -13,4 +13,5 @@ endforeach()
 add_library(panto_hifi ${PANTO_HIFI_SOURCES})
 add_library(panto::hifi ALIAS panto_hifi)
 target_include_directories(panto_hifi SYSTEM PRIVATE ${HYPRE_INCLUDE_DIR})
-target_link_libraries(panto_hifi PUBLIC panto::core panto::pcs Eigen3::Eigen PRIVATE ${HYPRE_LIBRARY} MPI::MPI_CXX OpenMP::OpenMP_CXX)
+# OpenMP is public: csr_matrix.h holds the parallel_for template its users instantiate
+target_link_libraries(panto_hifi PUBLIC panto::core panto::pcs Eigen3::Eigen OpenMP::OpenMP_CXX PRIVATE ${HYPRE_LIBRARY} MPI::MPI_CXX)

@@ -60,26 +60,26 @@ int symmetric_gauss_seidel_r(const CsrMatrix& A, const double* const* b, double*
 
 void set_solver_threads(int threads) { omp_set_num_threads(threads); }
 
+bool run_parallel(long items, long chunk) { return items > chunk && omp_get_max_threads() > 1; }
+
 void CsrMatrix::multiply(const double* x, double* y) const {
-#pragma omp parallel for schedule(static) if (n > kRowChunk)
-  for (int i = 0; i < n; ++i) {
+  parallel_for(0, n, [&](int i) {
     double s = diag[std::size_t(i)] * x[i];
     for (int k = row_start[std::size_t(i)]; k < row_start[std::size_t(i) + 1]; ++k)
       s += val[std::size_t(k)] * x[col[std::size_t(k)]];
     y[i] = s;
-  }
+  });
 }
 
 double deterministic_dot(const double* a, const double* b, int n) {
   const int nc = chunks_of(n);
   std::vector<double> partial(std::size_t(nc), 0.0);
-#pragma omp parallel for schedule(static) if (nc > 1)
-  for (int c = 0; c < nc; ++c) {
+  parallel_for(0, nc, [&](int c) {
     const int lo = c * kRowChunk, hi = std::min(n, lo + kRowChunk);
     double s = 0;
     for (int i = lo; i < hi; ++i) s += a[i] * b[i];
     partial[std::size_t(c)] = s;
-  }
+  }, 1);
   double s = 0;
   for (double p : partial) s += p;
   return s;
@@ -119,20 +119,26 @@ Colouring greedy_colouring(const CsrMatrix& A) {
 }
 
 void coloured_gauss_seidel_sweeps(const CsrMatrix& A, const Colouring& g, const std::vector<double>& inv_diag,
-                                  const double* b, double* x, int sweeps, bool backward) {
+                                  const double* b, double* x, int sweeps, bool backward, bool from_zero) {
   const int G = g.groups();
   for (int s = 0; s < sweeps; ++s)
     for (int t = 0; t < G; ++t) {
       const int c = backward ? G - 1 - t : t;
       const int lo = g.group_start[std::size_t(c)], hi = g.group_start[std::size_t(c) + 1];
-#pragma omp parallel for schedule(static) if (hi - lo > kRowChunk)
-      for (int q = lo; q < hi; ++q) {
+      if (from_zero && s == 0 && t == 0) {  // all neighbours still zero
+        parallel_for(lo, hi, [&](int q) {
+          const int i = g.rows[std::size_t(q)];
+          x[i] = b[i] * inv_diag[std::size_t(i)];
+        });
+        continue;
+      }
+      parallel_for(lo, hi, [&](int q) {
         const int i = g.rows[std::size_t(q)];
         double r = b[i];
         for (int k = A.row_start[std::size_t(i)]; k < A.row_start[std::size_t(i) + 1]; ++k)
           r -= A.val[std::size_t(k)] * x[A.col[std::size_t(k)]];
         x[i] = r * inv_diag[std::size_t(i)];
-      }
+      });
     }
 }
 

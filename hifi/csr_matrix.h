@@ -17,6 +17,24 @@ constexpr int kRowChunk = 1024;
 /// OpenMP threads for the solver kernels called from this thread from now on.
 void set_solver_threads(int threads);
 
+/// Whether a loop of `items` iterations is worth a parallel region: more than `chunk` of them
+/// and more than one thread to share them.
+bool run_parallel(long items, long chunk = kRowChunk);
+
+/// body(i) for i in [lo, hi), statically scheduled over the solver threads when run_parallel
+/// says so, and as a plain loop otherwise. The plain loop matters: an OpenMP region ends in a
+/// barrier even with a team of one, and libgomp's barrier is a futex system call; a pressure
+/// solve enters a region per colour, level and sweep, some two thousand a step.
+template <class Index, class Body>
+void parallel_for(Index lo, Index hi, Body&& body, long chunk = kRowChunk) {
+  if (run_parallel(long(hi) - long(lo), chunk)) {
+#pragma omp parallel for schedule(static)
+    for (Index i = lo; i < hi; ++i) body(i);
+  } else {
+    for (Index i = lo; i < hi; ++i) body(i);
+  }
+}
+
 struct CsrMatrix {
   int n = 0;
   std::vector<int> row_start;  ///< n + 1 offsets into col/val
@@ -61,8 +79,9 @@ Colouring greedy_colouring(const CsrMatrix& A);
 
 /// `sweeps` multicolour Gauss–Seidel sweeps, colours ascending (forward) or descending
 /// (backward): a forward sweep followed by a backward one is a symmetric smoother.
-/// `inv_diag` holds 1/a_ii.
+/// `inv_diag` holds 1/a_ii. `from_zero`: x is zero on entry, so the first colour of the first
+/// sweep is b/a_ii with no products.
 void coloured_gauss_seidel_sweeps(const CsrMatrix& A, const Colouring& colours, const std::vector<double>& inv_diag,
-                                  const double* b, double* x, int sweeps, bool backward);
+                                  const double* b, double* x, int sweeps, bool backward, bool from_zero = false);
 
 }  // namespace panto::hifi

@@ -38,11 +38,10 @@ CsrMatrix RowPattern::matrix() const {
 
 void RowPattern::gather(const std::vector<double>& aO, const std::vector<double>& aN, CsrMatrix& A) const {
   const auto nnz = col.size();
-#pragma omp parallel for schedule(static) if (nnz > 4 * kRowChunk)
-  for (std::size_t k = 0; k < nnz; ++k) {
+  parallel_for(std::size_t(0), nnz, [&](std::size_t k) {
     const auto f = std::size_t(face[k]);
     A.val[k] = owner_side[k] ? aO[f] : aN[f];
-  }
+  }, 4 * kRowChunk);
 }
 
 }  // namespace panto::hifi

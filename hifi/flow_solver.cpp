@@ -109,8 +109,7 @@ template <class T>
 void FlowSolver::sum_faces(const std::vector<T>& q_face, std::vector<T>& out) const {
   const int n = mesh_.n_cells;
   out.resize(std::size_t(n));
-#pragma omp parallel for schedule(static) if (n > kRowChunk)
-  for (int c = 0; c < n; ++c) {
+  parallel_for(0, n, [&](int c) {
     T s;
     if constexpr (std::is_arithmetic_v<T>)
       s = 0;
@@ -124,7 +123,7 @@ void FlowSolver::sum_faces(const std::vector<T>& q_face, std::vector<T>& out) co
         s -= q;
     }
     out[std::size_t(c)] = s;
-  }
+  });
 }
 
 void FlowSolver::build_boundary_faces() {
@@ -194,14 +193,13 @@ void FlowSolver::update_gradients() {
   const int nf = mesh_.n_faces();
   fu_.resize(std::size_t(nf));
   fv_.resize(std::size_t(nf));
-#pragma omp parallel for schedule(static) if (nf > kRowChunk)
-  for (int f = 0; f < nf; ++f) {
+  parallel_for(0, nf, [&](int f) {
     const auto P = std::size_t(mesh_.owner[std::size_t(f)]), N = std::size_t(mesh_.neighbour[std::size_t(f)]);
     const double w = mesh_.w[std::size_t(f)];
     const Vec& S = mesh_.Sf[std::size_t(f)];
     fu_[std::size_t(f)] = (w * u_[P] + (1 - w) * u_[N]) * S;
     fv_[std::size_t(f)] = (w * v_[P] + (1 - w) * v_[N]) * S;
-  }
+  });
   sum_faces(fu_, gu_);
   sum_faces(fv_, gv_);
   for (const auto& b : bfaces_) {
@@ -210,27 +208,24 @@ void FlowSolver::update_gradients() {
     gu_[P] += ub.x() * b.Sf;
     gv_[P] += ub.y() * b.Sf;
   }
-#pragma omp parallel for schedule(static) if (n > kRowChunk)
-  for (std::size_t c = 0; c < n; ++c) {
+  parallel_for(std::size_t(0), n, [&](std::size_t c) {
     grad_U_[c].row(0) = (gu_[c] / mesh_.V[c]).transpose();
     grad_U_[c].row(1) = (gv_[c] / mesh_.V[c]).transpose();
-  }
+  });
 }
 
 void FlowSolver::pressure_gradient(std::vector<Vec>& g) {
   const auto n = std::size_t(mesh_.n_cells);
   const int nf = mesh_.n_faces();
   fu_.resize(std::size_t(nf));
-#pragma omp parallel for schedule(static) if (nf > kRowChunk)
-  for (int f = 0; f < nf; ++f) {
+  parallel_for(0, nf, [&](int f) {
     const auto P = std::size_t(mesh_.owner[std::size_t(f)]), N = std::size_t(mesh_.neighbour[std::size_t(f)]);
     const double w = mesh_.w[std::size_t(f)];
     fu_[std::size_t(f)] = (w * p_[P] + (1 - w) * p_[N]) * mesh_.Sf[std::size_t(f)];
-  }
+  });
   sum_faces(fu_, g);
   for (const auto& b : bfaces_) g[std::size_t(b.cell)] += boundary_pressure(b) * b.Sf;
-#pragma omp parallel for schedule(static) if (n > kRowChunk)
-  for (std::size_t c = 0; c < n; ++c) g[c] /= mesh_.V[c];
+  parallel_for(std::size_t(0), n, [&](std::size_t c) { g[c] /= mesh_.V[c]; });
 }
 
 void FlowSolver::assemble_momentum(const std::vector<double>& phi_conv) {
@@ -262,8 +257,7 @@ void FlowSolver::assemble_momentum(const std::vector<double>& phi_conv) {
   // seen from the other row): the upwind and diffusion parts are conservative.
   const int nf = mesh_.n_faces();
   fu_.resize(std::size_t(nf));
-#pragma omp parallel for schedule(static) if (nf > kRowChunk)
-  for (int f = 0; f < nf; ++f) {
+  parallel_for(0, nf, [&](int f) {
     const auto fi = std::size_t(f);
     const auto P = std::size_t(mesh_.owner[fi]), N = std::size_t(mesh_.neighbour[fi]);
     const Vec& S = mesh_.Sf[fi];
@@ -301,10 +295,9 @@ void FlowSolver::assemble_momentum(const std::vector<double>& phi_conv) {
       q += nuf * Vec(gu.dot(k), gv.dot(k));
     }
     fu_[fi] = q;
-  }
+  });
   sum_faces(fu_, gu_);
-#pragma omp parallel for schedule(static) if (n > kRowChunk)
-  for (std::size_t c = 0; c < n; ++c) {
+  parallel_for(std::size_t(0), n, [&](std::size_t c) {
     double a = 0;
     for (int k = rows_.row_start[c]; k < rows_.row_start[c + 1]; ++k) {
       const auto f = std::size_t(rows_.face[std::size_t(k)]);
@@ -313,7 +306,7 @@ void FlowSolver::assemble_momentum(const std::vector<double>& phi_conv) {
     aP_[c] += a;
     bu_[c] += gu_[c].x();
     bv_[c] += gu_[c].y();
-  }
+  });
   for (std::size_t k = 0; k < bfaces_.size(); ++k) {
     const auto& b = bfaces_[k];
     const auto P = std::size_t(b.cell);
@@ -426,11 +419,10 @@ StepReport FlowSolver::step() {
   // non-orthogonal diffusion correction) use the velocity extrapolated to the new level,
   // 2uⁿ − uⁿ⁻¹: evaluated with uⁿ they would make the scheme first order in time.
   if (bdf2) {
-#pragma omp parallel for schedule(static) if (n > kRowChunk)
-    for (std::size_t c = 0; c < n; ++c) {
+    parallel_for(std::size_t(0), n, [&](std::size_t c) {
       u_[c] = 2 * u0_[c] - u00_[c];
       v_[c] = 2 * v0_[c] - v00_[c];
-    }
+    });
     update_gradients();
   }
   // convecting flux at the new level, extrapolated
@@ -484,8 +476,7 @@ StepReport FlowSolver::step() {
   for (int corr = 0; corr < s_.correctors; ++corr) {
     const bool final_corr = corr + 1 == s_.correctors;
     // HbyA = (b − Σ a_N u_N) / a_P
-#pragma omp parallel for schedule(static) if (n > kRowChunk)
-    for (std::size_t c = 0; c < n; ++c) {
+    parallel_for(std::size_t(0), n, [&](std::size_t c) {
       double su = bu_[c], sv = bv_[c];
       for (int k = M_.row_start[c]; k < M_.row_start[c + 1]; ++k) {
         const auto o = std::size_t(M_.col[std::size_t(k)]);
@@ -495,7 +486,7 @@ StepReport FlowSolver::step() {
       hu[c] = su / aP_[c];
       hv[c] = sv / aP_[c];
       rAU[c] = mesh_.V[c] / aP_[c];
-    }
+    });
     if (overset_) {
       // A receptor's own (face-based) momentum row is not a balance of its cell: faces to
       // holes and overset sides are missing. Its H/a_P and V/a_P come from its donors, so
@@ -505,8 +496,7 @@ StepReport FlowSolver::step() {
       overset_->interpolate(rAU);
     }
     // Rhie–Chow flux with the time-step-consistent correction
-#pragma omp parallel for schedule(static) if (phi_.size() > std::size_t(kRowChunk))
-    for (std::size_t f = 0; f < phi_.size(); ++f) {
+    parallel_for(std::size_t(0), phi_.size(), [&](std::size_t f) {
       const auto P = std::size_t(mesh_.owner[f]), N = std::size_t(mesh_.neighbour[f]);
       const double w = mesh_.w[f];
       const Vec& S = mesh_.Sf[f];
@@ -518,7 +508,7 @@ StepReport FlowSolver::step() {
       flux += rAUf / dt * ((c_old * phi0_[f] + c_old2 * phi00_[f]) - (u_old_f * S.x() + v_old_f * S.y()));
       phi_star[f] = flux;
       face_coef[f] = rAUf * S.squaredNorm() / S.dot(mesh_.d[f]);
-    }
+    });
     for (std::size_t k = 0; k < bfaces_.size(); ++k) {
       const auto& b = bfaces_[k];
       const auto P = std::size_t(b.cell);
@@ -533,10 +523,8 @@ StepReport FlowSolver::step() {
       }
     }
     // −∇·(rAU ∇p) = −∇·φ*  (SPD form)
-#pragma omp parallel for schedule(static) if (phi_.size() > std::size_t(kRowChunk))
-    for (std::size_t f = 0; f < phi_.size(); ++f) A.off[f] = -face_coef[f];
-#pragma omp parallel for schedule(static) if (n > kRowChunk)
-    for (std::size_t c = 0; c < n; ++c) {
+    parallel_for(std::size_t(0), phi_.size(), [&](std::size_t f) { A.off[f] = -face_coef[f]; });
+    parallel_for(std::size_t(0), n, [&](std::size_t c) {
       double d = 0, r = 0;
       for (int k = rows_.row_start[c]; k < rows_.row_start[c + 1]; ++k) {
         const auto f = std::size_t(rows_.face[std::size_t(k)]);
@@ -545,7 +533,7 @@ StepReport FlowSolver::step() {
       }
       A.diag[c] = d;
       rhs[c] = r;
-    }
+    });
     for (std::size_t k = 0; k < bfaces_.size(); ++k) {
       const auto P = std::size_t(bfaces_[k].cell);
       rhs[P] -= bphi_star[k];
@@ -597,11 +585,10 @@ StepReport FlowSolver::step() {
     rep.pressure_residual = lr.final_residual;
     if (final_corr) rep.pressure_converged = lr.converged;
     // conservative flux and cell velocity corrections
-#pragma omp parallel for schedule(static) if (phi_.size() > std::size_t(kRowChunk))
-    for (std::size_t f = 0; f < phi_.size(); ++f) {
+    parallel_for(std::size_t(0), phi_.size(), [&](std::size_t f) {
       const auto P = std::size_t(mesh_.owner[f]), N = std::size_t(mesh_.neighbour[f]);
       phi_[f] = phi_star[f] - face_coef[f] * (p_[N] - p_[P]);
-    }
+    });
     for (std::size_t k = 0; k < bfaces_.size(); ++k) {
       const auto& b = bfaces_[k];
       bphi_[k] = b.kind == FlowBoundary::Kind::kPressureOutlet
@@ -609,12 +596,11 @@ StepReport FlowSolver::step() {
                      : bphi_star[k];
     }
     pressure_gradient(gp);
-#pragma omp parallel for schedule(static) if (n > kRowChunk)
-    for (std::size_t c = 0; c < n; ++c) {
-      if (overset_ && overset_->type[c] == CellType::hole) continue;
+    parallel_for(std::size_t(0), n, [&](std::size_t c) {
+      if (overset_ && overset_->type[c] == CellType::hole) return;
       u_[c] = hu[c] - rAU[c] * gp[c].x();
       v_[c] = hv[c] - rAU[c] * gp[c].y();
-    }
+    });
     apply_overset_to_velocity();
   }
   if (!mesh_phi_.empty()) {
@@ -632,8 +618,7 @@ StepReport FlowSolver::step() {
 
   // diagnostics
   std::vector<double>&div = work_rhs_, &outflow = work_rAU_;
-#pragma omp parallel for schedule(static) if (n > kRowChunk)
-  for (std::size_t c = 0; c < n; ++c) {
+  parallel_for(std::size_t(0), n, [&](std::size_t c) {
     double d = 0, o = 0;
     for (int k = rows_.row_start[c]; k < rows_.row_start[c + 1]; ++k) {
       const double F = phi_[std::size_t(rows_.face[std::size_t(k)])];
@@ -642,7 +627,7 @@ StepReport FlowSolver::step() {
     }
     div[c] = d;
     outflow[c] = o;
-  }
+  });
   for (std::size_t k = 0; k < bfaces_.size(); ++k) {
     div[std::size_t(bfaces_[k].cell)] += bphi_[k];
     outflow[std::size_t(bfaces_[k].cell)] += std::abs(bphi_[k]);

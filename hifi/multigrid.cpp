@@ -127,8 +127,28 @@ void AggregationMultigrid::setup(const CsrMatrix& A) {
     std::vector<int> fill(L.member_start.begin(), L.member_start.end() - 1);
     for (std::size_t i = 0; i < L.agg.size(); ++i) L.members[std::size_t(fill[std::size_t(L.agg[i])]++)] = int(i);
   }
+  for (auto& L : levels_) L.colours = greedy_colouring(L.A);
+  // After a forward multicolour sweep the rows of the last colour satisfy their equations
+  // exactly (they were updated last, from neighbours of other colours that did not change
+  // since), so the restricted residual needs only the other rows: half of them on a
+  // checkerboard.
+  for (std::size_t l = 0; l + 1 < levels_.size(); ++l) {
+    Level& L = levels_[l];
+    const Colouring& g = L.colours;
+    std::vector<char> last(std::size_t(L.A.n), 0);
+    if (s_.pre_sweeps > 0 && g.groups() > 1)
+      for (int q = g.group_start[std::size_t(g.groups() - 1)]; q < g.group_start[std::size_t(g.groups())]; ++q)
+        last[std::size_t(g.rows[std::size_t(q)])] = 1;
+    const int nc = levels_[l + 1].A.n;
+    L.residual_start.assign(std::size_t(nc) + 1, 0);
+    L.residual_members.clear();
+    for (int I = 0; I < nc; ++I) {
+      for (int m = L.member_start[std::size_t(I)]; m < L.member_start[std::size_t(I) + 1]; ++m)
+        if (!last[std::size_t(L.members[std::size_t(m)])]) L.residual_members.push_back(L.members[std::size_t(m)]);
+      L.residual_start[std::size_t(I) + 1] = int(L.residual_members.size());
+    }
+  }
   for (auto& L : levels_) {
-    L.colours = greedy_colouring(L.A);
     L.inv_diag.resize(std::size_t(L.A.n));
     for (int i = 0; i < L.A.n; ++i) L.inv_diag[std::size_t(i)] = 1.0 / L.A.diag[std::size_t(i)];
     L.x.assign(std::size_t(L.A.n), 0.0);
@@ -202,30 +222,31 @@ void AggregationMultigrid::cycle(std::size_t l) {
   if (Af)
     for (int s = 0; s < s_.pre_sweeps; ++s) lexicographic(false);
   else
-    coloured_gauss_seidel_sweeps(A, L.colours, L.inv_diag, L.b.data(), L.x.data(), s_.pre_sweeps, false);
-  // restriction of the residual b − A x, summed per aggregate
+    coloured_gauss_seidel_sweeps(A, L.colours, L.inv_diag, L.b.data(), L.x.data(), s_.pre_sweeps, false, true);
+  // restriction of the residual b − A x, summed per aggregate (the true rows after a
+  // lexicographic sweep: all of them)
   Level& C = levels_[l + 1];
   const CsrMatrix& Ar = Af ? *Af : A;
-#pragma omp parallel for schedule(static) if (C.A.n > kRowChunk)
-  for (int I = 0; I < C.A.n; ++I) {
+  const std::vector<int>& start = Af ? L.member_start : L.residual_start;
+  const std::vector<int>& members = Af ? L.members : L.residual_members;
+  parallel_for(0, C.A.n, [&](int I) {
     double s = 0;
-    for (int m = L.member_start[std::size_t(I)]; m < L.member_start[std::size_t(I) + 1]; ++m) {
-      const int i = L.members[std::size_t(m)];
+    for (int m = start[std::size_t(I)]; m < start[std::size_t(I) + 1]; ++m) {
+      const int i = members[std::size_t(m)];
       double r = L.b[std::size_t(i)] - Ar.diag[std::size_t(i)] * L.x[std::size_t(i)];
       for (int k = Ar.row_start[std::size_t(i)]; k < Ar.row_start[std::size_t(i) + 1]; ++k)
         r -= Ar.val[std::size_t(k)] * L.x[std::size_t(Ar.col[std::size_t(k)])];
       s += r;
     }
     C.b[std::size_t(I)] = s;
-  }
+  });
   const bool krylov = s_.k_cycle && l + 2 < levels_.size();
   if (krylov)
     krylov_coarse_solve(l + 1);
   else
     cycle(l + 1);
   const double alpha = krylov ? 1.0 : s_.correction_scale;
-#pragma omp parallel for schedule(static) if (n > kRowChunk)
-  for (int i = 0; i < n; ++i) L.x[std::size_t(i)] += alpha * C.x[std::size_t(L.agg[std::size_t(i)])];
+  parallel_for(0, n, [&](int i) { L.x[std::size_t(i)] += alpha * C.x[std::size_t(L.agg[std::size_t(i)])]; });
   if (Af)
     for (int s = 0; s < s_.post_sweeps; ++s) lexicographic(true);
   else

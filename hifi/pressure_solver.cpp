@@ -176,8 +176,7 @@ LinearSolveReport PressureSolver::solve(const FaceMatrix& A, const std::vector<d
   const auto te = std::chrono::steady_clock::now();
   // preconditioned conjugate gradients, relative 2-norm residual
   im.csr.multiply(x.data(), im.q.data());
-#pragma omp parallel for schedule(static) if (n > kRowChunk)
-  for (int i = 0; i < n; ++i) im.r[std::size_t(i)] = b[std::size_t(i)] - im.q[std::size_t(i)];
+  parallel_for(0, n, [&](int i) { im.r[std::size_t(i)] = b[std::size_t(i)] - im.q[std::size_t(i)]; });
   double rnorm = std::sqrt(dot(im.r, im.r));
   rep.initial_residual = rnorm / bnorm;
   int it = 0;
@@ -192,17 +191,15 @@ LinearSolveReport PressureSolver::solve(const FaceMatrix& A, const std::vector<d
       im.p = im.z;
     else {
       const double beta = rz_beta / rz;
-#pragma omp parallel for schedule(static) if (n > kRowChunk)
-      for (int i = 0; i < n; ++i) im.p[std::size_t(i)] = im.z[std::size_t(i)] + beta * im.p[std::size_t(i)];
+      parallel_for(0, n, [&](int i) { im.p[std::size_t(i)] = im.z[std::size_t(i)] + beta * im.p[std::size_t(i)]; });
     }
     rz = rz_new;
     im.csr.multiply(im.p.data(), im.q.data());
     const double alpha = rz / dot(im.p, im.q);
-#pragma omp parallel for schedule(static) if (n > kRowChunk)
-    for (int i = 0; i < n; ++i) {
+    parallel_for(0, n, [&](int i) {
       x[std::size_t(i)] += alpha * im.p[std::size_t(i)];
       im.r[std::size_t(i)] -= alpha * im.q[std::size_t(i)];
-    }
+    });
     rnorm = std::sqrt(dot(im.r, im.r));
     ++it;
   }

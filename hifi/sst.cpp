@@ -119,7 +119,8 @@ void SstModel::step(FlowSolver& flow) {
     const double CDkw = std::max(2 * c_.alpha_w2 / w[c] * gk[c].dot(gw[c]), 1e-10);
     const double arg1 = std::min(std::max(std::sqrt(k[c]) / (c_.beta_star * w[c] * d), 500 * nu_ / (d * d * w[c])),
                                  4 * c_.alpha_w2 * k[c] / (CDkw * d * d));
-    const double F1 = std::tanh(std::pow(arg1, 4));
+    const double arg1_2 = arg1 * arg1;
+    const double F1 = std::tanh(arg1_2 * arg1_2);
     F1_[c] = F1;
     auto blend = [F1](double a, double b) { return F1 * a + (1 - F1) * b; };
     const Eigen::Matrix2d S = 0.5 * (G[c] + G[c].transpose());
