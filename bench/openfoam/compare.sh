@@ -57,6 +57,44 @@ half = len(t) // 2
 cdm = sum(cd[half:]) / max(1, len(cd) - half)
 clm = sum(cl[half:]) / max(1, len(cl) - half)
 clr = math.sqrt(sum((x - clm) ** 2 for x in cl[half:]) / max(1, len(cl) - half))
+
+def spectral_peak_Hz(x, dt):
+    # The method of panto's summary (core/signal.h dominant_frequency_Hz): the peak of the
+    # Hann-windowed amplitude spectrum of the mean-removed signal, zero-padded to at least 4x
+    # its length, refined by a parabola through the three bins around it, searched from two
+    # cycles per window up. Counting zero crossings instead is fragile: a lift signal with a
+    # strong harmonic or modulation crosses its mean twice in some cycles.
+    n = len(x)
+    if n < 16: return 0.0
+    m = sum(x) / n
+    w = [(0.5 - 0.5 * math.cos(2 * math.pi * i / n)) * (x[i] - m) for i in range(n)]
+    N = 1
+    while N < 4 * n: N *= 2
+    df = 1.0 / (N * dt)
+    def amp(k):
+        c = s = 0.0
+        for i in range(n):
+            a = 2 * math.pi * k * i / N
+            c += w[i] * math.cos(a); s += w[i] * math.sin(a)
+        return math.hypot(c, s)
+    lo = max(1, int(math.ceil(2.0 / (n * dt) / df)))
+    hi = N // 2 - 1
+    # coarse scan on every 8th bin of a decimated copy would miss nothing at these rates, but
+    # keep it exact: scan all bins up to a quarter of the Nyquist rate, where shedding lives
+    hi = min(hi, N // 8)
+    amps = {k: amp(k) for k in range(lo - 1, hi + 2)}
+    best = max(range(lo, hi + 1), key=lambda k: amps[k])
+    a, b, c = amps[best - 1], amps[best], amps[best + 1]
+    d = a - 2 * b + c
+    shift = max(-0.5, min(0.5, 0.5 * (a - c) / d)) if d != 0 else 0.0
+    return (best + shift) * df
+
+of_dt = (t[-1] - t[0]) / max(1, len(t) - 1)
+stride = max(1, int(round(0.05 / of_dt)))  # about 20 samples per D/U: far above shedding
+# f D / U with panto's D/U (the same case), from its own St and frequency
+body = s["forces"]["body"]
+D_over_U = body["strouhal"] / body["shedding_frequency_Hz"] if body.get("shedding_frequency_Hz") else 0.0
+of_st = spectral_peak_Hz(cl[half::stride], of_dt * stride) * D_over_U
 steps = s["timing"]["steps"]  # after the overrides: both solvers ran this many steps
 res = {
   "cells": cells, "steps": steps,
@@ -64,8 +102,11 @@ res = {
             "cd_mean": s["forces"]["body"]["cd_mean"], "cl_rms": s["forces"]["body"]["cl_rms"],
             "strouhal": s["forces"]["body"]["strouhal"]},
   "openfoam": {"wall_s": of_wall, "us_per_cell_step": 1e6 * of_wall / (steps * cells), "cd_mean": cdm, "cl_rms": clr,
-               "cpu_s": of_cpu},
+               "strouhal": of_st, "cpu_s": of_cpu},
 }
+if cdm and res["panto"]["cd_mean"]:
+  res["difference"] = {"cd": res["panto"]["cd_mean"] / cdm - 1,
+                       "strouhal": res["panto"]["strouhal"] / of_st - 1 if of_st > 0 else None}
 res["panto"]["cpu_s_whole_process"] = panto_cpu
 res["speedup"] = res["openfoam"]["wall_s"] / res["panto"]["wall_s"]
 # CPU time of both whole processes (start-up included): robust when the machine is shared
