@@ -165,20 +165,21 @@ Json run_hifi(Config& config, const fs::path& dir, bool quiet, const Json& param
   double growth = 0;
   char line[256];
   std::vector<int> block_component;
-  if (c.grid_type != "blocks") {
+  // overset: the background blocks are component 0, body grid k is component k + 1
+  if (c.grid_type == "overset") block_component.assign(blocks.size(), 0);
+  if (c.grid_type == "o_grid") blocks.clear();
+  std::vector<double> body_growth;
+  for (std::size_t k = 0; k < c.bodies.size() && c.grid_type != "blocks"; ++k) {
+    const hifi::BodyGrid& b = c.bodies[k];
     hifi::OGridOptions opt;
-    opt.name = "o_grid";
-    opt.wall_patch = "body";
+    opt.name = c.grid_type == "overset" ? b.name : "o_grid";
+    opt.wall_patch = b.name;
     if (c.grid_type == "overset") opt.farfield_patch = "overset";
-    const hifi::OGrid og = hifi::o_grid(c.polygon, c.cells_around, c.cells_radial, c.first_cell_height_m, c.outer_radius_m, opt);
-    growth = og.growth_ratio_max;
-    if (c.grid_type == "overset") {
-      block_component.assign(blocks.size(), 0);
-      blocks.push_back(og.block);
-      block_component.push_back(1);
-    } else {
-      blocks = {og.block};
-    }
+    const hifi::OGrid og = hifi::o_grid(b.polygon, b.cells_around, b.cells_radial, b.first_cell_height_m, b.outer_radius_m, opt);
+    body_growth.push_back(og.growth_ratio_max);
+    growth = std::max(growth, og.growth_ratio_max);
+    blocks.push_back(og.block);
+    if (c.grid_type == "overset") block_component.push_back(int(k) + 1);
   }
   hifi::BlockQuality q;
   for (const auto& b : blocks) {
@@ -189,17 +190,18 @@ Json run_hifi(Config& config, const fs::path& dir, bool quiet, const Json& param
   }
   const hifi::Mesh reference_mesh = hifi::assemble_mesh(blocks);
   hifi::Mesh mesh = reference_mesh;  // moved in place when the body grid moves
-  if (c.grid_type != "blocks") {
+  for (std::size_t k = 0; k < c.bodies.size() && c.grid_type != "blocks"; ++k) {
+    const hifi::BodyGrid& b = c.bodies[k];
     std::snprintf(line, sizeof line,
-                  "grid: O-grid %d x %d = %d cells around a %s, first cell %.3g m, outer radius %.3g m, growth %.3f, "
+                  "grid: O-grid %d x %d = %d cells around the %s '%s', first cell %.3g m, outer radius %.3g m, growth %.3f, "
                   "max skew %.1f deg",
-                  c.cells_around, c.cells_radial, c.cells_around * c.cells_radial, c.body.c_str(), c.first_cell_height_m,
-                  c.outer_radius_m, growth, q.max_skew_deg);
+                  b.cells_around, b.cells_radial, b.cells_around * b.cells_radial, b.shape.c_str(), b.name.c_str(),
+                  b.first_cell_height_m, b.outer_radius_m, body_growth[k], q.max_skew_deg);
     log.info(line);
   }
   if (c.grid_type != "o_grid") {
     std::snprintf(line, sizeof line, "grid: %zu Cartesian blocks%s, %d cells in all, %zu patches, growth %.3f",
-                  blocks.size() - (c.grid_type == "overset" ? 1 : 0), c.grid_type == "overset" ? " under it" : "",
+                  blocks.size() - (c.grid_type == "overset" ? c.bodies.size() : 0), c.grid_type == "overset" ? " under them" : "",
                   mesh.n_cells, mesh.patches.size(), growth);
     log.info(line);
   }
@@ -240,10 +242,18 @@ Json run_hifi(Config& config, const fs::path& dir, bool quiet, const Json& param
   // A continued run keeps the rows of forces.csv up to its checkpoint and appends to them.
   CsvTable earlier;
   if (step0 > 0 && fs::exists(dir / "timeseries" / "forces.csv")) earlier = read_csv(dir / "timeseries" / "forces.csv");
-  CsvWriter forces(dir / "timeseries" / "forces.csv",
-                   {"time_s", "Fx_N_per_m", "Fy_N_per_m", "Cd", "Cl", "max_courant", "continuity_error_m2ps",
-                    "pressure_iterations"},
-                   {{"body", c.body}, {"reference_length_m", format_value(c.reference_length_m)},
+  // several walls: each one's force after the totals
+  std::vector<std::string> force_columns = {"time_s", "Fx_N_per_m", "Fy_N_per_m", "Cd", "Cl", "max_courant",
+                                            "continuity_error_m2ps", "pressure_iterations"};
+  if (walls.size() > 1)
+    for (const auto& w : walls) {
+      force_columns.push_back("Fx_" + w + "_N_per_m");
+      force_columns.push_back("Fy_" + w + "_N_per_m");
+    }
+  std::string body_names;
+  for (const auto& b : c.bodies) body_names += (body_names.empty() ? "" : ", ") + b.name + " (" + b.shape + ")";
+  CsvWriter forces(dir / "timeseries" / "forces.csv", force_columns,
+                   {{"body", c.bodies.size() > 1 ? body_names : c.body}, {"reference_length_m", format_value(c.reference_length_m)},
                     {"dynamic_pressure_times_length_N_per_m", format_value(qdyn)}},
                    100);
   for (std::size_t r = 0; r < earlier.rows(); ++r) {
@@ -260,12 +270,19 @@ Json run_hifi(Config& config, const fs::path& dir, bool quiet, const Json& param
   double assembly_s = 0;
   long assemblies = 0;
   std::string failure;
+  // the component [motion] moves (1 + its index in c.bodies); the other body grids stay
+  int moving = 1;
+  for (std::size_t k = 0; k < c.bodies.size(); ++k)
+    if (c.bodies[k].name == c.moving_body) moving = int(k) + 1;
   auto place_body = [&](const hifi::ComponentMotion& m) {
     Eigen::Isometry2d X = Eigen::Isometry2d::Identity();
     X.translation() = m.displacement_m;
-    hifi::move_component(reference_mesh, block_component, 1, X, mesh);
+    hifi::move_component(reference_mesh, block_component, moving, X, mesh);
     const auto t0 = std::chrono::steady_clock::now();
-    assembly = assembler->assemble(mesh, {{}, {hifi::transformed(c.polygon, X)}}, assembly.type.empty() ? nullptr : &assembly);
+    std::vector<std::vector<hifi::Polygon>> walls_now(c.bodies.size() + 1);
+    for (std::size_t k = 0; k < c.bodies.size(); ++k)
+      walls_now[k + 1] = {int(k) + 1 == moving ? hifi::transformed(c.bodies[k].polygon, X) : c.bodies[k].polygon};
+    assembly = assembler->assemble(mesh, walls_now, assembly.type.empty() ? nullptr : &assembly);
     assembly_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     ++assemblies;
     if (!assembly.orphans.empty()) {
@@ -276,15 +293,16 @@ Json run_hifi(Config& config, const fs::path& dir, bool quiet, const Json& param
     }
     std::vector<Vec> Ug(std::size_t(mesh.n_cells), Vec::Zero());
     for (int k = 0; k < mesh.n_cells; ++k)
-      if (assembler->component_of_cell(k) == 1) Ug[std::size_t(k)] = m.velocity_mps;
+      if (assembler->component_of_cell(k) == moving) Ug[std::size_t(k)] = m.velocity_mps;
     flow.set_overset(&assembly);
     flow.set_grid_velocity(std::move(Ug));
     if (sst) sst->set_overset(&assembly);
   };
   if (c.grid_type == "overset") {
     if (!c.restart.empty()) throw InputError("output.restart", c.restart, "restart of overset runs is not available yet");
-    assembler = std::make_unique<hifi::OversetAssembler>(mesh, block_component,
-                                                         std::vector<hifi::OversetComponent>{{"background", 0}, {"body", 1}});
+    std::vector<hifi::OversetComponent> components = {{"background", 0}};
+    for (const auto& b : c.bodies) components.push_back({b.name, b.priority});
+    assembler = std::make_unique<hifi::OversetAssembler>(mesh, block_component, components);
     if (c.motion == "harmonic") {
       hifi::HarmonicMotionConfig hm;
       hm.amplitude_m = c.motion_amplitude_m;
@@ -304,7 +322,7 @@ Json run_hifi(Config& config, const fs::path& dir, bool quiet, const Json& param
   CsvWriter motion_csv(dir / "timeseries" / "motion.csv",
                        {"time_s", "x_m", "y_m", "u_mps", "v_mps", "Fx_N_per_m", "Fy_N_per_m", "coupling_iterations",
                         "interface_residual_m"},
-                       {{"component", "body"}}, 100);
+                       {{"component", c.moving_body}}, 100);
   std::vector<double> y_hist;
   long coupling_iterations = 0;
   // one flow step with the body at `m` (motion of tⁿ⁺¹); returns the body's force per span
@@ -312,7 +330,7 @@ Json run_hifi(Config& config, const fs::path& dir, bool quiet, const Json& param
     if (m) place_body(*m);
     r = flow.step();
     if (sst) sst->step(flow);
-    return hifi::body_force(flow, "body", c.density_kg_per_m3, c.nu_m2ps, sst ? sst->nu_t() : std::vector<double>{})
+    return hifi::body_force(flow, c.moving_body, c.density_kg_per_m3, c.nu_m2ps, sst ? sst->nu_t() : std::vector<double>{})
         .total();
   };
 
@@ -380,18 +398,25 @@ Json run_hifi(Config& config, const fs::path& dir, bool quiet, const Json& param
       failure = "Courant number " + format_value(r.max_courant) + " above solver.max_courant = " + format_value(c.max_courant);
     if (!failure.empty()) break;
     Vec Ft = Vec::Zero();
+    std::vector<double> per_wall;
     for (std::size_t w = 0; w < walls.size(); ++w) {
       const Vec Fw = hifi::body_force(flow, walls[w], c.density_kg_per_m3, c.nu_m2ps,
                                       sst ? sst->nu_t() : std::vector<double>{})
                          .total();
       Ft += Fw;
+      if (walls.size() > 1) {
+        per_wall.push_back(Fw.x());
+        per_wall.push_back(Fw.y());
+      }
       if (flow.time_s() >= c.spin_up_s - 1e-12) {
         patch_fx[w].push_back(Fw.x());
         patch_fy[w].push_back(Fw.y());
       }
     }
-    forces.row({flow.time_s(), Ft.x(), Ft.y(), Ft.x() / qdyn, Ft.y() / qdyn, r.max_courant, r.continuity_error,
-                double(r.pressure_iterations)});
+    std::vector<double> row = {flow.time_s(), Ft.x(), Ft.y(), Ft.x() / qdyn, Ft.y() / qdyn, r.max_courant,
+                               r.continuity_error, double(r.pressure_iterations)};
+    row.insert(row.end(), per_wall.begin(), per_wall.end());
+    forces.row(row);
     if (flow.time_s() >= c.spin_up_s - 1e-12) {
       t_hist.push_back(flow.time_s());
       fx_hist.push_back(Ft.x());
@@ -427,6 +452,12 @@ Json run_hifi(Config& config, const fs::path& dir, bool quiet, const Json& param
                  {"pressure_iterations_per_step", double(pressure_iterations) / std::max(1L, steps_done)}};
   j["grid"] = {{"type", c.grid_type}, {"blocks", blocks.size()}, {"cells", mesh.n_cells}, {"max_growth_ratio", growth},
                {"max_skew_deg", q.max_skew_deg}, {"max_aspect_ratio", q.max_aspect_ratio}};
+  if (c.grid_type == "overset") {
+    j["grid"]["components"] = Json::array();
+    for (const auto& b : c.bodies)
+      j["grid"]["components"].push_back({{"name", b.name}, {"body", b.shape}, {"cells", b.cells_around * b.cells_radial},
+                                         {"first_cell_height_m", b.first_cell_height_m}, {"priority", b.priority}});
+  }
   if (c.grid_type == "o_grid") {
     j["grid"]["cells_around"] = c.cells_around;
     j["grid"]["cells_radial"] = c.cells_radial;

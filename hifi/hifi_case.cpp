@@ -1,5 +1,6 @@
 #include "hifi/hifi_case.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/error.h"
@@ -11,35 +12,70 @@ namespace panto::hifi {
 
 namespace {
 
-void read_o_grid(ConfigSection g, const Config& config, HifiCase& c) {
-  c.body = g.string("body", "square", {"square", "circle", "rounded_rectangle", "polygon"});
+// One body and its O-grid from `g` (the [grid] table or a [[grid.component]] section), centred
+// at `centre` (a polygon from CSV stands where its points are).
+BodyGrid read_body(ConfigSection g, const Config& config, const HifiCase& c, const std::string& name,
+                   const Eigen::Vector2d& centre) {
+  BodyGrid b;
+  b.name = name;
+  b.shape = g.string("body", "square", {"square", "circle", "rounded_rectangle", "polygon"});
   const double D = g.number("size_m", 1.0, Range::positive());
   const double angle = g.number("angle_deg", 0.0, Range::between(-180, 180)) * kPi / 180;
-  const Eigen::Vector2d centre = Eigen::Vector2d::Zero();
-  if (c.body == "square") {
-    c.polygon = Polygon::square(D, centre, angle);
-  } else if (c.body == "circle") {
-    c.polygon = Polygon::circle(0.5 * D, centre, int(g.integer("circle_points", 256, 16, 100000)));
-  } else if (c.body == "rounded_rectangle") {
+  if (b.shape == "square") {
+    b.polygon = Polygon::square(D, centre, angle);
+  } else if (b.shape == "circle") {
+    b.polygon = Polygon::circle(0.5 * D, centre, int(g.integer("circle_points", 256, 16, 100000)));
+  } else if (b.shape == "rounded_rectangle") {
     const double w = g.number("width_m", D, Range::positive()), h = g.number("height_m", D, Range::positive());
     const double r = g.number("corner_radius_m", 0.1 * std::min(w, h), Range::non_negative());
     if (2 * r > std::min(w, h)) g.fail("corner_radius_m", "must be at most half the smaller of width_m and height_m");
-    c.polygon = Polygon::rounded_rectangle(w, h, r, centre, int(g.integer("points_per_corner", 8, 2, 1000)));
+    b.polygon = Polygon::rounded_rectangle(w, h, r, centre, int(g.integer("points_per_corner", 8, 2, 1000)));
   } else {
-    c.polygon = Polygon::from_csv(config.resolve_path(g.string("polygon_csv")));
+    b.polygon = Polygon::from_csv(config.resolve_path(g.string("polygon_csv")));
   }
-  c.cells_around = int(g.integer("cells_around", 160, 8, 100000));
-  c.cells_radial = int(g.integer("cells_radial", 100, 4, 100000));
+  b.cells_around = int(g.integer("cells_around", 160, 8, 100000));
+  b.cells_radial = int(g.integer("cells_radial", 100, 4, 100000));
   if (g.has("first_cell_yplus")) {
     if (g.has("first_cell_height_m"))
       g.fail("first_cell_height_m", "give either first_cell_height_m or first_cell_yplus, not both");
-    c.first_cell_height_m = first_cell_height_for_yplus(g.number("first_cell_yplus", Range::positive()), c.speed_mps,
+    b.first_cell_height_m = first_cell_height_for_yplus(g.number("first_cell_yplus", Range::positive()), c.speed_mps,
                                                         D, c.nu_m2ps);
   } else {
-    c.first_cell_height_m = g.number("first_cell_height_m", 1e-3 * D, Range::positive());
+    b.first_cell_height_m = g.number("first_cell_height_m", 1e-3 * D, Range::positive());
   }
-  c.outer_radius_m = g.number("outer_radius_m", 20 * D, Range::positive());
-  if (c.outer_radius_m <= D) g.fail("outer_radius_m", "must exceed the body size size_m");
+  b.outer_radius_m = g.number("outer_radius_m", 20 * D, Range::positive());
+  if (b.outer_radius_m <= D) g.fail("outer_radius_m", "must exceed the body size size_m");
+  return b;
+}
+
+void read_o_grid(ConfigSection g, const Config& config, HifiCase& c) {
+  const std::vector<ConfigSection> comps = c.grid_type == "overset" ? g.sections("component") : std::vector<ConfigSection>{};
+  if (comps.empty()) {
+    c.bodies = {read_body(g, config, c, "body", Eigen::Vector2d::Zero())};
+  } else {
+    for (const char* k : {"body", "size_m", "cells_around", "cells_radial", "first_cell_height_m", "outer_radius_m"})
+      if (g.has(k))
+        g.fail(k, "with [[grid.component]] sections each body's grid is given in its own section, not in [grid]");
+    for (std::size_t i = 0; i < comps.size(); ++i) {
+      ConfigSection s = comps[i];
+      const auto x = s.numbers("centre_m", std::vector<double>{0.0, 0.0});
+      if (x.size() != 2) s.fail("centre_m", "expected [x, y] in m");
+      BodyGrid b = read_body(s, config, c, s.string("name"), Eigen::Vector2d(x[0], x[1]));
+      if (b.name.empty() || b.name == "overset" || b.name == "background")
+        s.fail("name", "expected a patch name other than \"\", \"overset\" and \"background\"");
+      for (const auto& o : c.bodies)
+        if (o.name == b.name) s.fail("name", "another [[grid.component]] has the name \"" + b.name + "\"");
+      b.priority = int(s.integer("priority", long(i) + 1, 1, 1000));
+      c.bodies.push_back(std::move(b));
+    }
+  }
+  const BodyGrid& b = c.bodies.front();
+  c.body = b.shape;
+  c.polygon = b.polygon;
+  c.cells_around = b.cells_around;
+  c.cells_radial = b.cells_radial;
+  c.first_cell_height_m = b.first_cell_height_m;
+  c.outer_radius_m = b.outer_radius_m;
 }
 
 AxisSpacing read_spacing(ConfigSection b, const std::string& axis) {
@@ -79,7 +115,11 @@ HifiCase HifiCase::from_config(ConfigSection root, const Config& config) {
   c.grid_type = g.string("type", "o_grid", {"o_grid", "blocks", "overset"});
   // the body size sets the reference length, which sets ν from a Reynolds number, which
   // sets a first cell from a y⁺: read in that order
-  const double D = c.grid_type == "blocks" ? 1.0 : g.number("size_m", 1.0, Range::positive());
+  const std::vector<ConfigSection> components = c.grid_type == "overset" ? g.sections("component")
+                                                                         : std::vector<ConfigSection>{};
+  const double D = c.grid_type == "blocks" ? 1.0
+                   : components.empty()    ? g.number("size_m", 1.0, Range::positive())
+                                           : components.front().number("size_m", 1.0, Range::positive());
   c.reference_length_m = f.number("reference_length_m", D, Range::positive());
   if (f.has("reynolds_number")) {
     if (f.has("viscosity_m2ps")) f.fail("viscosity_m2ps", "give either reynolds_number or viscosity_m2ps, not both");
@@ -97,8 +137,12 @@ HifiCase HifiCase::from_config(ConfigSection root, const Config& config) {
 
   // boundary conditions per patch
   if (c.grid_type == "overset") {
-    c.boundaries = {{"body", FlowBoundary{}}, {"overset", FlowBoundary{FlowBoundary::Kind::kOverset, Eigen::Vector2d::Zero(), 0}}};
+    c.boundaries = {{"overset", FlowBoundary{FlowBoundary::Kind::kOverset, Eigen::Vector2d::Zero(), 0}}};
+    for (const auto& b : c.bodies) c.boundaries[b.name] = FlowBoundary{};
     ConfigSection m = root.section("motion");
+    c.moving_body = m.string("body", c.bodies.front().name);
+    if (std::none_of(c.bodies.begin(), c.bodies.end(), [&](const BodyGrid& b) { return b.name == c.moving_body; }))
+      m.fail("body", "expected the name of a [[grid.component]]");
     c.motion = m.string("type", "fixed", {"fixed", "harmonic", "spring"});
     if (c.motion == "harmonic") {
       const auto A = m.numbers("amplitude_m", std::vector<double>{0.0, 0.0});

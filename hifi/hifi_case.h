@@ -14,6 +14,18 @@
 
 namespace panto::hifi {
 
+/// One body-fitted O-grid: the body outline and its grid. Its wall patch is named after the
+/// body; its outer side is "farfield" (grid.type = o_grid) or "overset".
+struct BodyGrid {
+  std::string name = "body";
+  std::string shape = "square";      ///< square | circle | rounded_rectangle | polygon
+  Polygon polygon;                   ///< where it stands at t = 0
+  int cells_around = 160, cells_radial = 100;
+  double first_cell_height_m = 1e-3;
+  double outer_radius_m = 20;
+  int priority = 1;                  ///< overset: the higher covers the lower where they overlap (background 0)
+};
+
 struct HifiCase {
   std::string name = "hifi";
   // free stream
@@ -36,7 +48,11 @@ struct HifiCase {
   int cells_around = 160, cells_radial = 100;
   double first_cell_height_m = 1e-3;
   double outer_radius_m = 20;
-  // motion of the body grid (overset only): fixed, harmonic (prescribed) or spring (coupled)
+  /// The body grids: one named "body" from the [grid] keys (the fields above are its copy), or
+  /// with grid.type = overset any number from [[grid.component]] sections.
+  std::vector<BodyGrid> bodies;
+  // motion of one body grid (overset only): fixed, harmonic (prescribed) or spring (coupled)
+  std::string moving_body = "body";  ///< [motion] body: the component it moves (the others stay)
   std::string motion = "fixed";
   Eigen::Vector2d motion_amplitude_m = Eigen::Vector2d::Zero();  ///< harmonic: A_x, A_y
   double motion_frequency_Hz = 1.0;                              ///< harmonic

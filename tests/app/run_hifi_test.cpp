@@ -147,3 +147,49 @@ TEST(RunHifi, PatchWithoutBoundaryConditionIsNamed) {
 
 }  // namespace
 }  // namespace panto::app
+
+namespace panto::app {
+namespace {
+
+// Two bodies, each on its own overset grid ([[grid.component]]): both get their wall patch,
+// their force columns and summary entries, and the mirror-symmetric pair carries equal drags
+// and opposite lifts.
+TEST(RunHifi, TwoBodyGridsOverOneBackground) {
+  const fs::path dir = out("two_bodies");
+  const Json j = run_case_file(fs::path(PANTO_SOURCE_DIR) / "tests/data/two_cylinders_overset.toml", dir, {.quiet = true});
+  ASSERT_EQ(j["status"], "ok");
+  ASSERT_EQ(j["grid"]["components"].size(), 2u);
+  EXPECT_EQ(j["grid"]["components"][0]["name"], "upper");
+  EXPECT_GT(j["overset"]["hole_cells"].get<int>(), 0);
+  const double du = j["forces"]["upper"]["mean_N"], dl = j["forces"]["lower"]["mean_N"];
+  const double lu = j["forces"]["upper"]["lift_mean_N"], ll = j["forces"]["lower"]["lift_mean_N"];
+  EXPECT_GT(du, 0.5);  // a cylinder at Re 40 alone: Cd ≈ 1.5
+  EXPECT_NEAR(du, dl, 0.01 * du);
+  EXPECT_NEAR(lu, -ll, 0.01 * du);
+  EXPECT_GT(std::abs(lu), 0.01 * du);  // side by side at this gap they push apart
+  const CsvTable f = read_csv(dir / "timeseries" / "forces.csv");
+  ASSERT_TRUE(f.has("Fx_upper_N_per_m") && f.has("Fy_lower_N_per_m"));
+  const std::size_t last = f.rows() - 1;
+  EXPECT_NEAR(f.column("Fx_N_per_m")[last], f.column("Fx_upper_N_per_m")[last] + f.column("Fx_lower_N_per_m")[last],
+              1e-12 * du);
+}
+
+TEST(RunHifi, BadComponentInputNamesTheField) {
+  const fs::path file = fs::path(PANTO_SOURCE_DIR) / "tests/data/two_cylinders_overset.toml";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"grid.component[1].name=\"upper\"", "grid.component[1].name = \"upper\": another [[grid.component]] has the name"},
+      {"motion.body=\"middle\"", "motion.body = \"middle\": expected the name of a [[grid.component]]"},
+      {"grid.size_m=1.0", "grid.size_m = 1.0: with [[grid.component]] sections each body's grid is given in its own"},
+  };
+  for (const auto& [override, message] : cases) {
+    try {
+      run_case_file(file, out("bad_component"), {.overrides = {override}, .quiet = true});
+      ADD_FAILURE() << override;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+    }
+  }
+}
+
+}  // namespace
+}  // namespace panto::app
