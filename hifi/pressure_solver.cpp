@@ -235,10 +235,33 @@ LinearSolveReport PressureSolver::solve_nonsymmetric(const CsrMatrix& A, const F
   double rho = 1, alpha = 1, omega = 1;
   std::fill(p.begin(), p.end(), 0.0);
   std::fill(v.begin(), v.end(), 0.0);
+  // BiCGStab's residual is not monotone and can run away near a breakdown (on the moving
+  // Chang grids it once went from 0.27 to 8e7 in the final corrector, and that pressure was
+  // used): keep the best iterate, restart from it when the residual grows by kRunaway, and
+  // restart with a new shadow residual when (r̂₀, r) nearly vanishes.
+  constexpr double kRunaway = 1e3;
+  std::vector<double> x_best = x;
+  double best = rnorm;
+  auto restart = [&](bool from_best) {
+    if (from_best) {
+      x = x_best;
+      op(x, v);
+      for (std::size_t i = 0; i < n; ++i) r[i] = b[i] - v[i];
+      rnorm = std::sqrt(dot(r, r));
+    }
+    r0 = r;
+    rho = alpha = omega = 1;
+    std::fill(p.begin(), p.end(), 0.0);
+    std::fill(v.begin(), v.end(), 0.0);
+  };
   int it = 0;
   while (rnorm > tol * bnorm && it < im.s.max_iterations) {
-    const double rho_new = dot(r0, r);
-    if (rho_new == 0) break;  // breakdown
+    double rho_new = dot(r0, r);
+    if (std::abs(rho_new) <= 1e-14 * std::sqrt(dot(r0, r0)) * rnorm) {
+      restart(false);
+      rho_new = dot(r0, r);
+      if (rho_new == 0) break;  // r = 0
+    }
     const double beta = (rho_new / rho) * (alpha / omega);
     rho = rho_new;
     for (std::size_t i = 0; i < n; ++i) p[i] = r[i] + beta * (p[i] - omega * v[i]);
@@ -262,7 +285,16 @@ LinearSolveReport PressureSolver::solve_nonsymmetric(const CsrMatrix& A, const F
       r[i] = s[i] - omega * t[i];
     }
     rnorm = std::sqrt(dot(r, r));
-    if (omega == 0) break;
+    if (rnorm < best) {
+      best = rnorm;
+      x_best = x;
+    } else if (!(rnorm <= kRunaway * best) || omega == 0) {
+      restart(true);
+    }
+  }
+  if (!(rnorm <= best)) {
+    x = x_best;
+    rnorm = best;
   }
   im.mg.set_fine_operator(nullptr);
   rep.iterations = it;
