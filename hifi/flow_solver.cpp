@@ -61,6 +61,15 @@ void FlowSolver::set_overset(const OversetAssembly* a) {
   }
   PANTO_CHECK(a->type.size() == n, "overset assembly of another mesh");
   for (std::size_t k = 0; k < a->receptor.size(); ++k) receptor_of_[std::size_t(a->receptor[k])] = int(k);
+  // Holes hold zero. Their rows are identity rows x_h = b_h of the momentum and pressure
+  // systems, so a value kept there counts in the norm of the right-hand side that the
+  // solvers' relative tolerances refer to: the frozen pressures of the holes outweighed the
+  // divergence of the field cells, and a non-final PISO corrector stopped after one BiCGStab
+  // iteration. On a moving grid the unconverged pressure came back as a step-to-step (2Δt)
+  // oscillation of the wall pressure (docs/overset.md). Hole velocities also drifted, being
+  // extrapolated 2uⁿ − uⁿ⁻¹ every step.
+  for (std::size_t c = 0; c < n; ++c)
+    if (a->type[c] == CellType::hole) u_[c] = v_[c] = p_[c] = u0_[c] = v0_[c] = u00_[c] = v00_[c] = 0;
   if (!prev_type_.empty()) {
     // Cells solved again after being holes or receptors: their history is the present value
     // (the BDF2 step becomes locally Euler-like once), and so is that of their faces.

@@ -1,9 +1,11 @@
 // The studies as regression tests (short forms where the full form is long).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include "app/run_case.h"
+#include "core/csv.h"
 
 namespace panto::app {
 namespace {
@@ -98,13 +100,30 @@ TEST(Studies, SquareCylinderPaperShortForm) {
 namespace panto::app {
 namespace {
 
+// RMS over steps of the second difference F_{k+1} − 2F_k + F_{k−1} of a force column of
+// timeseries/forces.csv, from t0_s on: how much the force jumps from step to step.
+double second_difference_rms(const fs::path& dir, const std::string& column, double t0_s) {
+  const CsvTable t = read_csv(dir / "timeseries" / "forces.csv");
+  std::vector<double> F;
+  for (std::size_t r = 0; r < t.rows(); ++r)
+    if (t.column("time_s")[r] >= t0_s) F.push_back(t.column(column)[r]);
+  double s = 0;
+  for (std::size_t k = 1; k + 1 < F.size(); ++k) s += std::pow(F[k + 1] - 2 * F[k] + F[k - 1], 2);
+  return F.size() > 2 ? std::sqrt(s / double(F.size() - 2)) : 0.0;
+}
+
 // Short form of studies/cylinder_re100_overset with the body grid heaving: a coarse composite
 // (64 × 20 O-grid over a 100 × 70 background), 2 heave periods after 2 s. The prescribed
 // motion must come back as the response (√2 σ of y over whole periods is the amplitude), the
 // assembly must stay orphan-free while the grid moves, and the drag must be that of a
 // cylinder (the full single-grid form gives Cd 1.33; this coarse grid, early in the run).
+// The drag must also be smooth in time. Its physical variation (the heave's 1 Hz harmonic,
+// about ±0.07 N/m) has a second difference of 0.007 N/m at this Δt (measured 0.009); the
+// 2Δt oscillation that the hole pressures caused in the pressure solves' tolerance
+// (docs/overset.md) gave 0.18, and the fixed body gives 1e-4.
 TEST(Studies, CylinderOversetHeavingShortForm) {
-  const Json j = run_case_file(study("cylinder_re100_overset"), out("cyl_overset_short"),
+  const fs::path dir = out("cyl_overset_short");
+  const Json j = run_case_file(study("cylinder_re100_overset"), dir,
                                {.overrides = {"grid.cells_around=64", "grid.cells_radial=20", "grid.block[0].cells=[100, 70]",
                                               "grid.block[0].x_min_spacing_m=0.12", "grid.block[0].y_min_spacing_m=0.12",
                                               "solver.time_step_s=0.05", "solver.end_time_s=6", "solver.spin_up_s=2",
@@ -117,6 +136,7 @@ TEST(Studies, CylinderOversetHeavingShortForm) {
   const double cd = j["forces"]["body"]["cd_mean"].get<double>();
   EXPECT_GT(cd, 1.0);
   EXPECT_LT(cd, 2.0);
+  EXPECT_LT(second_difference_rms(dir, "Fx_N_per_m", 2.0), 0.02);
 }
 
 }  // namespace
