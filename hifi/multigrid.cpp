@@ -240,7 +240,7 @@ void AggregationMultigrid::cycle(std::size_t l) {
     }
     C.b[std::size_t(I)] = s;
   });
-  const bool krylov = s_.k_cycle && l + 2 < levels_.size();
+  const bool krylov = s_.k_cycle && !linear_ && l + 2 < levels_.size();
   if (krylov)
     krylov_coarse_solve(l + 1);
   else

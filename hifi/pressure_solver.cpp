@@ -224,6 +224,7 @@ LinearSolveReport PressureSolver::solve_nonsymmetric(const CsrMatrix& A, const F
   const auto ts = std::chrono::steady_clock::now();
   if (!begin_multigrid_solve(P, b, x, rel_tol, rep, tol, bnorm)) return rep;
   im.mg.set_fine_operator(&A);
+  im.mg.set_linear(true);
   const auto op = [&A](const std::vector<double>& in, std::vector<double>& out) { A.multiply(in.data(), out.data()); };
   const auto te = std::chrono::steady_clock::now();
   std::vector<double> r(n), r0(n), p(n), v(n), s(n), t(n), ph(n), sh(n);
@@ -235,20 +236,13 @@ LinearSolveReport PressureSolver::solve_nonsymmetric(const CsrMatrix& A, const F
   double rho = 1, alpha = 1, omega = 1;
   std::fill(p.begin(), p.end(), 0.0);
   std::fill(v.begin(), v.end(), 0.0);
-  // BiCGStab's residual is not monotone and can run away near a breakdown (on the moving
-  // Chang grids it once went from 0.27 to 8e7 in the final corrector, and that pressure was
-  // used): keep the best iterate, restart from it when the residual grows by kRunaway, and
-  // restart with a new shadow residual when (r̂₀, r) nearly vanishes.
-  constexpr double kRunaway = 1e3;
+  // BiCGStab's residual is not monotone and can run away near a breakdown: on the moving Chang
+  // grids a final-corrector solve once went from 0.27 to 8e7 and that pressure was used. The
+  // best iterate is kept and returned if the solve ends worse; an exact breakdown ((r̂₀, r) = 0
+  // or ω = 0) restarts with the present residual as the new shadow residual.
   std::vector<double> x_best = x;
   double best = rnorm;
-  auto restart = [&](bool from_best) {
-    if (from_best) {
-      x = x_best;
-      op(x, v);
-      for (std::size_t i = 0; i < n; ++i) r[i] = b[i] - v[i];
-      rnorm = std::sqrt(dot(r, r));
-    }
+  auto restart = [&] {
     r0 = r;
     rho = alpha = omega = 1;
     std::fill(p.begin(), p.end(), 0.0);
@@ -257,8 +251,8 @@ LinearSolveReport PressureSolver::solve_nonsymmetric(const CsrMatrix& A, const F
   int it = 0;
   while (rnorm > tol * bnorm && it < im.s.max_iterations) {
     double rho_new = dot(r0, r);
-    if (std::abs(rho_new) <= 1e-14 * std::sqrt(dot(r0, r0)) * rnorm) {
-      restart(false);
+    if (rho_new == 0) {
+      restart();
       rho_new = dot(r0, r);
       if (rho_new == 0) break;  // r = 0
     }
@@ -288,15 +282,15 @@ LinearSolveReport PressureSolver::solve_nonsymmetric(const CsrMatrix& A, const F
     if (rnorm < best) {
       best = rnorm;
       x_best = x;
-    } else if (!(rnorm <= kRunaway * best) || omega == 0) {
-      restart(true);
     }
+    if (omega == 0) restart();
   }
   if (!(rnorm <= best)) {
     x = x_best;
     rnorm = best;
   }
   im.mg.set_fine_operator(nullptr);
+  im.mg.set_linear(false);
   rep.iterations = it;
   rep.final_residual = rnorm / bnorm;
   rep.converged = std::isfinite(rnorm) && rnorm <= tol * bnorm * 1.0001;

@@ -61,8 +61,9 @@ class PressureSolver {
 
   /// Solves A x = b for a non-symmetric A that differs from the symmetric `coarse_source`
   /// matrix in a few rows (overset receptor rows), by BiCGStab (van der Vorst 1992) right-
-  /// preconditioned with a multigrid cycle that smooths A itself on the finest level and takes
-  /// its coarse levels from `coarse_source`.
+  /// preconditioned with a multigrid V-cycle (a V-cycle even with k_cycle: BiCGStab needs a
+  /// fixed preconditioner) that smooths A itself on the finest level and takes its coarse
+  /// levels from `coarse_source`.
   LinearSolveReport solve_nonsymmetric(const CsrMatrix& A, const FaceMatrix& coarse_source, const std::vector<double>& b,
                                        std::vector<double>& x, double relative_tolerance = 0);
 
