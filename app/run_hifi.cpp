@@ -305,6 +305,25 @@ Json run_hifi(Config& config, const fs::path& dir, bool quiet, const Json& param
                        {"time_s", "x_m", "y_m", "u_mps", "v_mps", "Fx_N_per_m", "Fy_N_per_m", "coupling_iterations",
                         "interface_residual_m"},
                        {{"component", "body"}}, 100);
+  // per step: the cells that changed type and the fringe mass defect of each component grid
+  std::unique_ptr<CsvWriter> overset_csv;
+  if (assembler) {
+    std::vector<std::string> cols{"time_s", "cells_changed_type"};
+    for (const auto& comp : assembler->components())
+      for (const char* q : {"mass_defect_", "mass_defect_uncorrected_", "fringe_flux_"})
+        cols.push_back(q + comp.name + "_m2ps");
+    for (const auto& comp : assembler->components()) cols.push_back("fringe_pressure_offset_" + comp.name + "_m2ps2");
+    overset_csv = std::make_unique<CsvWriter>(
+        dir / "timeseries" / "overset.csv", cols,
+        std::vector<std::pair<std::string, std::string>>{
+            {"mass_defect", "net flux out of a component's field cells into its receptors and holes after the last "
+                            "corrector, m^2/s per unit span"},
+            {"mass_defect_uncorrected", "the same before the fringe mass correction (solver.fringe_mass_correction)"},
+            {"fringe_flux", "sum of |flux| over those faces, m^2/s per unit span"},
+            {"fringe_pressure_offset", "the kinematic pressure offset of the component's receptors that removed "
+                                       "its defect, m^2/s^2 (0: not corrected)"}},
+        100);
+  }
   std::vector<double> y_hist;
   long coupling_iterations = 0;
   // one flow step with the body at `m` (motion of tⁿ⁺¹); returns the body's force per span
@@ -390,6 +409,19 @@ Json run_hifi(Config& config, const fs::path& dir, bool quiet, const Json& param
         patch_fy[w].push_back(Fw.y());
       }
     }
+    if (overset_csv) {
+      std::vector<double> row{flow.time_s(), double(r.cells_changed_type)};
+      const std::size_t nc = assembler->components().size();
+      auto at = [](const std::vector<double>& v, std::size_t k, double otherwise) { return k < v.size() ? v[k] : otherwise; };
+      for (std::size_t k = 0; k < nc; ++k) {
+        const double d = r.fringe_mass_defect_m2ps.at(k);
+        row.push_back(d);
+        row.push_back(at(r.fringe_mass_defect_uncorrected_m2ps, k, d));
+        row.push_back(r.fringe_flux_m2ps.at(k));
+      }
+      for (std::size_t k = 0; k < nc; ++k) row.push_back(at(r.fringe_pressure_offset_m2ps2, k, 0.0));
+      overset_csv->row(row);
+    }
     forces.row({flow.time_s(), Ft.x(), Ft.y(), Ft.x() / qdyn, Ft.y() / qdyn, r.max_courant, r.continuity_error,
                 double(r.pressure_iterations)});
     if (flow.time_s() >= c.spin_up_s - 1e-12) {
@@ -442,6 +474,7 @@ Json run_hifi(Config& config, const fs::path& dir, bool quiet, const Json& param
                     {"assembly_ms_per_step", 1e3 * assembly_s / std::max(1L, assemblies)},
                     {"motion", c.motion}};
   motion_csv.flush();
+  if (overset_csv) overset_csv->flush();
   if (y_hist.size() > 16) {
     // response of the body: amplitude √2·σ of y over D, dominant frequency of y
     const double D = c.reference_length_m;

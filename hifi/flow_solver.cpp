@@ -70,6 +70,35 @@ void FlowSolver::set_overset(const OversetAssembly* a) {
   // extrapolated 2uⁿ − uⁿ⁻¹ every step.
   for (std::size_t c = 0; c < n; ++c)
     if (a->type[c] == CellType::hole) u_[c] = v_[c] = p_[c] = u0_[c] = v0_[c] = u00_[c] = v00_[c] = 0;
+  // The boundary of each component's solved region: faces between a field cell and a
+  // receptor or hole (blocks of different components are never connected, so both cells of
+  // a face belong to one component), oriented out of the field cell.
+  fringe_faces_.clear();
+  mass_components_.clear();
+  fringe_component_count_ = 0;
+  if (a->component.size() == n) {
+    for (int k : a->component) fringe_component_count_ = std::max(fringe_component_count_, std::size_t(k) + 1);
+    for (std::size_t f = 0; f < phi_.size(); ++f) {
+      const auto P = std::size_t(mesh_.owner[f]), N = std::size_t(mesh_.neighbour[f]);
+      const bool field_P = a->type[P] == CellType::field, field_N = a->type[N] == CellType::field;
+      if (field_P != field_N) fringe_faces_.push_back({int(f), a->component[P], field_P ? 1.0 : -1.0});
+    }
+    // Components whose fringe defect the continuity of their field cells does not already
+    // fix: those with receptors and a fixed-pressure boundary (an outlet takes up the
+    // defect). A closed component (a body grid: walls and its fringe) has none.
+    if (s_.fringe_mass_correction) {
+      std::vector<char> has_receptor(fringe_component_count_, 0), has_outlet(fringe_component_count_, 0);
+      for (int r : a->receptor) has_receptor[std::size_t(a->component[std::size_t(r)])] = 1;
+      for (const auto& b : bfaces_)
+        if (b.kind == FlowBoundary::Kind::kPressureOutlet) has_outlet[std::size_t(a->component[std::size_t(b.cell)])] = 1;
+      for (std::size_t k = 0; k < fringe_component_count_; ++k)
+        if (has_receptor[k] && has_outlet[k]) mass_components_.push_back(int(k));
+    }
+  }
+  if (fringe_response_.size() != mass_components_.size()) fringe_response_.clear();
+  changed_type_ = 0;
+  if (!prev_type_.empty())
+    for (std::size_t c = 0; c < n; ++c) changed_type_ += a->type[c] != prev_type_[c];
   if (!prev_type_.empty()) {
     // Cells solved again after being holes or receptors: their history is the present value
     // (the BDF2 step becomes locally Euler-like once), and so is that of their faces.
@@ -84,6 +113,82 @@ void FlowSolver::set_overset(const OversetAssembly* a) {
       if (emerging[std::size_t(mesh_.owner[f])] || emerging[std::size_t(mesh_.neighbour[f])]) phi0_[f] = phi_[f];
   }
   prev_type_ = a->type;
+}
+
+void FlowSolver::fringe_defect(const std::vector<double>& phi, std::vector<double>& defect,
+                               std::vector<double>& magnitude) const {
+  defect.assign(fringe_component_count_, 0.0);
+  magnitude.assign(fringe_component_count_, 0.0);
+  for (const FringeFace& ff : fringe_faces_) {
+    const double F = phi[std::size_t(ff.face)];
+    defect[std::size_t(ff.component)] += ff.sign * F;
+    magnitude[std::size_t(ff.component)] += std::abs(F);
+  }
+}
+
+LinearSolveReport FlowSolver::correct_fringe_mass(const CsrMatrix& Ao, const FaceMatrix& S,
+                                                  const std::vector<double>& phi_star,
+                                                  const std::vector<double>& face_coef, bool new_matrix,
+                                                  bool final_corr, StepReport& rep) {
+  // Net flux out of component k's field cells through its fringe faces for the pressure x,
+  // and its part that is linear in x.
+  const auto m = mass_components_.size();
+  auto defect = [&](const std::vector<double>& x, std::size_t k, bool with_star) {
+    double d = 0;
+    for (const FringeFace& ff : fringe_faces_) {
+      if (ff.component != mass_components_[k]) continue;
+      const auto f = std::size_t(ff.face);
+      const double flux = (with_star ? phi_star[f] : 0.0) -
+                          face_coef[f] * (x[std::size_t(mesh_.neighbour[f])] - x[std::size_t(mesh_.owner[f])]);
+      d += ff.sign * flux;
+    }
+    return d;
+  };
+  LinearSolveReport total;
+  const auto n = std::size_t(mesh_.n_cells);
+  if (new_matrix) {
+    // q_j: the pressure response to a unit offset of the receptor rows of component j
+    // (p_r − Σ w p_d = 1 there, every other row homogeneous), warm-started from the last step's.
+    fringe_response_.resize(m);
+    std::vector<double> e(n);
+    for (std::size_t j = 0; j < m; ++j) {
+      std::fill(e.begin(), e.end(), 0.0);
+      for (int r : overset_->receptor)
+        if (overset_->component[std::size_t(r)] == mass_components_[j]) e[std::size_t(r)] = 1;
+      auto& q = fringe_response_[j];
+      if (q.size() != n) q.assign(n, 0.0);
+      const LinearSolveReport lq = psolver_->solve_nonsymmetric(Ao, S, e, q, s_.pressure.tolerance);
+      total.iterations += lq.iterations;
+      // An unconverged response would break the continuity of the field cells by λ times
+      // its residual (seen once, on an impulsive start): then this step goes uncorrected.
+      fringe_response_ok_ = j == 0 ? lq.converged : fringe_response_ok_ && lq.converged;
+    }
+  }
+  // λ from Σ_j λ_j L_k(q_j) = −D_k(p): every corrected component's fringe defect vanishes,
+  // and the field rows, homogeneous in every q_j, stay satisfied.
+  Eigen::MatrixXd M(m, m);
+  Eigen::VectorXd D(m);
+  for (std::size_t k = 0; k < m; ++k) {
+    D(Eigen::Index(k)) = defect(p_, k, true);
+    for (std::size_t j = 0; j < m; ++j) M(Eigen::Index(k), Eigen::Index(j)) = defect(fringe_response_[j], k, false);
+  }
+  const Eigen::VectorXd lambda =
+      fringe_response_ok_ ? Eigen::VectorXd(M.fullPivLu().solve(-D)) : Eigen::VectorXd::Zero(Eigen::Index(m));
+  for (std::size_t j = 0; j < m; ++j) {
+    const double l = lambda(Eigen::Index(j));
+    if (!std::isfinite(l)) continue;
+    const auto& q = fringe_response_[j];
+    for (std::size_t c = 0; c < n; ++c) p_[c] += l * q[c];
+  }
+  if (final_corr) {
+    rep.fringe_mass_defect_uncorrected_m2ps.assign(fringe_component_count_, 0.0);
+    rep.fringe_pressure_offset_m2ps2.assign(fringe_component_count_, 0.0);
+    for (std::size_t k = 0; k < m; ++k) {
+      rep.fringe_mass_defect_uncorrected_m2ps[std::size_t(mass_components_[k])] = D(Eigen::Index(k));
+      rep.fringe_pressure_offset_m2ps2[std::size_t(mass_components_[k])] = lambda(Eigen::Index(k));
+    }
+  }
+  return total;
 }
 
 void FlowSolver::set_grid_velocity(std::vector<Vec> Ug) {
@@ -589,6 +694,11 @@ StepReport FlowSolver::step() {
       rows_.gather(A.off, A.off, Ap);
       const CsrMatrix Ao = with_overset_rows(Ap, *overset_);
       lr = psolver_->solve_nonsymmetric(Ao, S, rhs, p_, ptol);
+      if (!mass_components_.empty()) {
+        // The matrix is the same for all correctors of a step: its responses once per step.
+        const LinearSolveReport lq = correct_fringe_mass(Ao, S, phi_star, face_coef, corr == 0, final_corr, rep);
+        rep.pressure_iterations += lq.iterations;
+      }
     }
     rep.pressure_iterations += lr.iterations;
     rep.pressure_residual = lr.final_residual;
@@ -650,6 +760,14 @@ StepReport FlowSolver::step() {
   }
   rep.continuity_error = cont;
   rep.time_s = t_;
+  if (overset_) {
+    fringe_defect(phi_, rep.fringe_mass_defect_m2ps, rep.fringe_flux_m2ps);
+    auto& before = rep.fringe_mass_defect_uncorrected_m2ps;
+    for (std::size_t k = 0; k < before.size(); ++k)
+      if (std::find(mass_components_.begin(), mass_components_.end(), int(k)) == mass_components_.end())
+        before[k] = rep.fringe_mass_defect_m2ps[k];
+  }
+  rep.cells_changed_type = changed_type_;
   return rep;
 }
 

@@ -56,6 +56,12 @@ struct FlowSettings {
   double momentum_tolerance = 1e-8;  ///< relative residual of the momentum solve
   PressureSolverSettings pressure;
   double pressure_tolerance_nonfinal = 1e-3;  ///< relative tolerance of non-final correctors
+  /// Overset: make the net flux through the fringe of every component grid that has receptors
+  /// and an outlet vanish, by a pressure offset λ of its receptor rows (p_r − Σ w p_d = λ)
+  /// chosen with one extra pressure solve per step (FlowSolver::step). Without it the
+  /// background's fringe around the holes passes a net flux that the outlet takes up: a
+  /// source inside the body grid's region that changes as the fringe moves.
+  bool fringe_mass_correction = true;
 };
 
 struct StepReport {
@@ -67,6 +73,15 @@ struct StepReport {
   bool pressure_converged = true;    ///< the final corrector's solve reached its tolerance
   int momentum_sweeps = 0;
   bool finite = true;
+  /// Overset, per component grid: the net flux out of its field cells through the faces to its
+  /// own receptors and holes after the last corrector (the fringe mass defect), m²/s, and the
+  /// sum of |φ| over those faces, m²/s. Empty without overset grids.
+  std::vector<double> fringe_mass_defect_m2ps, fringe_flux_m2ps;
+  /// With FlowSettings::fringe_mass_correction, per component grid: the defect the final
+  /// corrector's pressure had before the correction, m²/s, and the offset λ of its receptor
+  /// pressures that removed it, m²/s² (zero for components not corrected). Empty otherwise.
+  std::vector<double> fringe_mass_defect_uncorrected_m2ps, fringe_pressure_offset_m2ps2;
+  int cells_changed_type = 0;  ///< overset: cells whose type differs from that of the previous step
 };
 
 class FlowSolver {
@@ -156,7 +171,22 @@ class FlowSolver {
   std::vector<double> rel_phi_, rel_bphi_;    // φ − grid flux after the last step
   std::vector<int> receptor_of_;              // per cell: its receptor index, −1 if none
   std::vector<CellType> prev_type_;
+  int changed_type_ = 0;
   void apply_overset_to_velocity();
+  void fringe_defect(const std::vector<double>& phi, std::vector<double>& defect, std::vector<double>& magnitude) const;
+  LinearSolveReport correct_fringe_mass(const CsrMatrix& Ao, const FaceMatrix& S, const std::vector<double>& phi_star,
+                                        const std::vector<double>& face_coef, bool new_matrix, bool final_corr,
+                                        StepReport& rep);
+  struct FringeFace {
+    int face;
+    int component;
+    double sign;  // +1: the owner is the field cell
+  };
+  std::vector<FringeFace> fringe_faces_;
+  std::size_t fringe_component_count_ = 0;
+  std::vector<int> mass_components_;                   // components whose fringe defect is corrected
+  std::vector<std::vector<double>> fringe_response_;   // per corrected component: the response q_j
+  bool fringe_response_ok_ = false;                    // all q_j of this step converged
   std::vector<Eigen::Vector2d> fu_, fv_, gu_, gv_;  // per-face and per-cell work of the face loops
   // work arrays of a step, kept to avoid allocating (and page-faulting) them every step
   std::vector<double> work_phi_conv_, work_bphi_conv_, work_rAU_, work_hu_, work_hv_, work_phi_star_, work_bphi_star_,

@@ -160,6 +160,7 @@ HifiCase HifiCase::from_config(ConfigSection root, const Config& config) {
   c.flow.pressure.k_cycle = s.string("pressure_multigrid_cycle", "k", {"k", "v"}) == "k";
   if (c.grid_type == "overset" && c.flow.pressure.preconditioner == PressurePreconditioner::kHypreBoomerAmg)
     s.fail("pressure_preconditioner", "overset grids need \"multigrid\" (the receptor rows are smoothed inside it)");
+  c.flow.fringe_mass_correction = s.boolean("fringe_mass_correction", true);
   c.max_courant = s.number("max_courant", 50, Range::positive());
   c.threads = int(s.integer("threads", 1, 1, 256));
   if (c.motion == "spring") {

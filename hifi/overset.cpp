@@ -435,6 +435,7 @@ OversetAssembly OversetAssembler::assemble(const Mesh& mesh, const std::vector<s
 
   OversetAssembly a;
   a.type.assign(n, CellType::field);
+  a.component = cell_component_;
   auto& type = a.type;
   OversetStats& st = a.stats;
 

@@ -107,6 +107,7 @@ struct OversetStats {
 /// stencil_weight[s] φ[stencil_cell[s]].
 struct OversetAssembly {
   std::vector<CellType> type;          ///< per cell
+  std::vector<int> component;          ///< per cell: the component grid it belongs to
   std::vector<int> receptor;
   std::vector<int> donor_component;    ///< per receptor
   std::vector<int> donor_cell;         ///< per receptor: the cell containing the receptor centre

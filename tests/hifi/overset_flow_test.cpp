@@ -6,6 +6,7 @@
 
 #include "core/units.h"
 #include "hifi/flow_solver.h"
+#include "hifi/grid_gen.h"
 #include "hifi/overset.h"
 #include "test_grids.h"
 
@@ -60,6 +61,86 @@ TEST(OversetFlow, UniformFlowIsPreservedWithAMovingGrid) {
   }
   EXPECT_GT(fringe_min, 0);
   EXPECT_LT(max_dev, 1e-10);
+}
+
+}  // namespace
+}  // namespace panto::hifi
+
+namespace panto::hifi {
+namespace {
+
+using Vec = Eigen::Vector2d;
+
+// Largest |fringe mass defect| / Σ|φ| over its faces of each component, from the second of
+// `steps` steps of a cylinder's O-grid heaving through a background with an inlet and an
+// outlet (Re 100), and the largest continuity error over all steps.
+struct DefectRun {
+  double background = 0, body = 0;  // largest relative defect over the steps
+  double continuity = 0;            // largest StepReport::continuity_error
+};
+DefectRun heaving_cylinder_defects(bool correction, int steps) {
+  const Polygon circle = Polygon::circle(0.5, Vec::Zero(), 128);
+  OGridOptions opt;
+  opt.wall_patch = "wall";
+  opt.farfield_patch = "overset";
+  const OGrid og = o_grid(circle, 48, 16, 0.01, 1.5, opt);
+  const StructuredBlock bg = testing::uniform_block(-6, 10, -6, 6, 64, 48, {"inlet", "outlet", "slip", "slip"}, "bg");
+  const CompositeMesh ref = composite_mesh({{bg}, {og.block}});
+  Mesh mesh = ref.mesh;
+  const OversetAssembler assembler(mesh, ref.block_component, {{"background", 0}, {"body", 1}});
+  FlowSettings s;
+  s.nu_m2ps = 0.01;
+  s.dt_s = 0.05;
+  s.fringe_mass_correction = correction;
+  FlowSolver flow(mesh, s,
+                  {{"inlet", {FlowBoundary::Kind::kVelocityInlet, Vec(1, 0), 0}},
+                   {"outlet", {FlowBoundary::Kind::kPressureOutlet, Vec::Zero(), 0}},
+                   {"slip", {FlowBoundary::Kind::kSlipWall, Vec::Zero(), 0}},
+                   {"wall", {FlowBoundary::Kind::kWall, Vec::Zero(), 0}},
+                   {"overset", {FlowBoundary::Kind::kOverset, Vec::Zero(), 0}}});
+  flow.initialise([](const Vec&) { return Vec(1, 0); }, [](const Vec&) { return 0.0; });
+  const double A = 0.2, omega = 2 * kPi * 0.5;  // heave amplitude, m; angular frequency, rad/s
+  OversetAssembly assembly;
+  DefectRun out;
+  for (int step = 1; step <= steps; ++step) {
+    const double t = step * s.dt_s;
+    Eigen::Isometry2d X = Eigen::Isometry2d::Identity();
+    X.translation() = Vec(0, A * std::sin(omega * t));
+    move_component(ref.mesh, ref.block_component, 1, X, mesh);
+    assembly = assembler.assemble(mesh, {{}, {transformed(circle, X)}}, step > 1 ? &assembly : nullptr);
+    EXPECT_TRUE(assembly.orphans.empty());
+    std::vector<Vec> Ug(std::size_t(mesh.n_cells), Vec::Zero());
+    for (int c = 0; c < mesh.n_cells; ++c)
+      if (assembler.component_of_cell(c) == 1) Ug[std::size_t(c)] = Vec(0, A * omega * std::cos(omega * t));
+    flow.set_overset(&assembly);
+    flow.set_grid_velocity(Ug);
+    const StepReport r = flow.step();
+    EXPECT_TRUE(r.finite);
+    EXPECT_EQ(r.fringe_mass_defect_m2ps.size(), 2u);
+    out.continuity = std::max(out.continuity, r.continuity_error);
+    // The impulsive start: the response solve of the correction does not converge within the
+    // iteration limit on the first step, which therefore goes uncorrected (flow_solver.cpp).
+    if (step == 1) continue;
+    out.background = std::max(out.background, std::abs(r.fringe_mass_defect_m2ps[0]) / r.fringe_flux_m2ps[0]);
+    out.body = std::max(out.body, std::abs(r.fringe_mass_defect_m2ps[1]) / r.fringe_flux_m2ps[1]);
+  }
+  return out;
+}
+
+TEST(OversetFlow, FringeMassCorrectionLeavesTheBackgroundFringeWithoutNetFlux) {
+  // Without the correction the background's fringe around the holes passes a net flux, the
+  // interpolation error of the receptors: measured 1e-4 to 1e-3 of Σ|φ| over its faces. The
+  // correction removes it to round-off (the final fluxes are affine in the pressure and the
+  // offset is solved for exactly), keeping the field cells conservative. The body grid is
+  // closed (walls and fringe), so the continuity of its field cells already fixes its defect
+  // to the pressure tolerance (1e-8 relative), with or without the correction.
+  const DefectRun off = heaving_cylinder_defects(false, 20);
+  const DefectRun on = heaving_cylinder_defects(true, 20);
+  EXPECT_GT(off.background, 1e-5);
+  EXPECT_LT(on.background, 1e-13);
+  EXPECT_LT(off.body, 1e-5);
+  EXPECT_LT(on.body, 1e-5);
+  EXPECT_LT(on.continuity, 10 * off.continuity + 1e-12);
 }
 
 }  // namespace
