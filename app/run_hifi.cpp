@@ -412,7 +412,9 @@ Json run_hifi(Config& config, const fs::path& dir, bool quiet, const Json& param
     if (overset_csv) {
       std::vector<double> row{flow.time_s(), double(r.cells_changed_type)};
       const std::size_t nc = assembler->components().size();
-      auto at = [](const std::vector<double>& v, std::size_t k, double otherwise) { return k < v.size() ? v[k] : otherwise; };
+      auto at = [](const std::vector<double>& v, std::size_t k, double otherwise) {
+        return k < v.size() ? v[k] : otherwise;
+      };
       for (std::size_t k = 0; k < nc; ++k) {
         const double d = r.fringe_mass_defect_m2ps.at(k);
         row.push_back(d);

@@ -90,7 +90,8 @@ void FlowSolver::set_overset(const OversetAssembly* a) {
       std::vector<char> has_receptor(fringe_component_count_, 0), has_outlet(fringe_component_count_, 0);
       for (int r : a->receptor) has_receptor[std::size_t(a->component[std::size_t(r)])] = 1;
       for (const auto& b : bfaces_)
-        if (b.kind == FlowBoundary::Kind::kPressureOutlet) has_outlet[std::size_t(a->component[std::size_t(b.cell)])] = 1;
+        if (b.kind == FlowBoundary::Kind::kPressureOutlet)
+          has_outlet[std::size_t(a->component[std::size_t(b.cell)])] = 1;
       for (std::size_t k = 0; k < fringe_component_count_; ++k)
         if (has_receptor[k] && has_outlet[k]) mass_components_.push_back(int(k));
     }
@@ -674,9 +675,9 @@ StepReport FlowSolver::step() {
       lr = psolver_->solve(A, rhs, p_, ptol);
     } else {
       // Field rows keep their couplings to receptors (implicit overset); receptor rows are
-      // p_r − Σ w p_d = 0, hole rows p_h = p_h. The preconditioner is the symmetric matrix
-      // of the field rows with those couplings dropped: each component grid with Dirichlet
-      // values at its fringe, the additive-Schwarz picture of the overset system.
+      // p_r − Σ w p_d = 0, hole rows p_h = 0 (set_overset). The preconditioner is the
+      // symmetric matrix of the field rows with those couplings dropped: each component grid
+      // with Dirichlet values at its fringe, the additive-Schwarz picture of the overset system.
       const OversetAssembly& a = *overset_;
       FaceMatrix& S = work_A_sym_;
       S = A;
@@ -735,21 +736,25 @@ StepReport FlowSolver::step() {
   t_ += dt;
   update_gradients();
 
-  // diagnostics
+  // diagnostics. The Courant number takes the flux relative to the grid, which is what
+  // convection sees: with the absolute flux the thin wall cells of a moving body grid showed
+  // |U_grid| Δt/Δr (49 at 0.39 m/s on the Chang grid, first cell 2e-5 m), which stopped the
+  // coupled run at its max_courant.
+  const std::vector<double>&phi_rel = relative_face_flux(), &bphi_rel = relative_boundary_flux();
   std::vector<double>&div = work_rhs_, &outflow = work_rAU_;
   parallel_for(std::size_t(0), n, [&](std::size_t c) {
     double d = 0, o = 0;
     for (int k = rows_.row_start[c]; k < rows_.row_start[c + 1]; ++k) {
-      const double F = phi_[std::size_t(rows_.face[std::size_t(k)])];
-      d += rows_.owner_side[std::size_t(k)] ? F : -F;
-      o += std::abs(F);
+      const auto f = std::size_t(rows_.face[std::size_t(k)]);
+      d += rows_.owner_side[std::size_t(k)] ? phi_[f] : -phi_[f];
+      o += std::abs(phi_rel[f]);
     }
     div[c] = d;
     outflow[c] = o;
   });
   for (std::size_t k = 0; k < bfaces_.size(); ++k) {
     div[std::size_t(bfaces_[k].cell)] += bphi_[k];
-    outflow[std::size_t(bfaces_[k].cell)] += std::abs(bphi_[k]);
+    outflow[std::size_t(bfaces_[k].cell)] += std::abs(bphi_rel[k]);
   }
   double cont = 0;
   for (std::size_t c = 0; c < n; ++c) {

@@ -66,7 +66,7 @@ struct FlowSettings {
 
 struct StepReport {
   double time_s = 0;
-  double max_courant = 0;
+  double max_courant = 0;       ///< over field cells, with the flux relative to the grid
   double continuity_error = 0;  ///< Σ|∇·φ| over the solved (field) cells after the last corrector, m²/s
   int pressure_iterations = 0;
   double pressure_residual = 0;      ///< relative residual of the final corrector's solve
