@@ -118,7 +118,7 @@ double second_difference_rms(const fs::path& dir, const std::string& column, dou
 // assembly must stay orphan-free while the grid moves, and the drag must be that of a
 // cylinder (the full single-grid form gives Cd 1.33; this coarse grid, early in the run).
 // The drag must also be smooth in time. Its physical variation (the heave's 1 Hz harmonic,
-// about ±0.07 N/m) has a second difference of 0.007 N/m at this Δt (measured 0.009); the
+// about ±0.07 N/m) has a second difference of 0.007 N/m at this Δt (measured 0.010); the
 // 2Δt oscillation that the hole pressures caused in the pressure solves' tolerance
 // (docs/overset.md) gave 0.18, and the fixed body gives 1e-4.
 TEST(Studies, CylinderOversetHeavingShortForm) {

@@ -145,3 +145,47 @@ TEST(OversetFlow, FringeMassCorrectionLeavesTheBackgroundFringeWithoutNetFlux) {
 
 }  // namespace
 }  // namespace panto::hifi
+
+namespace panto::hifi {
+namespace {
+
+using Vec = Eigen::Vector2d;
+
+TEST(OversetFlow, CourantNumberOfAMovingGridUsesTheRelativeFlux) {
+  // A 16² box grid carried along by a uniform stream: relative to it the fluid is at rest, so
+  // the largest Courant number is the background's, U Δt/h_bg = 1 · 0.02/0.125 = 0.16. The
+  // absolute flux would give the box's U Δt/h_box = 0.02/0.0875 = 0.229.
+  const StructuredBlock bg = testing::uniform_block(-3, 3, -2, 2, 48, 32, {"inlet", "outlet", "slip", "slip"}, "bg");
+  const StructuredBlock box = testing::uniform_block(-0.7, 0.7, -0.7, 0.7, 16, 16,
+                                                     {"overset", "overset", "overset", "overset"}, "box");
+  const CompositeMesh ref = composite_mesh({{bg}, {box}});
+  Mesh mesh = ref.mesh;
+  const OversetAssembler assembler(mesh, ref.block_component, {{"background", 0}, {"box", 1}});
+  FlowSettings s;
+  s.nu_m2ps = 0.01;
+  s.dt_s = 0.02;
+  FlowSolver flow(mesh, s,
+                  {{"inlet", {FlowBoundary::Kind::kVelocityInlet, Vec(1, 0), 0}},
+                   {"outlet", {FlowBoundary::Kind::kPressureOutlet, Vec::Zero(), 0}},
+                   {"slip", {FlowBoundary::Kind::kSlipWall, Vec::Zero(), 0}},
+                   {"overset", {FlowBoundary::Kind::kOverset, Vec::Zero(), 0}}});
+  flow.initialise([](const Vec&) { return Vec(1, 0); }, [](const Vec&) { return 0.0; });
+  OversetAssembly assembly;
+  for (int step = 1; step <= 10; ++step) {
+    Eigen::Isometry2d X = Eigen::Isometry2d::Identity();
+    X.translation() = Vec(step * s.dt_s, 0);
+    move_component(ref.mesh, ref.block_component, 1, X, mesh);
+    assembly = assembler.assemble(mesh, {{}, {}}, step > 1 ? &assembly : nullptr);
+    ASSERT_TRUE(assembly.orphans.empty());
+    std::vector<Vec> Ug(std::size_t(mesh.n_cells), Vec::Zero());
+    for (int c = 0; c < mesh.n_cells; ++c)
+      if (assembler.component_of_cell(c) == 1) Ug[std::size_t(c)] = Vec(1, 0);
+    flow.set_overset(&assembly);
+    flow.set_grid_velocity(Ug);
+    const StepReport r = flow.step();
+    EXPECT_NEAR(r.max_courant, 0.16, 1e-10);
+  }
+}
+
+}  // namespace
+}  // namespace panto::hifi
