@@ -224,6 +224,7 @@ LinearSolveReport PressureSolver::solve_nonsymmetric(const CsrMatrix& A, const F
   const auto ts = std::chrono::steady_clock::now();
   if (!begin_multigrid_solve(P, b, x, rel_tol, rep, tol, bnorm)) return rep;
   im.mg.set_fine_operator(&A);
+  im.mg.set_linear(true);
   const auto op = [&A](const std::vector<double>& in, std::vector<double>& out) { A.multiply(in.data(), out.data()); };
   const auto te = std::chrono::steady_clock::now();
   std::vector<double> r(n), r0(n), p(n), v(n), s(n), t(n), ph(n), sh(n);
@@ -235,10 +236,26 @@ LinearSolveReport PressureSolver::solve_nonsymmetric(const CsrMatrix& A, const F
   double rho = 1, alpha = 1, omega = 1;
   std::fill(p.begin(), p.end(), 0.0);
   std::fill(v.begin(), v.end(), 0.0);
+  // BiCGStab's residual is not monotone and can run away near a breakdown: on the moving Chang
+  // grids a final-corrector solve once went from 0.27 to 8e7 and that pressure was used. The
+  // best iterate is kept and returned if the solve ends worse; an exact breakdown ((r̂₀, r) = 0
+  // or ω = 0) restarts with the present residual as the new shadow residual.
+  std::vector<double> x_best = x;
+  double best = rnorm;
+  auto restart = [&] {
+    r0 = r;
+    rho = alpha = omega = 1;
+    std::fill(p.begin(), p.end(), 0.0);
+    std::fill(v.begin(), v.end(), 0.0);
+  };
   int it = 0;
   while (rnorm > tol * bnorm && it < im.s.max_iterations) {
-    const double rho_new = dot(r0, r);
-    if (rho_new == 0) break;  // breakdown
+    double rho_new = dot(r0, r);
+    if (rho_new == 0) {
+      restart();
+      rho_new = dot(r0, r);
+      if (rho_new == 0) break;  // r = 0
+    }
     const double beta = (rho_new / rho) * (alpha / omega);
     rho = rho_new;
     for (std::size_t i = 0; i < n; ++i) p[i] = r[i] + beta * (p[i] - omega * v[i]);
@@ -262,9 +279,18 @@ LinearSolveReport PressureSolver::solve_nonsymmetric(const CsrMatrix& A, const F
       r[i] = s[i] - omega * t[i];
     }
     rnorm = std::sqrt(dot(r, r));
-    if (omega == 0) break;
+    if (rnorm < best) {
+      best = rnorm;
+      x_best = x;
+    }
+    if (omega == 0) restart();
+  }
+  if (!(rnorm <= best)) {
+    x = x_best;
+    rnorm = best;
   }
   im.mg.set_fine_operator(nullptr);
+  im.mg.set_linear(false);
   rep.iterations = it;
   rep.final_residual = rnorm / bnorm;
   rep.converged = std::isfinite(rnorm) && rnorm <= tol * bnorm * 1.0001;
