@@ -620,15 +620,7 @@ StepReport FlowSolver::step() {
       const double c_old = bdf2 ? 2.0 : 1.0, c_old2 = bdf2 ? -0.5 : 0.0;
       const double u_old_f = c_old * (w * u0_[P] + (1 - w) * u0_[N]) + c_old2 * (w * u00_[P] + (1 - w) * u00_[N]);
       const double v_old_f = c_old * (w * v0_[P] + (1 - w) * v0_[N]) + c_old2 * (w * v00_[P] + (1 - w) * v00_[N]);
-      // The correction is weighted by 1 − min(|correction| / |old flux|, 1), OpenFOAM's
-      // ddtCouplingCoeff. At full weight it does not fade as Δt → 0 (rAU/Δt → 1/1.5): where the
-      // face flux and the interpolated cell velocities have parted it keeps them apart, and on
-      // the Lyn square cylinder at Δt 0.005 D/U the shedding amplitude then wandered between
-      // cycles (Cl peaks 1.2–3.3) where OpenFOAM's is periodic; weighted, it is periodic too.
-      const double old_flux = c_old * phi0_[f] + c_old2 * phi00_[f];
-      const double correction = old_flux - (u_old_f * S.x() + v_old_f * S.y());
-      const double coupling = 1 - std::min(std::abs(correction) / (std::abs(old_flux) + 1e-300), 1.0);
-      flux += coupling * rAUf / dt * correction;
+      flux += rAUf / dt * ((c_old * phi0_[f] + c_old2 * phi00_[f]) - (u_old_f * S.x() + v_old_f * S.y()));
       phi_star[f] = flux;
       face_coef[f] = rAUf * S.squaredNorm() / S.dot(mesh_.d[f]);
     });

@@ -10,9 +10,8 @@
 // over-relaxed implicit diffusion with an explicit non-orthogonal correction. The optional
 // predictor solves it with the old pressure gradient. Each PISO corrector then forms
 // HbyA = (b − Σ a_N u_N)/a_P, the Rhie–Chow face flux φ* = (HbyA)_f·S_f plus the
-// time-step-consistent correction c (rAU_f/Δt)[(2φⁿ − ½φⁿ⁻¹) − (2uⁿ − ½uⁿ⁻¹)_f·S_f] with
-// c = 1 − min(|[…]| / |2φⁿ − ½φⁿ⁻¹|, 1) (the BDF2 form of OpenFOAM's ddtCorr with its
-// ddtCouplingCoeff), solves ∇·(rAU ∇p) = ∇·φ* (rAU = V/a_P, two-point
+// time-step-consistent correction (rAU_f/Δt)[(2φⁿ − ½φⁿ⁻¹) − (2uⁿ − ½uⁿ⁻¹)_f·S_f] (the
+// BDF2 form of OpenFOAM's ddtCorr), solves ∇·(rAU ∇p) = ∇·φ* (rAU = V/a_P, two-point
 // face gradient), and corrects φ = φ* − rAU_f ∇p·S_f (exactly conservative) and
 // u = HbyA − rAU ∇p.
 #pragma once
