@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
+#include <string>
 
 #include "core/units.h"
 #include "hifi/flow_solver.h"
@@ -15,24 +17,50 @@ namespace {
 
 using Vec = Eigen::Vector2d;
 
+// The boundaries of a stream along +x through a background with an inlet, an outlet and slip
+// sides, the overset sides of the component grids, and (`wall`) a no-slip body.
+std::map<std::string, FlowBoundary> stream_boundaries(bool wall = false) {
+  std::map<std::string, FlowBoundary> b = {{"inlet", {FlowBoundary::Kind::kVelocityInlet, Vec(1, 0), 0}},
+                                           {"outlet", {FlowBoundary::Kind::kPressureOutlet, Vec::Zero(), 0}},
+                                           {"slip", {FlowBoundary::Kind::kSlipWall, Vec::Zero(), 0}},
+                                           {"overset", {FlowBoundary::Kind::kOverset, Vec::Zero(), 0}}};
+  if (wall) b["wall"] = {FlowBoundary::Kind::kWall, Vec::Zero(), 0};
+  return b;
+}
+
+// A 16² box grid with overset sides over a 48 × 32 background (h = 0.125 m).
+CompositeMesh box_over_background() {
+  const StructuredBlock bg = testing::uniform_block(-3, 3, -2, 2, 48, 32, {"inlet", "outlet", "slip", "slip"}, "bg");
+  const StructuredBlock box = testing::uniform_block(-0.7, 0.7, -0.7, 0.7, 16, 16,
+                                                     {"overset", "overset", "overset", "overset"}, "box");
+  return composite_mesh({{bg}, {box}});
+}
+
+// Component 1 moved rigidly to X with velocity U: the mesh moved, the assembly redone from
+// the last one (`assembly` empty on the first call) and both handed to the flow.
+void place_component(const CompositeMesh& ref, const OversetAssembler& assembler, const Eigen::Isometry2d& X,
+                     const Vec& U, const std::vector<std::vector<Polygon>>& walls, Mesh& mesh,
+                     OversetAssembly& assembly, FlowSolver& flow) {
+  move_component(ref.mesh, ref.block_component, 1, X, mesh);
+  assembly = assembler.assemble(mesh, walls, assembly.type.empty() ? nullptr : &assembly);
+  std::vector<Vec> Ug(std::size_t(mesh.n_cells), Vec::Zero());
+  for (int c = 0; c < mesh.n_cells; ++c)
+    if (assembler.component_of_cell(c) == 1) Ug[std::size_t(c)] = U;
+  flow.set_overset(&assembly);
+  flow.set_grid_velocity(std::move(Ug));
+}
+
 TEST(OversetFlow, UniformFlowIsPreservedWithAMovingGrid) {
   // A 16² grid with overset sides heaving through a 48 × 32 background in a uniform stream:
   // constant fields are interpolated exactly and the relative fluxes of a rigid translation
   // are divergence-free, so the stream must stay uniform to round-off.
-  const StructuredBlock bg = testing::uniform_block(-3, 3, -2, 2, 48, 32, {"inlet", "outlet", "slip", "slip"}, "bg");
-  const StructuredBlock box = testing::uniform_block(-0.7, 0.7, -0.7, 0.7, 16, 16,
-                                                     {"overset", "overset", "overset", "overset"}, "box");
-  const CompositeMesh ref = composite_mesh({{bg}, {box}});
+  const CompositeMesh ref = box_over_background();
   Mesh mesh = ref.mesh;
   const OversetAssembler assembler(mesh, ref.block_component, {{"background", 0}, {"box", 1}});
-  FlowBoundary inlet{FlowBoundary::Kind::kVelocityInlet, Vec(1, 0), 0};
-  FlowBoundary outlet{FlowBoundary::Kind::kPressureOutlet, Vec::Zero(), 0};
-  FlowBoundary slip{FlowBoundary::Kind::kSlipWall, Vec::Zero(), 0};
-  FlowBoundary overset{FlowBoundary::Kind::kOverset, Vec::Zero(), 0};
   FlowSettings s;
   s.nu_m2ps = 0.01;
   s.dt_s = 0.02;
-  FlowSolver flow(mesh, s, {{"inlet", inlet}, {"outlet", outlet}, {"slip", slip}, {"overset", overset}});
+  FlowSolver flow(mesh, s, stream_boundaries());
   flow.initialise([](const Vec&) { return Vec(1, 0); }, [](const Vec&) { return 0.0; });
   const double A = 0.3, omega = 2 * kPi * 0.5;  // heave amplitude, m; angular frequency, rad/s
   OversetAssembly assembly;
@@ -42,15 +70,9 @@ TEST(OversetFlow, UniformFlowIsPreservedWithAMovingGrid) {
     const double t = step * s.dt_s;
     Eigen::Isometry2d X = Eigen::Isometry2d::Identity();
     X.translation() = Vec(0, A * std::sin(omega * t));
-    move_component(ref.mesh, ref.block_component, 1, X, mesh);
-    assembly = assembler.assemble(mesh, {{}, {}}, step > 1 ? &assembly : nullptr);
+    place_component(ref, assembler, X, Vec(0, A * omega * std::cos(omega * t)), {{}, {}}, mesh, assembly, flow);
     ASSERT_TRUE(assembly.orphans.empty());
     fringe_min = std::min(fringe_min, assembly.stats.n_fringe);
-    std::vector<Vec> Ug(std::size_t(mesh.n_cells), Vec::Zero());
-    for (int c = 0; c < mesh.n_cells; ++c)
-      if (assembler.component_of_cell(c) == 1) Ug[std::size_t(c)] = Vec(0, A * omega * std::cos(omega * t));
-    flow.set_overset(&assembly);
-    flow.set_grid_velocity(Ug);
     const StepReport r = flow.step();
     ASSERT_TRUE(r.finite);
     for (int c = 0; c < mesh.n_cells; ++c) {
@@ -63,13 +85,6 @@ TEST(OversetFlow, UniformFlowIsPreservedWithAMovingGrid) {
   EXPECT_LT(max_dev, 1e-10);
 }
 
-}  // namespace
-}  // namespace panto::hifi
-
-namespace panto::hifi {
-namespace {
-
-using Vec = Eigen::Vector2d;
 
 // Largest |fringe mass defect| / Σ|φ| over its faces of each component, from the second of
 // `steps` steps of a cylinder's O-grid heaving through a background with an inlet and an
@@ -92,12 +107,7 @@ DefectRun heaving_cylinder_defects(bool correction, int steps) {
   s.nu_m2ps = 0.01;
   s.dt_s = 0.05;
   s.fringe_mass_correction = correction;
-  FlowSolver flow(mesh, s,
-                  {{"inlet", {FlowBoundary::Kind::kVelocityInlet, Vec(1, 0), 0}},
-                   {"outlet", {FlowBoundary::Kind::kPressureOutlet, Vec::Zero(), 0}},
-                   {"slip", {FlowBoundary::Kind::kSlipWall, Vec::Zero(), 0}},
-                   {"wall", {FlowBoundary::Kind::kWall, Vec::Zero(), 0}},
-                   {"overset", {FlowBoundary::Kind::kOverset, Vec::Zero(), 0}}});
+  FlowSolver flow(mesh, s, stream_boundaries(true));
   flow.initialise([](const Vec&) { return Vec(1, 0); }, [](const Vec&) { return 0.0; });
   const double A = 0.2, omega = 2 * kPi * 0.5;  // heave amplitude, m; angular frequency, rad/s
   OversetAssembly assembly;
@@ -106,14 +116,9 @@ DefectRun heaving_cylinder_defects(bool correction, int steps) {
     const double t = step * s.dt_s;
     Eigen::Isometry2d X = Eigen::Isometry2d::Identity();
     X.translation() = Vec(0, A * std::sin(omega * t));
-    move_component(ref.mesh, ref.block_component, 1, X, mesh);
-    assembly = assembler.assemble(mesh, {{}, {transformed(circle, X)}}, step > 1 ? &assembly : nullptr);
+    place_component(ref, assembler, X, Vec(0, A * omega * std::cos(omega * t)), {{}, {transformed(circle, X)}}, mesh,
+                    assembly, flow);
     EXPECT_TRUE(assembly.orphans.empty());
-    std::vector<Vec> Ug(std::size_t(mesh.n_cells), Vec::Zero());
-    for (int c = 0; c < mesh.n_cells; ++c)
-      if (assembler.component_of_cell(c) == 1) Ug[std::size_t(c)] = Vec(0, A * omega * std::cos(omega * t));
-    flow.set_overset(&assembly);
-    flow.set_grid_velocity(Ug);
     const StepReport r = flow.step();
     EXPECT_TRUE(r.finite);
     EXPECT_EQ(r.fringe_mass_defect_m2ps.size(), 2u);
@@ -143,45 +148,25 @@ TEST(OversetFlow, FringeMassCorrectionLeavesTheBackgroundFringeWithoutNetFlux) {
   EXPECT_LT(on.continuity, 10 * off.continuity + 1e-12);
 }
 
-}  // namespace
-}  // namespace panto::hifi
-
-namespace panto::hifi {
-namespace {
-
-using Vec = Eigen::Vector2d;
 
 TEST(OversetFlow, CourantNumberOfAMovingGridUsesTheRelativeFlux) {
   // A 16² box grid carried along by a uniform stream: relative to it the fluid is at rest, so
   // the largest Courant number is the background's, U Δt/h_bg = 1 · 0.02/0.125 = 0.16. The
   // absolute flux would give the box's U Δt/h_box = 0.02/0.0875 = 0.229.
-  const StructuredBlock bg = testing::uniform_block(-3, 3, -2, 2, 48, 32, {"inlet", "outlet", "slip", "slip"}, "bg");
-  const StructuredBlock box = testing::uniform_block(-0.7, 0.7, -0.7, 0.7, 16, 16,
-                                                     {"overset", "overset", "overset", "overset"}, "box");
-  const CompositeMesh ref = composite_mesh({{bg}, {box}});
+  const CompositeMesh ref = box_over_background();
   Mesh mesh = ref.mesh;
   const OversetAssembler assembler(mesh, ref.block_component, {{"background", 0}, {"box", 1}});
   FlowSettings s;
   s.nu_m2ps = 0.01;
   s.dt_s = 0.02;
-  FlowSolver flow(mesh, s,
-                  {{"inlet", {FlowBoundary::Kind::kVelocityInlet, Vec(1, 0), 0}},
-                   {"outlet", {FlowBoundary::Kind::kPressureOutlet, Vec::Zero(), 0}},
-                   {"slip", {FlowBoundary::Kind::kSlipWall, Vec::Zero(), 0}},
-                   {"overset", {FlowBoundary::Kind::kOverset, Vec::Zero(), 0}}});
+  FlowSolver flow(mesh, s, stream_boundaries());
   flow.initialise([](const Vec&) { return Vec(1, 0); }, [](const Vec&) { return 0.0; });
   OversetAssembly assembly;
   for (int step = 1; step <= 10; ++step) {
     Eigen::Isometry2d X = Eigen::Isometry2d::Identity();
     X.translation() = Vec(step * s.dt_s, 0);
-    move_component(ref.mesh, ref.block_component, 1, X, mesh);
-    assembly = assembler.assemble(mesh, {{}, {}}, step > 1 ? &assembly : nullptr);
+    place_component(ref, assembler, X, Vec(1, 0), {{}, {}}, mesh, assembly, flow);
     ASSERT_TRUE(assembly.orphans.empty());
-    std::vector<Vec> Ug(std::size_t(mesh.n_cells), Vec::Zero());
-    for (int c = 0; c < mesh.n_cells; ++c)
-      if (assembler.component_of_cell(c) == 1) Ug[std::size_t(c)] = Vec(1, 0);
-    flow.set_overset(&assembly);
-    flow.set_grid_velocity(Ug);
     const StepReport r = flow.step();
     EXPECT_NEAR(r.max_courant, 0.16, 1e-10);
   }
