@@ -253,7 +253,7 @@ Json run_hifi(Config& config, const fs::path& dir, bool quiet, const Json& param
   std::string body_names;
   for (const auto& b : c.bodies) body_names += (body_names.empty() ? "" : ", ") + b.name + " (" + b.shape + ")";
   CsvWriter forces(dir / "timeseries" / "forces.csv", force_columns,
-                   {{"body", c.bodies.size() > 1 ? body_names : c.body}, {"reference_length_m", format_value(c.reference_length_m)},
+                   {{"body", c.bodies.size() == 1 ? c.bodies.front().shape : body_names}, {"reference_length_m", format_value(c.reference_length_m)},
                     {"dynamic_pressure_times_length_N_per_m", format_value(qdyn)}},
                    100);
   for (std::size_t r = 0; r < earlier.rows(); ++r) {
@@ -493,9 +493,9 @@ Json run_hifi(Config& config, const fs::path& dir, bool quiet, const Json& param
                                          {"first_cell_height_m", b.first_cell_height_m}, {"priority", b.priority}});
   }
   if (c.grid_type == "o_grid") {
-    j["grid"]["cells_around"] = c.cells_around;
-    j["grid"]["cells_radial"] = c.cells_radial;
-    j["grid"]["first_cell_height_m"] = c.first_cell_height_m;
+    j["grid"]["cells_around"] = c.bodies.front().cells_around;
+    j["grid"]["cells_radial"] = c.bodies.front().cells_radial;
+    j["grid"]["first_cell_height_m"] = c.bodies.front().first_cell_height_m;
   }
   j["flow"] = {{"reynolds_number", c.reynolds_number()}, {"speed_mps", c.speed_mps}, {"viscosity_m2ps", c.nu_m2ps},
                {"turbulence", c.sst ? "sst" : "laminar"}};

@@ -69,13 +69,6 @@ void read_o_grid(ConfigSection g, const Config& config, HifiCase& c) {
       c.bodies.push_back(std::move(b));
     }
   }
-  const BodyGrid& b = c.bodies.front();
-  c.body = b.shape;
-  c.polygon = b.polygon;
-  c.cells_around = b.cells_around;
-  c.cells_radial = b.cells_radial;
-  c.first_cell_height_m = b.first_cell_height_m;
-  c.outer_radius_m = b.outer_radius_m;
 }
 
 AxisSpacing read_spacing(ConfigSection b, const std::string& axis) {

@@ -43,12 +43,7 @@ struct HifiCase {
   std::vector<StructuredBlock> blocks;  ///< grid_type = blocks, or the background of overset
   /// Boundary condition per patch. O-grid defaults: "body" no-slip wall, "farfield" U∞.
   std::map<std::string, FlowBoundary> boundaries;
-  std::string body = "square";       ///< square | circle | rounded_rectangle | polygon
-  Polygon polygon;                   ///< the body outline, built from the [grid] keys
-  int cells_around = 160, cells_radial = 100;
-  double first_cell_height_m = 1e-3;
-  double outer_radius_m = 20;
-  /// The body grids: one named "body" from the [grid] keys (the fields above are its copy), or
+  /// The body grids (grid.type o_grid or overset): one named "body" from the [grid] keys, or
   /// with grid.type = overset any number from [[grid.component]] sections.
   std::vector<BodyGrid> bodies;
   // motion of one body grid (overset only): fixed, harmonic (prescribed) or spring (coupled)

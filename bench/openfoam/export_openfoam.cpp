@@ -120,8 +120,9 @@ int main(int argc, char** argv) {
       if (std::string(argv[a]) == "--set") config.apply_override(argv[a + 1]);
     const panto::hifi::HifiCase c = panto::hifi::HifiCase::from_config(config.root(), config);
     panto::hifi::OGridOptions opt;
-    const auto og = panto::hifi::o_grid(c.polygon, c.cells_around, c.cells_radial, c.first_cell_height_m,
-                                        c.outer_radius_m, opt);
+    const panto::hifi::BodyGrid& b = c.bodies.front();
+    const auto og = panto::hifi::o_grid(b.polygon, b.cells_around, b.cells_radial, b.first_cell_height_m,
+                                        b.outer_radius_m, opt);
     const fs::path out = argv[2];
     const double D = c.reference_length_m, dz = 0.1 * D, U = c.speed_mps, dt = c.flow.dt_s;
     write_polymesh(out / "constant" / "polyMesh", og.block, dz);
