@@ -78,10 +78,8 @@ def spectral_peak_Hz(x, dt):
             c += w[i] * math.cos(a); s += w[i] * math.sin(a)
         return math.hypot(c, s)
     lo = max(1, int(math.ceil(2.0 / (n * dt) / df)))
-    hi = N // 2 - 1
-    # coarse scan on every 8th bin of a decimated copy would miss nothing at these rates, but
-    # keep it exact: scan all bins up to a quarter of the Nyquist rate, where shedding lives
-    hi = min(hi, N // 8)
+    # every bin up to a quarter of the Nyquist rate, where shedding lives (a direct sum per bin)
+    hi = N // 8
     amps = {k: amp(k) for k in range(lo - 1, hi + 2)}
     best = max(range(lo, hi + 1), key=lambda k: amps[k])
     a, b, c = amps[best - 1], amps[best], amps[best + 1]
