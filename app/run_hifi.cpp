@@ -278,6 +278,7 @@ Json run_hifi(Config& config, const fs::path& dir, bool quiet, const Json& param
     Eigen::Isometry2d X = Eigen::Isometry2d::Identity();
     X.translation() = m.displacement_m;
     hifi::move_component(reference_mesh, block_component, moving, X, mesh);
+    if (sst) sst->update_wall_distance();  // the background's distance to the moved wall
     const auto t0 = std::chrono::steady_clock::now();
     std::vector<std::vector<hifi::Polygon>> walls_now(c.bodies.size() + 1);
     for (std::size_t k = 0; k < c.bodies.size(); ++k)

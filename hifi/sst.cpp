@@ -5,6 +5,7 @@
 #include <set>
 
 #include "hifi/binary_io.h"
+#include "hifi/csr_matrix.h"
 
 namespace panto::hifi {
 
@@ -23,7 +24,7 @@ std::vector<double> SstModel::wall_distance(const Mesh& m, const std::vector<std
     }
   }
   std::vector<double> y(std::size_t(m.n_cells), 1e30);
-  for (int c = 0; c < m.n_cells; ++c) {
+  parallel_for(0, m.n_cells, [&](int c) {
     const Vec& x = m.C[std::size_t(c)];
     double best = 1e30;
     for (const auto& [a, b] : segs) {
@@ -32,13 +33,13 @@ std::vector<double> SstModel::wall_distance(const Mesh& m, const std::vector<std
       best = std::min(best, (a + t * ab - x).squaredNorm());
     }
     y[std::size_t(c)] = std::sqrt(best);
-  }
+  });
   return y;
 }
 
 SstModel::SstModel(const Mesh& mesh, double nu, const std::vector<std::string>& walls, SstInlet inlet,
                    SstCoefficients coeffs)
-    : m_(mesh), nu_(nu), inlet_(inlet), c_(coeffs) {
+    : m_(mesh), nu_(nu), inlet_(inlet), c_(coeffs), walls_(walls) {
   y_ = wall_distance(mesh, walls);
   const std::set<std::string> wall_set(walls.begin(), walls.end());
   std::vector<ScalarBoundary> kb, wb;

@@ -48,9 +48,10 @@ class SstModel {
   void initialise();
   /// Advances k and ω over the flow solver's last step and sets its eddy viscosity.
   void step(FlowSolver& flow);
-  /// Overset: k and ω get receptor rows (null: none). The wall distance stays that of
-  /// construction: exact for fixed bodies and for the cells of a body's own grid, which move
-  /// with it; cells of other grids keep the distance of the starting position.
+  /// Recomputes the wall distance from the mesh as it is now: call it after a body grid moved,
+  /// since the cells of the other grids (the background) change their distance to its wall.
+  void update_wall_distance() { y_ = wall_distance(m_, walls_); }
+  /// Overset: k and ω get receptor rows (null: none).
   void set_overset(const OversetAssembly* a) {
     k_->set_overset(a);
     w_->set_overset(a);
@@ -68,6 +69,7 @@ class SstModel {
   double nu_;
   SstInlet inlet_;
   SstCoefficients c_;
+  std::vector<std::string> walls_;
   std::vector<double> y_, nu_t_, F1_;
   std::vector<char> wall_cell_;
   std::vector<double> wall_omega_;

@@ -2,8 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
+#include "hifi/overset.h"
 #include "test_grids.h"
 
 namespace panto::hifi {
@@ -46,6 +48,32 @@ TEST(Sst, WallDistanceIsExact) {
   const Mesh m = assemble_mesh({testing::uniform_block(0, 2, 0, 1, 4, 4, {"in", "out", "floor", "top"})});
   const auto y = SstModel::wall_distance(m, {"floor"});
   for (int c = 0; c < m.n_cells; ++c) EXPECT_NEAR(y[std::size_t(c)], m.C[std::size_t(c)].y(), 1e-15);
+}
+
+// A body grid that moved: the background's distance is to the wall where it is now.
+TEST(Sst, WallDistanceFollowsAMovedBodyGrid) {
+  const StructuredBlock bg = testing::uniform_block(-2, 2, -2, 2, 16, 16, {"in", "out", "side", "side"}, "bg");
+  const StructuredBlock plate = testing::uniform_block(-0.5, 0.5, 0, 0.4, 8, 4, {"overset", "overset", "wall", "overset"}, "plate");
+  const CompositeMesh ref = composite_mesh({{bg}, {plate}});
+  Mesh mesh = ref.mesh;
+  SstModel sst(mesh, 1e-5, {"wall"}, SstInlet{});
+  Eigen::Isometry2d X = Eigen::Isometry2d::Identity();
+  X.translation() = Vec(0.25, 0.6);
+  move_component(ref.mesh, ref.block_component, 1, X, mesh);
+  // distance to the wall segment y = 0.6, 0.25 − 0.5 ≤ x ≤ 0.25 + 0.5
+  auto exact = [](const Vec& x) {
+    const double px = std::clamp(x.x(), -0.25, 0.75);
+    return std::hypot(x.x() - px, x.y() - 0.6);
+  };
+  const std::vector<double> before = sst.wall_distance();
+  sst.update_wall_distance();
+  double moved = 0;  // how far the distance at the start is from the right one
+  for (int c = 0; c < mesh.n_cells; ++c) {
+    const double y = exact(mesh.C[std::size_t(c)]);
+    EXPECT_NEAR(sst.wall_distance()[std::size_t(c)], y, 1e-12) << "cell " << c;
+    moved = std::max(moved, std::abs(before[std::size_t(c)] - y));
+  }
+  EXPECT_GT(moved, 0.5);
 }
 
 }  // namespace
