@@ -402,6 +402,15 @@ void FlowSolver::assemble_momentum(const std::vector<double>& phi_conv) {
       }
       q -= F * Vec(uf - uU, vf - vU);
     }
+    // The transposed half of the stress, ∇·(ν_eff (∇u)ᵀ), explicit: the viscous term is the
+    // divergence of 2 ν_eff S, not of ν_eff ∇u. The two differ where ν_t varies (shear layers,
+    // the edge of a boundary layer); test FlowSolver.ViscousTermIsTheDivergenceOfTheFullStress.
+    // OpenFOAM's dev2 also subtracts ⅔ ν_eff (∇·u) I. We do not: ∇·u = 0, and the trace of the
+    // cell-centred gradient is not the face-flux divergence that continuity holds to zero. On
+    // a heaving overset grid that trace carried a step-to-step noise that doubled the drag's
+    // jumps (studies/viv_cylinder_chang/README.md).
+    const Eigen::Matrix2d Gf = w * grad_U_[P] + (1 - w) * grad_U_[N];
+    q += nuf * (Gf.transpose() * S);
     // non-orthogonal diffusion, explicit
     const Vec k = S - d * (S.squaredNorm() / sd);
     if (k.squaredNorm() > 1e-24 * S.squaredNorm()) {

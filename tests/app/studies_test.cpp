@@ -78,13 +78,14 @@ namespace panto::app {
 namespace {
 
 // Short form of studies/square_cylinder_paper (Re 3.1e5, 2D SST): 64 × 48 cells, Δt 0.044
-// D/U, 80 D/U with the last 40 averaged. The full form gives Cd 2.283 against the
-// experiment's 2.26 (issue tolerance 6 %); the coarse grid measured 2.05, so the short form
-// is held to 15 % of 2.26 (its discretisation error) and to a shedding lift.
+// D/U, 160 D/U with the last 120 averaged. The full form gives Cd 2.256 against the
+// experiment's 2.26 (issue tolerance 6 %); the coarse grid measured 1.99 (1.93 over the last
+// 40 of 80 D/U), so the short form is held to 15 % of 2.26 (its discretisation error) and to
+// a shedding lift.
 TEST(Studies, SquareCylinderPaperShortForm) {
   const Json j = run_case_file(study("square_cylinder_paper"), out("sq_paper_short"),
                                {.overrides = {"grid.cells_around=64", "grid.cells_radial=48", "solver.time_step_s=6e-6",
-                                              "solver.end_time_s=0.0108", "solver.spin_up_s=0.0054",
+                                              "solver.end_time_s=0.0216", "solver.spin_up_s=0.0054",
                                               "output.fields_every=0", "output.checkpoint_every=0"},
                                 .quiet = true});
   const Json& f = j["forces"]["body"];

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -112,6 +113,50 @@ TEST(FlowSolver, ResultsDoNotDependOnTheThreadCount) {
   tgv_error(64, 0.05, 0.5, ConvectionScheme::kLinearUpwind, &u3);
   set_solver_threads(1);
   EXPECT_EQ(u1, u3);  // bit for bit
+}
+
+}  // namespace
+}  // namespace panto::hifi
+
+namespace panto::hifi {
+namespace {
+
+// The viscous term is the divergence of the full stress ν_eff (∇u + ∇uᵀ). A shear u = sin ky
+// under an eddy viscosity that varies across it, ν = ν0 + c (1 + ε sin kx): the full stress
+// gives the force (−ν k² sin ky, ν' k cos ky), whose divergence-free part is −(ν0 + c) k² sin ky
+// along x. So one small step decays the shear evenly in x and leaves v = 0. The Laplacian
+// ∇·(ν ∇u) alone would decay it as (1 + ½ε sin kx) and turn it, v = −Δt (c ε k²/2) cos kx cos ky.
+TEST(FlowSolver, ViscousTermIsTheDivergenceOfTheFullStress) {
+  const double k = 2 * kPi, c = 0.01, eps = 0.5, dt = 1e-4;
+  const Mesh m = assemble_mesh({testing::uniform_block(0, 1, 0, 1, 32, 32, {"periodic", "periodic", "periodic", "periodic"})});
+  FlowSettings s;
+  s.nu_m2ps = 1e-6;
+  s.dt_s = dt;
+  s.correctors = 3;
+  s.pressure.tolerance = 1e-12;
+  s.pressure_tolerance_nonfinal = 1e-12;
+  s.momentum_tolerance = 1e-14;
+  s.momentum_sweeps = 200;
+  FlowSolver solver(m, s, {});
+  solver.initialise([&](const Vec& x) { return Vec(std::sin(k * x.y()), 0); }, [](const Vec&) { return 0.0; });
+  std::vector<double> nu_t(std::size_t(m.n_cells));
+  for (int i = 0; i < m.n_cells; ++i) nu_t[std::size_t(i)] = c * (1 + eps * std::sin(k * m.C[std::size_t(i)].x()));
+  solver.set_eddy_viscosity(nu_t);
+  solver.step();
+  const double v_laplacian = dt * c * eps * k * k / 2;  // the amplitude of v without ∇uᵀ
+  double v_max = 0, e = 0, ref = 0;
+  for (int i = 0; i < m.n_cells; ++i) {
+    const Vec& x = m.C[std::size_t(i)];
+    v_max = std::max(v_max, std::abs(solver.v()[std::size_t(i)]));
+    const double du = solver.u()[std::size_t(i)] - std::sin(k * x.y());
+    const double du_exact = -dt * (s.nu_m2ps + c) * k * k * std::sin(k * x.y());
+    e += (du - du_exact) * (du - du_exact);
+    ref += du_exact * du_exact;
+  }
+  std::printf("full stress: max |v| %.3g of the Laplacian form's %.3g; decay of u off by %.3g (L2)\n", v_max,
+              v_laplacian, std::sqrt(e / ref));
+  EXPECT_LT(v_max, 0.02 * v_laplacian);
+  EXPECT_LT(std::sqrt(e / ref), 0.03);
 }
 
 }  // namespace
