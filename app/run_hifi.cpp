@@ -270,19 +270,23 @@ Json run_hifi(Config& config, const fs::path& dir, bool quiet, const Json& param
   double assembly_s = 0;
   long assemblies = 0;
   std::string failure;
-  // the component [motion] moves (1 + its index in c.bodies); the other body grids stay
-  int moving = 1;
-  for (std::size_t k = 0; k < c.bodies.size(); ++k)
-    if (c.bodies[k].name == c.moving_body) moving = int(k) + 1;
-  auto place_body = [&](const hifi::ComponentMotion& m) {
-    Eigen::Isometry2d X = Eigen::Isometry2d::Identity();
-    X.translation() = m.displacement_m;
-    hifi::move_component(reference_mesh, block_component, moving, X, mesh);
-    if (sst) sst->update_wall_distance();  // the background's distance to the moved wall
+  // The components the structure moves (1 + their index in c.bodies), in the order of its
+  // motion and force vectors: [motion] body, or the strip and the pan head of a pantograph.
+  // The other body grids stay.
+  std::vector<int> moving;
+  for (const std::string& name : c.motion == "pantograph" ? c.pantograph_bodies : std::vector<std::string>{c.moving_body})
+    for (std::size_t k = 0; k < c.bodies.size(); ++k)
+      if (c.bodies[k].name == name) moving.push_back(int(k) + 1);
+  auto place_bodies = [&](const hifi::Motions& ms) {
+    std::vector<Eigen::Isometry2d> X(c.bodies.size() + 1, Eigen::Isometry2d::Identity());
+    for (std::size_t i = 0; i < moving.size(); ++i) {
+      X[std::size_t(moving[i])].translation() = ms[i].displacement_m;
+      hifi::move_component(reference_mesh, block_component, moving[i], X[std::size_t(moving[i])], mesh);
+    }
+    if (sst) sst->update_wall_distance();  // the background's distance to the moved walls
     const auto t0 = std::chrono::steady_clock::now();
     std::vector<std::vector<hifi::Polygon>> walls_now(c.bodies.size() + 1);
-    for (std::size_t k = 0; k < c.bodies.size(); ++k)
-      walls_now[k + 1] = {int(k) + 1 == moving ? hifi::transformed(c.bodies[k].polygon, X) : c.bodies[k].polygon};
+    for (std::size_t k = 0; k < c.bodies.size(); ++k) walls_now[k + 1] = {hifi::transformed(c.bodies[k].polygon, X[k + 1])};
     assembly = assembler->assemble(mesh, walls_now, assembly.type.empty() ? nullptr : &assembly);
     assembly_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     ++assemblies;
@@ -294,7 +298,8 @@ Json run_hifi(Config& config, const fs::path& dir, bool quiet, const Json& param
     }
     std::vector<Vec> Ug(std::size_t(mesh.n_cells), Vec::Zero());
     for (int k = 0; k < mesh.n_cells; ++k)
-      if (assembler->component_of_cell(k) == moving) Ug[std::size_t(k)] = m.velocity_mps;
+      for (std::size_t i = 0; i < moving.size(); ++i)
+        if (assembler->component_of_cell(k) == moving[i]) Ug[std::size_t(k)] = ms[i].velocity_mps;
     flow.set_overset(&assembly);
     flow.set_grid_velocity(std::move(Ug));
     if (sst) sst->set_overset(&assembly);
@@ -314,16 +319,36 @@ Json run_hifi(Config& config, const fs::path& dir, bool quiet, const Json& param
       structure = std::make_unique<hifi::SpringMassDamper>(c.structure, Vec::Zero());
       aitken = std::make_unique<hifi::AitkenRelaxation>(c.coupling);
     }
-    place_body(structure ? structure->motion()[0] : hifi::ComponentMotion{});
+    place_bodies(structure ? structure->motion() : hifi::Motions(moving.size()));
     if (!failure.empty()) throw InputError("grid", "overset", failure);
     std::snprintf(line, sizeof line, "overset: %d field, %d fringe, %d hole cells; motion %s", assembly.stats.n_field,
                   assembly.stats.n_fringe, assembly.stats.n_hole, c.motion.c_str());
     log.info(line);
   }
-  CsvWriter motion_csv(dir / "timeseries" / "motion.csv",
-                       {"time_s", "x_m", "y_m", "u_mps", "v_mps", "Fx_N_per_m", "Fy_N_per_m", "coupling_iterations",
-                        "interface_residual_m"},
-                       {{"component", c.moving_body}}, 100);
+  // motion.csv: per moving component (names suffixed when there are several), then the coupling
+  std::vector<std::string> motion_columns{"time_s"}, moving_names;
+  for (int id : moving) moving_names.push_back(c.bodies[std::size_t(id - 1)].name);
+  for (const auto& name : moving_names)
+    for (const char* q : {"x_m", "y_m", "u_mps", "v_mps", "Fx_N_per_m", "Fy_N_per_m"}) {
+      std::string col = q;
+      if (moving.size() > 1) col.insert(col.find('_'), "_" + name);
+      motion_columns.push_back(col);
+    }
+  motion_columns.push_back("coupling_iterations");
+  motion_columns.push_back("interface_residual_m");
+  std::string moving_list;
+  for (const auto& name : moving_names) moving_list += (moving_list.empty() ? "" : ", ") + name;
+  CsvWriter motion_csv(dir / "timeseries" / "motion.csv", motion_columns, {{"component", moving_list}}, 100);
+  auto motion_row = [&](const hifi::Motions& m, const hifi::SectionForces& F, int iterations, double residual) {
+    std::vector<double> row{flow.time_s()};
+    for (std::size_t i = 0; i < m.size(); ++i)
+      for (double v : {m[i].displacement_m.x(), m[i].displacement_m.y(), m[i].velocity_mps.x(), m[i].velocity_mps.y(),
+                       F[i].x(), F[i].y()})
+        row.push_back(v);
+    row.push_back(double(iterations));
+    row.push_back(residual);
+    motion_csv.row(row);
+  };
   // per step: the cells that changed type and the fringe mass defect of each component grid
   std::unique_ptr<CsvWriter> overset_csv;
   if (assembler) {
@@ -345,13 +370,35 @@ Json run_hifi(Config& config, const fs::path& dir, bool quiet, const Json& param
   }
   std::vector<double> y_hist;
   long coupling_iterations = 0;
-  // one flow step with the body at `m` (motion of tⁿ⁺¹); returns the body's force per span
-  auto flow_step = [&](const hifi::ComponentMotion* m, hifi::StepReport& r) {
-    if (m) place_body(*m);
+  // the sectional forces on the moving components, N/m
+  auto moving_forces = [&] {
+    hifi::SectionForces F;
+    for (const auto& name : moving_names)
+      F.push_back(hifi::body_force(flow, name, c.density_kg_per_m3, c.nu_m2ps, sst ? sst->nu_t() : std::vector<double>{})
+                      .total());
+    return F;
+  };
+  // one flow step with the bodies at `m` (motion of tⁿ⁺¹); returns their forces per span
+  auto flow_step = [&](const hifi::Motions* m, hifi::StepReport& r) {
+    if (m) place_bodies(*m);
     r = flow.step();
     if (sst) sst->step(flow);
-    return hifi::body_force(flow, c.moving_body, c.density_kg_per_m3, c.nu_m2ps, sst ? sst->nu_t() : std::vector<double>{})
-        .total();
+    return moving_forces();
+  };
+  // pantograph: held until motion.start_s, then driven by the pcs model from the mean forces
+  // of the second half of the hold; the grids move by the masses' displacements from where
+  // they stood when the coupling started
+  hifi::PantographStructure* pantograph = nullptr;
+  hifi::Motions pantograph_origin;
+  hifi::SectionForces hold_force_sum(moving.size(), Vec::Zero());
+  long hold_samples = 0;
+  std::unique_ptr<CsvWriter> pantograph_csv;
+  std::vector<double> pc_force, pc_gap, pc_strip_lift, pc_head_lift, pc_strip_y;
+  long pc_loss = 0;
+  auto from_origin = [&](hifi::Motions m) {
+    for (std::size_t i = 0; i < m.size() && i < pantograph_origin.size(); ++i)
+      m[i].displacement_m -= pantograph_origin[i].displacement_m;
+    return m;
   };
 
   Outputs out;
@@ -369,17 +416,44 @@ Json run_hifi(Config& config, const fs::path& dir, bool quiet, const Json& param
   for (; step < total;) {
     const auto ts = std::chrono::steady_clock::now();
     hifi::StepReport r;
+    if (c.motion == "pantograph" && !structure && flow.time_s() >= c.coupling_start_s - 0.5 * c.flow.dt_s) {
+      hifi::SectionForces f0(moving.size(), Vec::Zero());
+      for (std::size_t i = 0; i < f0.size() && hold_samples > 0; ++i) f0[i] = hold_force_sum[i] / double(hold_samples);
+      auto ps = std::make_unique<hifi::PantographStructure>(*c.pcs, c.pantograph_coupling, f0);
+      pantograph = ps.get();
+      pantograph_origin = ps->motion();
+      structure = std::move(ps);
+      aitken = std::make_unique<hifi::AitkenRelaxation>(c.coupling);
+      std::snprintf(line, sizeof line, "pantograph coupled from t = %.4g s: uplift %.4g N, sectional lift %.4g / %.4g N/m",
+                    flow.time_s(), pantograph->simulator().uplift_N(), f0[0].y(), f0[1].y());
+      log.info(line);
+      std::vector<std::string> cols{"time_s", "contact_force_N", "in_contact", "position_m", "wire_height_m",
+                                    "y_" + moving_names[0] + "_m", "y_" + moving_names[1] + "_m", "gap_m",
+                                    "lift_" + moving_names[0] + "_N", "lift_" + moving_names[1] + "_N",
+                                    "lower_arm_angle_rad", "upper_frame_angle_rad"};
+      pantograph_csv = std::make_unique<CsvWriter>(
+          dir / "timeseries" / "pantograph.csv", cols,
+          std::vector<std::pair<std::string, std::string>>{
+              {"y", "displacement of the grid from where it stood when the coupling started, m"},
+              {"gap", "y of the contact strip minus y of the pan head: the strip-pan-head spring's stretch, m"},
+              {"lift", "sectional lift times the span length (pantograph_coupling), N"}},
+          100);
+    }
     if (!structure) {
       r = flow.step();
       if (sst) sst->step(flow);
+      if (c.motion == "pantograph" && flow.time_s() >= 0.5 * c.coupling_start_s) {
+        const hifi::SectionForces F = moving_forces();
+        for (std::size_t i = 0; i < F.size(); ++i) hold_force_sum[i] += F[i];
+        ++hold_samples;
+      }
     } else if (c.motion == "harmonic") {
       structure->advance({Vec::Zero()});
-      const hifi::ComponentMotion m = structure->trial_motion()[0];
-      const Vec F = flow_step(&m, r);
+      const hifi::Motions m = structure->trial_motion();
+      const hifi::SectionForces F = flow_step(&m, r);
       structure->commit();
-      motion_csv.row({flow.time_s(), m.displacement_m.x(), m.displacement_m.y(), m.velocity_mps.x(),
-                      m.velocity_mps.y(), F.x(), F.y(), 1, 0});
-      if (flow.time_s() >= c.spin_up_s - 1e-12) y_hist.push_back(m.displacement_m.y());
+      motion_row(m, F, 1, 0);
+      if (flow.time_s() >= c.spin_up_s - 1e-12) y_hist.push_back(m[0].displacement_m.y());
     } else {
       // coupled: sub-iterations restart the flow step from the state at tⁿ
       // (the turbulence model's time levels too: stepping k and ω once per sub-iteration
@@ -396,15 +470,33 @@ Json run_hifi(Config& config, const fs::path& dir, bool quiet, const Json& param
           flow.load(state);
           if (sst) sst->load(state);
         }
-        return hifi::SectionForces{flow_step(&m[0], r)};
+        const hifi::Motions mk = from_origin(m);
+        return flow_step(&mk, r);
       };
       const hifi::CouplingStepSummary cs = hifi::coupled_step(*structure, fs_step, *aitken);
       coupling_iterations += cs.iterations;
-      const hifi::ComponentMotion m = structure->motion()[0];
-      const Vec F = structure->committed_forces_N_per_m()[0];
-      motion_csv.row({flow.time_s(), m.displacement_m.x(), m.displacement_m.y(), m.velocity_mps.x(),
-                      m.velocity_mps.y(), F.x(), F.y(), double(cs.iterations), cs.final_residual_m()});
-      if (flow.time_s() >= c.spin_up_s - 1e-12) y_hist.push_back(m.displacement_m.y());
+      const hifi::Motions m = from_origin(structure->motion());
+      const hifi::SectionForces& F = structure->committed_forces_N_per_m();
+      motion_row(m, F, cs.iterations, cs.final_residual_m());
+      if (flow.time_s() >= c.spin_up_s - 1e-12) y_hist.push_back(m[0].displacement_m.y());
+      if (pantograph) {
+        const pcs::PcsSimulator& ps = pantograph->simulator();
+        const hifi::FramePose& pose = pantograph->frame_pose();
+        const double gap = m[0].displacement_m.y() - m[1].displacement_m.y();
+        const double Ls = c.pantograph_coupling.contact_strip_span_m * F[0].y();
+        const double Lh = c.pantograph_coupling.pan_head_span_m * F[1].y();
+        pantograph_csv->row({flow.time_s(), ps.contact_force_N(), ps.in_contact() ? 1.0 : 0.0, ps.position_m(),
+                             ps.wire_height_m(), m[0].displacement_m.y(), m[1].displacement_m.y(), gap, Ls, Lh,
+                             pose.lower_arm_angle_rad, pose.upper_frame_angle_rad});
+        if (flow.time_s() >= c.spin_up_s - 1e-12) {
+          pc_force.push_back(ps.contact_force_N());
+          pc_gap.push_back(gap);
+          pc_strip_lift.push_back(Ls);
+          pc_head_lift.push_back(Lh);
+          pc_strip_y.push_back(m[0].displacement_m.y());
+          pc_loss += ps.in_contact() ? 0 : 1;
+        }
+      }
     }
     solve_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - ts).count();
     ++step;
@@ -509,6 +601,31 @@ Json run_hifi(Config& config, const fs::path& dir, bool quiet, const Json& param
                     {"motion", c.motion}};
   motion_csv.flush();
   if (overset_csv) overset_csv->flush();
+  if (pantograph_csv) pantograph_csv->flush();
+  if (pc_force.size() > 16) {
+    const double fs = 1.0 / c.flow.dt_s, f_lo = 2.0 / (double(pc_force.size()) / fs);
+    auto minmax = [](const std::vector<double>& v) { return std::minmax_element(v.begin(), v.end()); };
+    j["pantograph"] = {
+        {"samples", pc_force.size()},
+        {"coupling_start_s", c.coupling_start_s},
+        {"contact_force_mean_N", mean(pc_force)},
+        {"contact_force_std_N", std_dev(pc_force)},
+        {"contact_force_min_N", *minmax(pc_force).first},
+        {"contact_force_max_N", *minmax(pc_force).second},
+        {"loss_of_contact_fraction", double(pc_loss) / double(pc_force.size())},
+        {"contact_force_frequency_Hz", dominant_frequency_Hz(pc_force, fs, f_lo, 0.5 * fs)},
+        {"strip_lift_mean_N", mean(pc_strip_lift)},
+        {"strip_lift_std_N", std_dev(pc_strip_lift)},
+        {"strip_lift_frequency_Hz", dominant_frequency_Hz(pc_strip_lift, fs, f_lo, 0.5 * fs)},
+        {"pan_head_lift_mean_N", mean(pc_head_lift)},
+        {"pan_head_lift_std_N", std_dev(pc_head_lift)},
+        {"strip_displacement_std_m", std_dev(pc_strip_y)},
+        {"gap_mean_m", mean(pc_gap)},
+        {"gap_min_m", *minmax(pc_gap).first},
+        {"gap_max_m", *minmax(pc_gap).second},
+        {"contact_strip_span_m", c.pantograph_coupling.contact_strip_span_m},
+        {"pan_head_span_m", c.pantograph_coupling.pan_head_span_m}};
+  }
   if (y_hist.size() > 16) {
     // response of the body: amplitude √2·σ of y over D, dominant frequency of y
     const double D = c.reference_length_m;

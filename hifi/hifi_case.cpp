@@ -136,7 +136,16 @@ HifiCase HifiCase::from_config(ConfigSection root, const Config& config) {
     c.moving_body = m.string("body", c.bodies.front().name);
     if (std::none_of(c.bodies.begin(), c.bodies.end(), [&](const BodyGrid& b) { return b.name == c.moving_body; }))
       m.fail("body", "expected the name of a [[grid.component]]");
-    c.motion = m.string("type", "fixed", {"fixed", "harmonic", "spring"});
+    c.motion = m.string("type", "fixed", {"fixed", "harmonic", "spring", "pantograph"});
+    if (c.motion == "pantograph") {
+      c.pantograph_bodies = m.strings("bodies", std::vector<std::string>{"contact_strip", "pan_head"});
+      if (c.pantograph_bodies.size() != 2 || c.pantograph_bodies[0] == c.pantograph_bodies[1])
+        m.fail("bodies", "expected two different [[grid.component]] names: [contact strip, pan head]");
+      for (const auto& name : c.pantograph_bodies)
+        if (std::none_of(c.bodies.begin(), c.bodies.end(), [&](const BodyGrid& b) { return b.name == name; }))
+          m.fail("bodies", "\"" + name + "\" is not the name of a [[grid.component]]");
+      c.coupling_start_s = m.number("start_s", 0.0, Range::non_negative());
+    }
     if (c.motion == "harmonic") {
       const auto A = m.numbers("amplitude_m", std::vector<double>{0.0, 0.0});
       if (A.size() != 2) m.fail("amplitude_m", "expected [A_x, A_y] in m");
@@ -200,6 +209,21 @@ HifiCase HifiCase::from_config(ConfigSection root, const Config& config) {
   c.flow.fringe_mass_correction = s.boolean("fringe_mass_correction", true);
   c.max_courant = s.number("max_courant", 50, Range::positive());
   c.threads = int(s.integer("threads", 1, 1, 256));
+  if (c.motion == "pantograph") {
+    if (c.coupling_start_s >= c.end_time_s) root.section("motion").fail("start_s", "must be below solver.end_time_s");
+    c.pcs = pcs::PcsCase::from_config(root, config);
+    // one pcs coupling step (substeps Newmark steps) per flow step
+    const double step = c.pcs->time_step_s * c.pcs->substeps;
+    if (std::abs(step - c.flow.dt_s) > 1e-9 * c.flow.dt_s)
+      root.section("run").fail("time_step_s", "expected solver.time_step_s / run.substeps = " +
+                                                  format_value(c.flow.dt_s / c.pcs->substeps) +
+                                                  " s: the pantograph takes one coupling step per flow step");
+    if (std::abs(c.pcs->speed_mps() - c.speed_mps) > 1e-6 * c.speed_mps)
+      root.section("run").fail("speed_kmh", "expected the flow's speed, " + format_value(3.6 * c.speed_mps) + " km/h");
+    c.pantograph_coupling = PantographStructureConfig::from_config(root.section("pantograph_coupling"));
+    c.pantograph_coupling.validate(c.pcs->pantograph);
+    c.coupling = CouplingConfig::from_config(root.section("coupling"));
+  }
   if (c.motion == "spring") {
     ConfigSection st = root.section("structure");
     c.added_mass_coefficient = st.number("added_mass_coefficient", 1.0, Range::non_negative());

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,7 @@
 #include "hifi/flow_solver.h"
 #include "hifi/polygon.h"
 #include "hifi/structured_block.h"
+#include "pcs/pcs_case.h"
 
 namespace panto::hifi {
 
@@ -54,6 +56,15 @@ struct HifiCase {
   // spring: [structure] and [coupling] (hifi/coupling.h)
   SpringMassDamperConfig structure;
   CouplingConfig coupling;
+  // pantograph: the pcs model of the case's [pantograph], [catenary], [run] sections moves two
+  // body grids, [motion] bodies = [contact strip, pan head], by their masses' displacements
+  // (PantographStructure); [pantograph_coupling] holds the span lengths.
+  std::optional<pcs::PcsCase> pcs;
+  PantographStructureConfig pantograph_coupling;
+  std::vector<std::string> pantograph_bodies;  ///< the grid components of the strip and the pan head
+  /// The bodies are held until then (the flow's spin-up); the structure starts from the mean
+  /// sectional forces of the second half of that time.
+  double coupling_start_s = 0;
   /// The natural frequency that response.frequency_ratio divides by includes the added mass
   /// C_a ρ π D²/4 (C_a = 1: f_n in water, as Chang 2010 reports it; 0: in vacuum).
   double added_mass_coefficient = 1.0;

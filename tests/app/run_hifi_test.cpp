@@ -191,5 +191,60 @@ TEST(RunHifi, BadComponentInputNamesTheField) {
   }
 }
 
+// The pcs pantograph drives the strip and pan-head grids (motion.type = "pantograph"): the
+// sectional lifts times the spans load its masses, the masses' displacements move the grids,
+// and the contact force answers the change of the total lift since the hold, quasi-statically
+// F_c ≈ F_target + Δ(ΣL) (the static balance F_c = F_t + ΣL − K₁x₁, K₁x₁ changing by ~2 N).
+TEST(RunHifi, PantographDrivesTheStripAndPanHeadGrids) {
+  const fs::path dir = out("pantograph");
+  const Json j = run_case_file(fs::path(PANTO_SOURCE_DIR) / "tests/data/pantograph_overset.toml", dir, {.quiet = true});
+  ASSERT_EQ(j["status"], "ok");
+  const Json& p = j["pantograph"];
+  ASSERT_GT(p["samples"].get<int>(), 16);
+  EXPECT_EQ(p["loss_of_contact_fraction"].get<double>(), 0.0);
+  const CsvTable m = read_csv(dir / "timeseries" / "motion.csv");
+  const CsvTable pc = read_csv(dir / "timeseries" / "pantograph.csv");
+  ASSERT_EQ(m.rows(), pc.rows());
+  EXPECT_GE(m.column("time_s")[0], 1.0);  // held until motion.start_s
+  for (std::size_t r = 0; r < m.rows(); ++r) {
+    EXPECT_NEAR(pc.column("lift_strip_N")[r], 1.2 * m.column("Fy_strip_N_per_m")[r], 1e-9);
+    EXPECT_NEAR(pc.column("lift_head_N")[r], 1.94 * m.column("Fy_head_N_per_m")[r], 1e-9);
+    EXPECT_EQ(pc.column("y_strip_m")[r], m.column("y_strip_m")[r]);
+    EXPECT_NEAR(pc.column("gap_m")[r], m.column("y_strip_m")[r] - m.column("y_head_m")[r], 1e-15);
+  }
+  EXPECT_GT(p["strip_displacement_std_m"].get<double>(), 1e-4);  // the grids moved
+  // the load path
+  const CsvTable f = read_csv(dir / "timeseries" / "forces.csv");
+  double hold = 0;
+  int n = 0;
+  for (std::size_t r = 0; r < f.rows(); ++r)
+    if (f.column("time_s")[r] >= 0.5 - 1e-9 && f.column("time_s")[r] <= 1.0 + 1e-9) {
+      hold += 1.2 * f.column("Fy_strip_N_per_m")[r] + 1.94 * f.column("Fy_head_N_per_m")[r];
+      ++n;
+    }
+  hold /= n;
+  const double coupled = p["strip_lift_mean_N"].get<double>() + p["pan_head_lift_mean_N"].get<double>();
+  const double target = 0.00097 * 3.6 * 3.6 + 70;  // EN 50367 at the run's 3.6 km/h
+  EXPECT_GT(std::abs(coupled - hold), 5.0);         // the lift did change
+  EXPECT_NEAR(p["contact_force_mean_N"].get<double>(), target + (coupled - hold), 3.0);
+}
+
+TEST(RunHifi, BadPantographInputNamesTheField) {
+  const fs::path file = fs::path(PANTO_SOURCE_DIR) / "tests/data/pantograph_overset.toml";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"motion.bodies=[\"strip\", \"frame\"]", "\"frame\" is not the name of a [[grid.component]]"},
+      {"run.time_step_s=0.0078125", "run.time_step_s = 0.0078125: expected solver.time_step_s / run.substeps = 0.005 s"},
+      {"run.speed_kmh=300", "run.speed_kmh = 300: expected the flow's speed, 3.6 km/h"},
+  };
+  for (const auto& [override, message] : cases) {
+    try {
+      run_case_file(file, out("bad_pantograph"), {.overrides = {override}, .quiet = true});
+      ADD_FAILURE() << override;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace panto::app
