@@ -439,7 +439,8 @@ Json run_hifi(Config& config, const fs::path& dir, bool quiet, const Json& param
               {"lift", "sectional lift times the span length (pantograph_coupling), N"}},
           100);
     }
-    if (!structure) {
+    const bool held = structure && c.motion == "spring" && flow.time_s() < c.coupling_start_s - 0.5 * c.flow.dt_s;
+    if (!structure || held) {
       r = flow.step();
       if (sst) sst->step(flow);
       if (c.motion == "pantograph" && flow.time_s() >= 0.5 * c.coupling_start_s) {

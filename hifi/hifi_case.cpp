@@ -144,8 +144,8 @@ HifiCase HifiCase::from_config(ConfigSection root, const Config& config) {
       for (const auto& name : c.pantograph_bodies)
         if (std::none_of(c.bodies.begin(), c.bodies.end(), [&](const BodyGrid& b) { return b.name == name; }))
           m.fail("bodies", "\"" + name + "\" is not the name of a [[grid.component]]");
-      c.coupling_start_s = m.number("start_s", 0.0, Range::non_negative());
     }
+    if (c.motion == "pantograph" || c.motion == "spring") c.coupling_start_s = m.number("start_s", 0.0, Range::non_negative());
     if (c.motion == "harmonic") {
       const auto A = m.numbers("amplitude_m", std::vector<double>{0.0, 0.0});
       if (A.size() != 2) m.fail("amplitude_m", "expected [A_x, A_y] in m");
@@ -209,8 +209,8 @@ HifiCase HifiCase::from_config(ConfigSection root, const Config& config) {
   c.flow.fringe_mass_correction = s.boolean("fringe_mass_correction", true);
   c.max_courant = s.number("max_courant", 50, Range::positive());
   c.threads = int(s.integer("threads", 1, 1, 256));
+  if (c.coupling_start_s >= c.end_time_s) root.section("motion").fail("start_s", "must be below solver.end_time_s");
   if (c.motion == "pantograph") {
-    if (c.coupling_start_s >= c.end_time_s) root.section("motion").fail("start_s", "must be below solver.end_time_s");
     c.pcs = pcs::PcsCase::from_config(root, config);
     // one pcs coupling step (substeps Newmark steps) per flow step
     const double step = c.pcs->time_step_s * c.pcs->substeps;

@@ -62,8 +62,9 @@ struct HifiCase {
   std::optional<pcs::PcsCase> pcs;
   PantographStructureConfig pantograph_coupling;
   std::vector<std::string> pantograph_bodies;  ///< the grid components of the strip and the pan head
-  /// The bodies are held until then (the flow's spin-up); the structure starts from the mean
-  /// sectional forces of the second half of that time.
+  /// [motion] start_s (pantograph, spring): the bodies are held until then, the flow's spin-up
+  /// past the impulsive start. The pantograph then starts from the mean sectional forces of the
+  /// second half of that time; the spring from rest at its equilibrium.
   double coupling_start_s = 0;
   /// The natural frequency that response.frequency_ratio divides by includes the added mass
   /// C_a ρ π D²/4 (C_a = 1: f_n in water, as Chang 2010 reports it; 0: in vacuum).

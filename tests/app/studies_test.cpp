@@ -140,5 +140,34 @@ TEST(Studies, CylinderOversetHeavingShortForm) {
   EXPECT_LT(second_difference_rms(dir, "Fx_N_per_m", 2.0), 0.02);
 }
 
+// Short form of studies/viv_cylinder_chang (the coupled VIV case) on coarse grids: the body is
+// held for motion.start_s, then the spring and the flow are sub-iterated to the coupling
+// tolerance (Aitken). The structure must start at rest where it was held, every committed step
+// must meet the interface tolerance or stop at max_iterations, and the response keys appear.
+TEST(Studies, VivCylinderChangShortForm) {
+  const fs::path dir = out("viv_chang_short");
+  const Json j = run_case_file(study("viv_cylinder_chang"), dir,
+                               {.overrides = {"grid.cells_around=48", "grid.cells_radial=32", "grid.block[0].cells=[70, 70]",
+                                              "grid.block[0].x_min_spacing_m=0.03", "grid.block[0].y_min_spacing_m=0.03",
+                                              "solver.time_step_s=0.005", "solver.end_time_s=1.0", "solver.spin_up_s=0.6",
+                                              "motion.start_s=0.5", "output.fields_every=0"},
+                                .quiet = true});
+  ASSERT_EQ(j["status"], "ok");
+  const CsvTable m = read_csv(dir / "timeseries" / "motion.csv");
+  ASSERT_GT(m.rows(), 50u);
+  EXPECT_NEAR(m.column("time_s")[0], 0.505, 1e-9);  // the first coupled step
+  EXPECT_LT(std::abs(m.column("y_m")[0]), 1e-4);     // from rest at the held position
+  int at_limit = 0;
+  for (std::size_t r = 0; r < m.rows(); ++r) {
+    EXPECT_GE(m.column("coupling_iterations")[r], 1);
+    EXPECT_LE(m.column("coupling_iterations")[r], 6);  // coupling.max_iterations
+    at_limit += m.column("coupling_iterations")[r] == 6;
+  }
+  EXPECT_LT(at_limit, int(m.rows()) / 10);
+  EXPECT_GT(j["response"]["amplitude_ratio"].get<double>(), 0.0);
+  EXPECT_NEAR(j["response"]["natural_frequency_Hz"].get<double>(), 1.12, 0.01);  // in water, C_a = 1
+  EXPECT_GE(j["response"]["coupling_iterations_per_step"].get<double>(), 1.0);
+}
+
 }  // namespace
 }  // namespace panto::app
