@@ -2,10 +2,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
+
+#include <Eigen/Dense>
 
 #include "app/run_case.h"
 #include "core/csv.h"
+#include "core/units.h"
 
 namespace panto::app {
 namespace {
@@ -167,6 +171,39 @@ TEST(Studies, VivCylinderChangShortForm) {
   EXPECT_GT(j["response"]["amplitude_ratio"].get<double>(), 0.0);
   EXPECT_NEAR(j["response"]["natural_frequency_Hz"].get<double>(), 1.12, 0.01);  // in water, C_a = 1
   EXPECT_GE(j["response"]["coupling_iterations_per_step"].get<double>(), 1.0);
+}
+
+// studies/viv_cylinder_chang/still_water.toml on coarse grids: the cylinder heaving in still
+// water. Fitting the lift to F = a y + b v + c, a = C_a ρπD²/4 ω² is the added mass (potential
+// flow C_a = 1; the full form gives 0.92, this grid 0.85) and b < 0 the damping: the moving
+// overset grids must put no energy into the body.
+TEST(Studies, CylinderHeavingInStillWaterFeelsItsAddedMass) {
+  const fs::path dir = out("still_water_short");
+  const Json j = run_case_file(fs::path(PANTO_SOURCE_DIR) / "studies/viv_cylinder_chang/still_water.toml", dir,
+                               {.overrides = {"grid.cells_around=48", "grid.cells_radial=32", "grid.block[0].cells=[70, 70]",
+                                              "grid.block[0].x_min_spacing_m=0.03", "grid.block[0].y_min_spacing_m=0.03",
+                                              "solver.time_step_s=0.005", "solver.end_time_s=1.0", "output.fields_every=0"},
+                                .quiet = true});
+  ASSERT_EQ(j["status"], "ok");
+  const CsvTable m = read_csv(dir / "timeseries" / "motion.csv");
+  Eigen::Matrix3d N = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d r = Eigen::Vector3d::Zero();
+  double work = 0;
+  for (std::size_t k = 0; k < m.rows(); ++k) {
+    if (m.column("time_s")[k] < 0.2) continue;  // past the start
+    const Eigen::Vector3d x(m.column("y_m")[k], m.column("v_mps")[k], 1.0);
+    N += x * x.transpose();
+    r += x * m.column("Fy_N_per_m")[k];
+    work += m.column("Fy_N_per_m")[k] * m.column("v_mps")[k] * 0.005;
+  }
+  const Eigen::Vector3d abc = N.ldlt().solve(r);
+  const double D = 0.0889, omega = 2 * kPi * 1.4;
+  const double Ca = abc(0) / (998.0 * kPi * D * D / 4 * omega * omega);
+  std::printf("still water: C_a %.3f, damping %.2f N s/m^2, work on the body %.3f J/m\n", Ca, abc(1), work);
+  EXPECT_GT(Ca, 0.75);
+  EXPECT_LT(Ca, 1.05);
+  EXPECT_LT(abc(1), 0.0);
+  EXPECT_LT(work, 0.0);
 }
 
 }  // namespace
