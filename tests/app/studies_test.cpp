@@ -206,5 +206,24 @@ TEST(Studies, CylinderHeavingInStillWaterFeelsItsAddedMass) {
   EXPECT_LT(work, 0.0);
 }
 
+// Short form of studies/panhead_450_coupled: 40 steps of 8 µs, the strip and support grids
+// held for 10, then moved by the pcs pantograph at 450 km/h. The chain must run on the
+// product case: contact kept, the contact force near its target (266.4 N: the lifts have
+// barely changed since the hold), the grids moving.
+TEST(Studies, PanHeadCoupledShortForm) {
+  const fs::path dir = out("panhead_coupled_short");
+  const Json j = run_case_file(study("panhead_450_coupled"), dir,
+                               {.overrides = {"solver.end_time_s=0.00032", "solver.spin_up_s=0.00012", "motion.start_s=0.00008",
+                                              "output.fields_every=0", "output.snapshots_every=0"},
+                                .quiet = true});
+  ASSERT_EQ(j["status"], "ok");
+  const Json& p = j["pantograph"];
+  EXPECT_EQ(p["samples"].get<int>(), 26);
+  EXPECT_EQ(p["loss_of_contact_fraction"].get<double>(), 0.0);
+  EXPECT_NEAR(p["contact_force_mean_N"].get<double>(), 0.00097 * 450 * 450 + 70, 30.0);
+  EXPECT_GT(p["strip_displacement_std_m"].get<double>(), 0.0);
+  EXPECT_EQ(read_csv(dir / "timeseries" / "pantograph.csv").rows(), 30u);
+}
+
 }  // namespace
 }  // namespace panto::app
