@@ -541,8 +541,10 @@ StepReport FlowSolver::step() {
 
   // The explicit parts of the momentum equation (deferred convection correction, the
   // non-orthogonal diffusion correction) use the velocity extrapolated to the new level,
-  // 2uⁿ − uⁿ⁻¹: evaluated with uⁿ they would make the scheme first order in time.
-  if (bdf2) {
+  // 2uⁿ − uⁿ⁻¹: evaluated with uⁿ they would make the scheme first order in time
+  // (FlowSettings::extrapolate_explicit = false does that, as OpenFOAM's PISO).
+  const bool extrapolate = bdf2 && s_.extrapolate_explicit;
+  if (extrapolate) {
     parallel_for(std::size_t(0), n, [&](std::size_t c) {
       u_[c] = 2 * u0_[c] - u00_[c];
       v_[c] = 2 * v0_[c] - v00_[c];
@@ -552,12 +554,12 @@ StepReport FlowSolver::step() {
   // convecting flux at the new level, extrapolated
   std::vector<double>& phi_conv = work_phi_conv_;
   phi_conv.resize(phi_.size());
-  for (std::size_t f = 0; f < phi_.size(); ++f) phi_conv[f] = bdf2 ? 2 * phi0_[f] - phi00_[f] : phi0_[f];
+  for (std::size_t f = 0; f < phi_.size(); ++f) phi_conv[f] = extrapolate ? 2 * phi0_[f] - phi00_[f] : phi0_[f];
   if (!mesh_phi_.empty())
     for (std::size_t f = 0; f < phi_.size(); ++f) phi_conv[f] -= mesh_phi_[f];
   std::vector<double>& bphi_conv = work_bphi_conv_;
   bphi_conv = bphi_;
-  if (bdf2)
+  if (extrapolate)
     for (std::size_t k = 0; k < bphi_.size(); ++k) bphi_conv[k] = 2 * bphi0_[k] - bphi00_[k];
   for (std::size_t k = 0; k < bphi_.size(); ++k) {
     if (!bmesh_phi_.empty()) bphi_conv[k] -= bmesh_phi_[k];

@@ -51,6 +51,13 @@ struct FlowSettings {
   double dt_s = 1e-3;
   int correctors = 2;     ///< PISO correctors per step
   bool momentum_predictor = true;
+  /// The convecting flux and the explicit parts of the momentum equation (deferred convection
+  /// correction, non-orthogonal and transposed-stress terms) at the new level by extrapolation,
+  /// 2Xⁿ − Xⁿ⁻¹ (true: second order in time), or lagged at Xⁿ as OpenFOAM's PISO has them
+  /// (false: first order in the convective linearisation). On the fixed Chang cylinder at
+  /// Re 9.7e4 (near-wall Courant 10–20) the extrapolated form gave Cd 0.53 where OpenFOAM and
+  /// the lagged form give 0.89 (docs/VALIDATION.md).
+  bool extrapolate_explicit = true;
   ConvectionScheme convection = ConvectionScheme::kLinearUpwind;
   int momentum_sweeps = 50;          ///< symmetric Gauss–Seidel sweeps, at most
   double momentum_tolerance = 1e-8;  ///< relative residual of the momentum solve

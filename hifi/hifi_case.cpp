@@ -194,6 +194,7 @@ HifiCase HifiCase::from_config(ConfigSection root, const Config& config) {
   if (c.spin_up_s >= c.end_time_s) s.fail("spin_up_s", "must be below end_time_s (statistics need samples)");
   c.flow.correctors = int(s.integer("correctors", 2, 1, 20));
   c.flow.momentum_predictor = s.boolean("momentum_predictor", true);
+  c.flow.extrapolate_explicit = s.string("explicit_terms", "extrapolated", {"extrapolated", "lagged"}) == "extrapolated";
   const std::string conv = s.string("convection", "linear_upwind", {"upwind", "linear_upwind", "central"});
   c.flow.convection = conv == "upwind" ? ConvectionScheme::kUpwind
                       : conv == "central" ? ConvectionScheme::kCentral

@@ -31,7 +31,8 @@ struct TaylorGreen {
 };
 
 // L2 velocity error at t_end, relative to the analytic field.
-double tgv_error(int n, double dt, double t_end, ConvectionScheme scheme, std::vector<double>* u_out = nullptr) {
+double tgv_error(int n, double dt, double t_end, ConvectionScheme scheme, std::vector<double>* u_out = nullptr,
+                 bool extrapolate = true) {
   const double L = 2 * kPi;
   const Mesh m = assemble_mesh({testing::uniform_block(0, L, 0, L, n, n,
                                                        {"periodic", "periodic", "periodic", "periodic"})});
@@ -41,6 +42,7 @@ double tgv_error(int n, double dt, double t_end, ConvectionScheme scheme, std::v
   s.dt_s = dt;
   s.correctors = 3;
   s.convection = scheme;
+  s.extrapolate_explicit = extrapolate;
   s.pressure.tolerance = 1e-10;
   s.pressure_tolerance_nonfinal = 1e-10;
   s.momentum_tolerance = 1e-12;
@@ -96,6 +98,27 @@ TEST(FlowSolver, TaylorGreenSecondOrderInTime) {
               std::log2(ea / eb), std::log2(eb / ec));
   EXPECT_GT(std::log2(ea / eb), 1.8) << ea << " " << eb;
   EXPECT_GT(std::log2(eb / ec), 1.8) << eb << " " << ec;
+}
+
+// FlowSettings::extrapolate_explicit = false lags the convecting flux and the explicit terms
+// at tⁿ, as OpenFOAM's PISO: the convective linearisation is then first order in time
+// (observed 1.27 from Δt 0.05 to 0.025, tending to 1; extrapolated: 2.57).
+TEST(FlowSolver, LaggedExplicitTermsAreFirstOrderInTime) {
+  const int n = 64;
+  const double T = 1.0;
+  std::vector<double> ref, a, b;
+  tgv_error(n, 0.2 / 16, T, ConvectionScheme::kCentral, &ref);
+  tgv_error(n, 0.05, T, ConvectionScheme::kCentral, &a, false);
+  tgv_error(n, 0.025, T, ConvectionScheme::kCentral, &b, false);
+  auto dist = [&](const std::vector<double>& x) {
+    double s = 0;
+    for (std::size_t i = 0; i < x.size(); ++i) s += (x[i] - ref[i]) * (x[i] - ref[i]);
+    return std::sqrt(s / double(x.size()));
+  };
+  const double order = std::log2(dist(a) / dist(b));
+  std::printf("TGV time, lagged explicit terms: errors %.3e %.3e, observed order %.3f\n", dist(a), dist(b), order);
+  EXPECT_GT(order, 0.7);
+  EXPECT_LT(order, 1.5);
 }
 
 }  // namespace
