@@ -174,6 +174,20 @@ TEST(RunHifi, TwoBodyGridsOverOneBackground) {
               1e-12 * du);
 }
 
+// Each (override, message): running `file` with the override is refused with an InputError
+// whose text contains the message.
+void expect_input_errors(const fs::path& file, const std::vector<std::pair<std::string, std::string>>& cases,
+                         const std::string& run_name) {
+  for (const auto& [override, message] : cases) {
+    try {
+      run_case_file(file, out(run_name), {.overrides = {override}, .quiet = true});
+      ADD_FAILURE() << override;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(RunHifi, BadComponentInputNamesTheField) {
   const fs::path file = fs::path(PANTO_SOURCE_DIR) / "tests/data/two_cylinders_overset.toml";
   const std::vector<std::pair<std::string, std::string>> cases = {
@@ -181,14 +195,7 @@ TEST(RunHifi, BadComponentInputNamesTheField) {
       {"motion.body=\"middle\"", "motion.body = \"middle\": expected the name of a [[grid.component]]"},
       {"grid.size_m=1.0", "grid.size_m = 1.0: with [[grid.component]] sections each body's grid is given in its own"},
   };
-  for (const auto& [override, message] : cases) {
-    try {
-      run_case_file(file, out("bad_component"), {.overrides = {override}, .quiet = true});
-      ADD_FAILURE() << override;
-    } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
-    }
-  }
+  expect_input_errors(file, cases, "bad_component");
 }
 
 // The pcs pantograph drives the strip and pan-head grids (motion.type = "pantograph"): the
@@ -236,14 +243,7 @@ TEST(RunHifi, BadPantographInputNamesTheField) {
       {"run.time_step_s=0.0078125", "run.time_step_s = 0.0078125: expected solver.time_step_s / run.substeps = 0.005 s"},
       {"run.speed_kmh=300", "run.speed_kmh = 300: expected the flow's speed, 3.6 km/h"},
   };
-  for (const auto& [override, message] : cases) {
-    try {
-      run_case_file(file, out("bad_pantograph"), {.overrides = {override}, .quiet = true});
-      ADD_FAILURE() << override;
-    } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
-    }
-  }
+  expect_input_errors(file, cases, "bad_pantograph");
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include <Eigen/Dense>
 
@@ -144,6 +146,16 @@ TEST(Studies, CylinderOversetHeavingShortForm) {
   EXPECT_LT(second_difference_rms(dir, "Fx_N_per_m", 2.0), 0.02);
 }
 
+// The Chang cylinder's grids coarsened for the short forms (48 × 32 body grid, 70² background,
+// Δt 0.005 s, no field output), then `more`.
+std::vector<std::string> coarse_chang(std::vector<std::string> more) {
+  std::vector<std::string> o = {"grid.cells_around=48", "grid.cells_radial=32", "grid.block[0].cells=[70, 70]",
+                                "grid.block[0].x_min_spacing_m=0.03", "grid.block[0].y_min_spacing_m=0.03",
+                                "solver.time_step_s=0.005", "output.fields_every=0"};
+  o.insert(o.end(), more.begin(), more.end());
+  return o;
+}
+
 // Short form of studies/viv_cylinder_chang (the coupled VIV case) on coarse grids: the body is
 // held for motion.start_s, then the spring and the flow are sub-iterated to the coupling
 // tolerance (Aitken). The structure must start at rest where it was held, every committed step
@@ -151,10 +163,7 @@ TEST(Studies, CylinderOversetHeavingShortForm) {
 TEST(Studies, VivCylinderChangShortForm) {
   const fs::path dir = out("viv_chang_short");
   const Json j = run_case_file(study("viv_cylinder_chang"), dir,
-                               {.overrides = {"grid.cells_around=48", "grid.cells_radial=32", "grid.block[0].cells=[70, 70]",
-                                              "grid.block[0].x_min_spacing_m=0.03", "grid.block[0].y_min_spacing_m=0.03",
-                                              "solver.time_step_s=0.005", "solver.end_time_s=1.0", "solver.spin_up_s=0.6",
-                                              "motion.start_s=0.5", "output.fields_every=0"},
+                               {.overrides = coarse_chang({"solver.end_time_s=1.0", "solver.spin_up_s=0.6", "motion.start_s=0.5"}),
                                 .quiet = true});
   ASSERT_EQ(j["status"], "ok");
   const CsvTable m = read_csv(dir / "timeseries" / "motion.csv");
@@ -180,9 +189,7 @@ TEST(Studies, VivCylinderChangShortForm) {
 TEST(Studies, CylinderHeavingInStillWaterFeelsItsAddedMass) {
   const fs::path dir = out("still_water_short");
   const Json j = run_case_file(fs::path(PANTO_SOURCE_DIR) / "studies/viv_cylinder_chang/still_water.toml", dir,
-                               {.overrides = {"grid.cells_around=48", "grid.cells_radial=32", "grid.block[0].cells=[70, 70]",
-                                              "grid.block[0].x_min_spacing_m=0.03", "grid.block[0].y_min_spacing_m=0.03",
-                                              "solver.time_step_s=0.005", "solver.end_time_s=1.0", "output.fields_every=0"},
+                               {.overrides = coarse_chang({"solver.end_time_s=1.0"}),
                                 .quiet = true});
   ASSERT_EQ(j["status"], "ok");
   const CsvTable m = read_csv(dir / "timeseries" / "motion.csv");

@@ -50,18 +50,33 @@ void place_component(const CompositeMesh& ref, const OversetAssembler& assembler
   flow.set_grid_velocity(std::move(Ug));
 }
 
+// The box of box_over_background() in a uniform stream along +x at 1 m/s (ν 0.01 m²/s,
+// Δt 0.02 s), the box its own component: the set-up of the moving-box stream tests.
+struct BoxInStream {
+  static FlowSettings settings() {
+    FlowSettings s;
+    s.nu_m2ps = 0.01;
+    s.dt_s = 0.02;
+    return s;
+  }
+  const CompositeMesh ref = box_over_background();
+  Mesh mesh = ref.mesh;
+  const OversetAssembler assembler{mesh, ref.block_component, {{"background", 0}, {"box", 1}}};
+  const FlowSettings s = settings();
+  FlowSolver flow{mesh, s, stream_boundaries()};
+  BoxInStream() { flow.initialise([](const Vec&) { return Vec(1, 0); }, [](const Vec&) { return 0.0; }); }
+};
+
 TEST(OversetFlow, UniformFlowIsPreservedWithAMovingGrid) {
   // A 16² grid with overset sides heaving through a 48 × 32 background in a uniform stream:
   // constant fields are interpolated exactly and the relative fluxes of a rigid translation
   // are divergence-free, so the stream must stay uniform to round-off.
-  const CompositeMesh ref = box_over_background();
-  Mesh mesh = ref.mesh;
-  const OversetAssembler assembler(mesh, ref.block_component, {{"background", 0}, {"box", 1}});
-  FlowSettings s;
-  s.nu_m2ps = 0.01;
-  s.dt_s = 0.02;
-  FlowSolver flow(mesh, s, stream_boundaries());
-  flow.initialise([](const Vec&) { return Vec(1, 0); }, [](const Vec&) { return 0.0; });
+  BoxInStream b;
+  const CompositeMesh& ref = b.ref;
+  const OversetAssembler& assembler = b.assembler;
+  const FlowSettings& s = b.s;
+  Mesh& mesh = b.mesh;
+  FlowSolver& flow = b.flow;
   const double A = 0.3, omega = 2 * kPi * 0.5;  // heave amplitude, m; angular frequency, rad/s
   OversetAssembly assembly;
   double max_dev = 0;
@@ -153,14 +168,12 @@ TEST(OversetFlow, CourantNumberOfAMovingGridUsesTheRelativeFlux) {
   // A 16² box grid carried along by a uniform stream: relative to it the fluid is at rest, so
   // the largest Courant number is the background's, U Δt/h_bg = 1 · 0.02/0.125 = 0.16. The
   // absolute flux would give the box's U Δt/h_box = 0.02/0.0875 = 0.229.
-  const CompositeMesh ref = box_over_background();
-  Mesh mesh = ref.mesh;
-  const OversetAssembler assembler(mesh, ref.block_component, {{"background", 0}, {"box", 1}});
-  FlowSettings s;
-  s.nu_m2ps = 0.01;
-  s.dt_s = 0.02;
-  FlowSolver flow(mesh, s, stream_boundaries());
-  flow.initialise([](const Vec&) { return Vec(1, 0); }, [](const Vec&) { return 0.0; });
+  BoxInStream b;
+  const CompositeMesh& ref = b.ref;
+  const OversetAssembler& assembler = b.assembler;
+  const FlowSettings& s = b.s;
+  Mesh& mesh = b.mesh;
+  FlowSolver& flow = b.flow;
   OversetAssembly assembly;
   for (int step = 1; step <= 10; ++step) {
     Eigen::Isometry2d X = Eigen::Isometry2d::Identity();
