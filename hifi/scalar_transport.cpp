@@ -70,9 +70,16 @@ int ScalarTransport::step(double dt, bool bdf2, const std::vector<double>& phi,
   aN.resize(std::size_t(m_.n_faces()));
   for (std::size_t c = 0; c < n; ++c) {
     const double V = m_.V[c];
-    if (bdf2) {
+    // BDF2 is not positivity-preserving: where the scalar fell fast (xⁿ⁻¹ > 4xⁿ) its
+    // explicit part 2xⁿ − ½xⁿ⁻¹ is negative, the solve would go below the floor and be clipped
+    // to it. For k and ω that is fatal: an ω at its floor (1e-10) next to cells at 1e3 made
+    // the cross-diffusion term, divided by ω, a source of 1e13 on the next step, and k died
+    // around the body (the impulsive start of the Lyn square, docs/VALIDATION.md). Those
+    // cells take the implicit Euler step instead, which keeps the solution above the floor.
+    const double bdf2_explicit = 2 * x0_[c] - 0.5 * x00_[c];
+    if (bdf2 && bdf2_explicit >= floor_) {
       aP[c] += 1.5 * V / dt;
-      b[c] += V / dt * (2 * x0_[c] - 0.5 * x00_[c]);
+      b[c] += V / dt * bdf2_explicit;
     } else {
       aP[c] += V / dt;
       b[c] += V / dt * x0_[c];

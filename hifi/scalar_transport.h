@@ -1,6 +1,7 @@
 // One transported scalar on the mesh (k, ω, a passive scalar):
 //   ∂φ/∂t + ∇·(F φ) − ∇·(Γ ∇φ) = S_u + S_p φ,   S_p ≤ 0 (implicit sink)
-// BDF2 (Euler on the first step), bounded upwind convection with an optional limited
+// BDF2 (Euler on the first step, and in cells where BDF2's explicit part would fall below the
+// floor), bounded upwind convection with an optional limited
 // deferred correction, orthogonal-part implicit diffusion, symmetric Gauss–Seidel solve. Cells
 // can be held at a given value (the wall-adjacent ω of SST). Values stay ≥ `floor`.
 #pragma once

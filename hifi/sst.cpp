@@ -54,7 +54,12 @@ SstModel::SstModel(const Mesh& mesh, double nu, const std::vector<std::string>& 
         const auto c = std::size_t(p.cell[k]);
         wall_cell_[c] = 1;
         const double d = std::max(y_[c], 1e-12);
-        wall_omega_[c] = std::max(wall_omega_[c], 10 * 6 * nu / (c_.beta1 * d * d));
+        // The viscous sublayer's ω = 6ν/(β₁y²) at the cell centre, as OpenFOAM's omegaWallFunction
+        // below y⁺_lam. Menter's 10 · 6ν/(β₁Δy₁²) is a value for the wall itself: held at the
+        // centres it made ω jump ~90× to the second row, where the cross-diffusion sink
+        // drove ω to its floor and then, divided by it, to 1e13 within a few steps; k died
+        // everywhere near the body and the flow was in effect laminar (docs/VALIDATION.md).
+        wall_omega_[c] = std::max(wall_omega_[c], 6 * nu / (c_.beta1 * d * d));
       }
     } else {
       kb.push_back({ScalarBoundary::Kind::kInletOutlet, inlet.k()});

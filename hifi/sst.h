@@ -5,11 +5,12 @@
 //   ∂k/∂t + ∇·(φk) = ∇·((ν + σ_k ν_t)∇k) + P̃_k − β* ω k,   P̃_k = min(ν_t S², c1 β* k ω)
 //   ∂ω/∂t + ∇·(φω) = ∇·((ν + σ_ω ν_t)∇ω) + γ min(S², c1 β* k ω/ν_t) − β ω²
 //                    + 2 (1 − F1) σ_ω2 ∇k·∇ω / ω
-// with σ, β, γ blended by F1. Walls: k = 0, and ω in the wall-adjacent cells held at
-// 10 · 6ν/(β1 d²) (d: distance of the cell centre to the wall). Inlets: k = 3/2 (I U)²,
-// ω = √k/(C_μ^¼ ℓ). Outlets: zero gradient (inflow faces take the inlet values).
-// Valid for attached and separated flows at high Reynolds number with y⁺ ≲ 1 at the wall;
-// the 2D form leaves out the turbulent stress ∇·(ν_t ∇uᵀ) (zero for uniform ν_t).
+// with σ, β, γ blended by F1. Walls: k = 0, and ω in the wall-adjacent cells held at the
+// viscous-sublayer value 6ν/(β1 d²) (d: distance of the cell centre to the wall), as
+// OpenFOAM's omegaWallFunction. Inlets: k = 3/2 (I U)², ω = √k/(C_μ^¼ ℓ). Outlets: zero
+// gradient (inflow faces take the inlet values). Valid for attached and separated flows at
+// high Reynolds number with y⁺ ≲ 1 at the wall. The momentum equation carries the full
+// turbulent stress, ∇·(ν_eff (∇u + ∇uᵀ)) (FlowSolver).
 #pragma once
 
 #include <map>

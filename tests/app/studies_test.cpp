@@ -1,6 +1,7 @@
 // The studies as regression tests (short forms where the full form is long).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -12,6 +13,7 @@
 #include "app/run_case.h"
 #include "core/csv.h"
 #include "core/units.h"
+#include "render/vts_reader.h"
 
 namespace panto::app {
 namespace {
@@ -82,6 +84,32 @@ TEST(Studies, SquareCylinderLynShortForm) {
 
 namespace panto::app {
 namespace {
+
+// The first 6 D/U of the Lyn square from rest (64 × 48 cells, Δt 0.02 D/U): the shear layers
+// must make turbulence. Before two fixes k died around the body within a few steps and the
+// flow was in effect laminar (docs/VALIDATION.md): BDF2's explicit part went negative where ω
+// fell fast, the solve clipped ω to its floor, and the cross-diffusion term divided by it
+// made ω 1e9–1e13; the wall cells' ω, held at 10× its sublayer value, started that fall.
+// Measured: k max 0.071 m²/s² (120 × the inlet's), ω 0.37–2.0e4 1/s; before: k max 5.5e-4,
+// ω 1e-10–6e9. OpenFOAM's kOmegaSST on the fine grid at 10 D/U: k 0.02–0.1 in the wake.
+TEST(Studies, SstMakesTurbulenceInTheShearLayersOfAnImpulsiveStart) {
+  const fs::path dir = out("lyn_start");
+  run_case_file(study("square_cylinder_lyn"), dir,
+                {.overrides = {"grid.cells_around=64", "grid.cells_radial=48", "solver.time_step_s=0.02",
+                               "solver.end_time_s=6", "solver.spin_up_s=3", "output.fields_every=300",
+                               "output.checkpoint_every=0"},
+                 .quiet = true});
+  const render::Block2D b = render::read_vts_block(dir / "fields" / "fields_00000300.vts");
+  const auto& k = b.field("k_m2ps2").values;
+  const auto& w = b.field("omega_1ps").values;
+  const double k_inlet = 1.5 * std::pow(0.02 * 1.0, 2);  // I = 2 %, U = 1 m/s
+  const double k_max = *std::max_element(k.begin(), k.end());
+  const double w_min = *std::min_element(w.begin(), w.end()), w_max = *std::max_element(w.begin(), w.end());
+  std::printf("impulsive start: k max %.3g (inlet %.3g), omega %.3g .. %.3g\n", k_max, k_inlet, w_min, w_max);
+  EXPECT_GT(k_max, 20 * k_inlet);
+  EXPECT_GT(w_min, 0.1);   // the free stream's ω is 0.45 1/s at the inlet
+  EXPECT_LT(w_max, 1e5);  // the wall cells' 6ν/(β₁y²) is the largest: 2.0e4 1/s here
+}
 
 // Short form of studies/square_cylinder_paper (Re 3.1e5, 2D SST): 64 × 48 cells, Δt 0.044
 // D/U, 160 D/U with the last 120 averaged. The full form gives Cd 2.256 against the

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "hifi/overset.h"
+#include "hifi/scalar_transport.h"
 #include "test_grids.h"
 
 namespace panto::hifi {
@@ -74,6 +75,27 @@ TEST(Sst, WallDistanceFollowsAMovedBodyGrid) {
     moved = std::max(moved, std::abs(before[std::size_t(c)] - y));
   }
   EXPECT_GT(moved, 0.5);
+}
+
+// BDF2 is not positivity-preserving: after a fast fall (xⁿ⁻¹ = 10, xⁿ = 1) its explicit part
+// 2xⁿ − ½xⁿ⁻¹ = −3 would take a source-free cell below zero, to the floor. Such cells take the
+// Euler step (x stays 1); where the fall is slow (10 → 8) BDF2 gives (4·8 − 10)/3.
+TEST(ScalarTransport, BoundedScalarsStayAboveTheFloorAfterAFastFall) {
+  const Mesh m = assemble_mesh({testing::uniform_block(0, 1, 0, 1, 4, 4, {"periodic", "periodic", "periodic", "periodic"})});
+  const auto n = std::size_t(m.n_cells);
+  ScalarTransport x(m, {}, 1e-10);
+  std::vector<double> x0(n, 10.0);
+  x.initialise(x0);
+  const double dt = 0.1;
+  const std::vector<double> phi(std::size_t(m.n_faces()), 0.0), gamma(n, 0.0), Su(n, 0.0), none(n, 0.0);
+  std::vector<double> Sp(n, 0.0);
+  for (std::size_t c = 0; c < n; ++c) Sp[c] = c < n / 2 ? -9.0 / dt : -0.25 / dt;  // Euler: 10 → 1, 10 → 8
+  x.step(dt, false, phi, {}, gamma, Su, Sp);
+  ASSERT_NEAR(x.values()[0], 1.0, 1e-9);
+  ASSERT_NEAR(x.values()[n - 1], 8.0, 1e-9);
+  x.step(dt, true, phi, {}, gamma, Su, none);
+  EXPECT_NEAR(x.values()[0], 1.0, 1e-9);                  // Euler: unchanged without sources
+  EXPECT_NEAR(x.values()[n - 1], (4 * 8.0 - 10) / 3, 1e-9);  // BDF2
 }
 
 }  // namespace
