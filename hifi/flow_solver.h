@@ -49,7 +49,12 @@ enum class ConvectionScheme { kUpwind, kLinearUpwind, kCentral };
 struct FlowSettings {
   double nu_m2ps = 1e-5;  ///< kinematic viscosity
   double dt_s = 1e-3;
-  int correctors = 2;     ///< PISO correctors per step
+  int correctors = 2;     ///< PISO correctors per outer iteration
+  /// PIMPLE outer iterations per step: each re-assembles the momentum equation with the latest
+  /// flux and velocity and runs the PISO correctors again. 1 is PISO. More remove the time lag
+  /// of the convecting flux and the explicit terms (the step then converges to the fully
+  /// implicit BDF2 step), at the cost of that many momentum and pressure solves.
+  int outer_correctors = 1;
   bool momentum_predictor = true;
   /// The convecting flux and the explicit parts of the momentum equation (deferred convection
   /// correction, non-orthogonal and transposed-stress terms) at the new level by extrapolation,

@@ -32,7 +32,7 @@ struct TaylorGreen {
 
 // L2 velocity error at t_end, relative to the analytic field.
 double tgv_error(int n, double dt, double t_end, ConvectionScheme scheme, std::vector<double>* u_out = nullptr,
-                 bool extrapolate = true) {
+                 bool extrapolate = true, int outer_correctors = 1) {
   const double L = 2 * kPi;
   const Mesh m = assemble_mesh({testing::uniform_block(0, L, 0, L, n, n,
                                                        {"periodic", "periodic", "periodic", "periodic"})});
@@ -43,6 +43,7 @@ double tgv_error(int n, double dt, double t_end, ConvectionScheme scheme, std::v
   s.correctors = 3;
   s.convection = scheme;
   s.extrapolate_explicit = extrapolate;
+  s.outer_correctors = outer_correctors;
   s.pressure.tolerance = 1e-10;
   s.pressure_tolerance_nonfinal = 1e-10;
   s.momentum_tolerance = 1e-12;
@@ -119,6 +120,27 @@ TEST(FlowSolver, LaggedExplicitTermsAreFirstOrderInTime) {
   std::printf("TGV time, lagged explicit terms: errors %.3e %.3e, observed order %.3f\n", dist(a), dist(b), order);
   EXPECT_GT(order, 0.7);
   EXPECT_LT(order, 1.5);
+}
+
+// PIMPLE outer iterations take the convecting flux and the explicit terms from the latest
+// iterate: from the same lagged first guess the step converges towards the fully implicit
+// BDF2 step, and second order in time comes back.
+TEST(FlowSolver, OuterCorrectorsRestoreSecondOrderInTime) {
+  const int n = 64;
+  const double T = 1.0;
+  std::vector<double> ref, a, b;
+  tgv_error(n, 0.2 / 16, T, ConvectionScheme::kCentral, &ref);
+  tgv_error(n, 0.05, T, ConvectionScheme::kCentral, &a, false, 3);
+  tgv_error(n, 0.025, T, ConvectionScheme::kCentral, &b, false, 3);
+  auto dist = [&](const std::vector<double>& x) {
+    double s = 0;
+    for (std::size_t i = 0; i < x.size(); ++i) s += (x[i] - ref[i]) * (x[i] - ref[i]);
+    return std::sqrt(s / double(x.size()));
+  };
+  const double order = std::log2(dist(a) / dist(b));
+  std::printf("TGV time, lagged first guess, 3 outer iterations: errors %.3e %.3e, observed order %.3f\n", dist(a),
+              dist(b), order);
+  EXPECT_GT(order, 1.8);
 }
 
 }  // namespace
