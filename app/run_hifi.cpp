@@ -225,7 +225,8 @@ Json run_hifi(Config& config, const fs::path& dir, bool quiet, const Json& param
     hifi::SstInlet inlet{c.turbulence_intensity, c.turbulence_length_scale_m, c.speed_mps};
     sst = std::make_unique<hifi::SstModel>(mesh, c.nu_m2ps, walls, inlet);
   }
-  flow.initialise([&](const Vec&) { return Vec(c.speed_mps, 0); }, [](const Vec&) { return 0.0; });
+  flow.initialise([&](const Vec&) { return Vec(c.speed_mps, c.start_cross_flow * c.speed_mps); },
+                  [](const Vec&) { return 0.0; });
   if (sst) {
     sst->initialise();
     flow.set_eddy_viscosity(sst->nu_t());
@@ -369,7 +370,7 @@ Json run_hifi(Config& config, const fs::path& dir, bool quiet, const Json& param
         100);
   }
   std::vector<double> y_hist;
-  long coupling_iterations = 0;
+  long coupling_iterations = 0, coupled_steps = 0;  // over the coupled steps (not the hold before motion.start_s)
   // the sectional forces on the moving components, N/m
   auto moving_forces = [&] {
     hifi::SectionForces F;
@@ -476,6 +477,7 @@ Json run_hifi(Config& config, const fs::path& dir, bool quiet, const Json& param
       };
       const hifi::CouplingStepSummary cs = hifi::coupled_step(*structure, fs_step, *aitken);
       coupling_iterations += cs.iterations;
+      ++coupled_steps;
       const hifi::Motions m = from_origin(structure->motion());
       const hifi::SectionForces& F = structure->committed_forces_N_per_m();
       motion_row(m, F, cs.iterations, cs.final_residual_m());
@@ -640,7 +642,7 @@ Json run_hifi(Config& config, const fs::path& dir, bool quiet, const Json& param
       const double fn = c.structure.natural_frequency_Hz(1, m_a);
       j["response"]["natural_frequency_Hz"] = fn;
       j["response"]["frequency_ratio"] = f_y / fn;
-      j["response"]["coupling_iterations_per_step"] = double(coupling_iterations) / std::max(1L, steps_done);
+      j["response"]["coupling_iterations_per_step"] = double(coupling_iterations) / double(std::max(1L, coupled_steps));
     }
   }
   if (!failure.empty()) {

@@ -124,6 +124,7 @@ HifiCase HifiCase::from_config(ConfigSection root, const Config& config) {
   c.sst = turb == "sst";
   c.turbulence_intensity = f.number("turbulence_intensity", 0.01, Range::positive());
   c.turbulence_length_scale_m = f.number("turbulence_length_scale_m", 0.1 * c.reference_length_m, Range::positive());
+  c.start_cross_flow = f.number("start_cross_flow", 0.0, Range::between(-0.5, 0.5));
   if (c.grid_type != "o_grid") read_blocks(g, c);
   if (c.grid_type != "blocks") read_o_grid(g, config, c);
 
@@ -193,6 +194,7 @@ HifiCase HifiCase::from_config(ConfigSection root, const Config& config) {
   c.spin_up_s = s.number("spin_up_s", 0.0, Range::non_negative());
   if (c.spin_up_s >= c.end_time_s) s.fail("spin_up_s", "must be below end_time_s (statistics need samples)");
   c.flow.correctors = int(s.integer("correctors", 2, 1, 20));
+  c.flow.outer_correctors = int(s.integer("outer_correctors", 1, 1, 20));
   c.flow.momentum_predictor = s.boolean("momentum_predictor", true);
   c.flow.extrapolate_explicit = s.string("explicit_terms", "extrapolated", {"extrapolated", "lagged"}) == "extrapolated";
   const std::string conv = s.string("convection", "linear_upwind", {"upwind", "linear_upwind", "central"});

@@ -38,6 +38,9 @@ struct HifiCase {
   bool sst = true;                   ///< turbulence = "sst" (else laminar)
   double turbulence_intensity = 0.01;
   double turbulence_length_scale_m = 0.01;
+  /// v = start_cross_flow · U∞ in the initial field (the stream is along +x): an asymmetric
+  /// start, so that shedding from a symmetric body does not wait on round-off to set in.
+  double start_cross_flow = 0;
   // grid: a body-fitted O-grid, or Cartesian blocks joined where their sides coincide
   /// o_grid | blocks | overset (the body's O-grid, its outer side the "overset" patch, over the
   /// Cartesian [[grid.block]] background)

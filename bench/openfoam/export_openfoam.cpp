@@ -156,10 +156,10 @@ int main(int argc, char** argv) {
                   "        relTol %.3g;\n    }\n    pFinal\n    {\n        $p;\n        relTol 0;\n    }\n"
                   "    \"(U|k|omega)(Final)?\"\n    {\n        solver smoothSolver;\n        smoother symGaussSeidel;\n"
                   "        tolerance 1e-8;\n        relTol 0;\n    }\n}\n"
-                  "PIMPLE\n{\n    momentumPredictor %s;\n    nOuterCorrectors 1;\n    nCorrectors %d;\n"
+                  "PIMPLE\n{\n    momentumPredictor %s;\n    nOuterCorrectors %d;\n    nCorrectors %d;\n"
                   "    nNonOrthogonalCorrectors 0;\n}\n",
                   c.flow.pressure.tolerance, c.flow.pressure_tolerance_nonfinal, c.flow.momentum_predictor ? "yes" : "no",
-                  c.flow.correctors);
+                  c.flow.outer_correctors, c.flow.correctors);
     write(out / "system" / "fvSolution", header("dictionary", "fvSolution", "system") + buf);
     std::snprintf(buf, sizeof buf, "transportModel Newtonian;\nnu %.10g;\n", c.nu_m2ps);
     write(out / "constant" / "transportProperties", header("dictionary", "transportProperties", "constant") + buf);
@@ -175,7 +175,9 @@ int main(int argc, char** argv) {
     };
     std::snprintf(buf, sizeof buf, "(%.10g 0 0)", U);
     const std::string Uv = buf;
-    field("U", "volVectorField", "[0 1 -1 0 0 0 0]", Uv, "        type noSlip;\n",
+    std::snprintf(buf, sizeof buf, "(%.10g %.10g 0)", U, c.start_cross_flow * U);  // flow.start_cross_flow
+    const std::string U0 = buf;
+    field("U", "volVectorField", "[0 1 -1 0 0 0 0]", U0, "        type noSlip;\n",
           "        type freestreamVelocity;\n        freestreamValue uniform " + Uv + ";\n");
     field("p", "volScalarField", "[0 2 -2 0 0 0 0]", "0", "        type zeroGradient;\n",
           "        type freestreamPressure;\n        freestreamValue uniform 0;\n");
