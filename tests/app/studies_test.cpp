@@ -61,10 +61,10 @@ namespace {
 
 // Short form of studies/square_cylinder_lyn (Re 21 400, 2D SST): a coarse 64 × 48 O-grid,
 // Δt = 0.05 D/U, 80 D/U with the last 40 averaged (about 5 shedding cycles). Lyn et al. 1995:
-// St 0.132 ± 0.004 and Cd 2.1 (1.9–2.2); the issue's bands Cd 1.9–2.3, St 0.125–0.145; the
-// coarse grid's Cd (measured 2.30, 2.22 now) is allowed 0.1 more, and its St (measured 0.133 with the
-// earlier pressure solver, 0.123 with the K-cycle) 0.01 less: five cycles in a 40 D/U window
-// resolve the frequency to about ±0.01 (the full form gives St 0.129).
+// St 0.132 ± 0.004 and Cd 2.1 (1.9–2.2); the issue's bands Cd 1.9–2.3, St 0.125–0.145. The
+// coarse grid measures Cd 2.172, St 0.1325 (the full form: 2.234, 0.1345); its bands are
+// wider, Cd up to 2.4 and St down to 0.115, because five cycles in a 40 D/U window resolve
+// the frequency to about ±0.01.
 TEST(Studies, SquareCylinderLynShortForm) {
   const Json j = run_case_file(study("square_cylinder_lyn"), out("lyn_short"),
                                {.overrides = {"grid.cells_around=64", "grid.cells_radial=48", "solver.time_step_s=0.05",
@@ -112,10 +112,10 @@ TEST(Studies, SstMakesTurbulenceInTheShearLayersOfAnImpulsiveStart) {
 }
 
 // Short form of studies/square_cylinder_paper (Re 3.1e5, 2D SST): 64 × 48 cells, Δt 0.044
-// D/U, 160 D/U with the last 120 averaged. The full form gives Cd 2.256 against the
-// experiment's 2.26 (issue tolerance 6 %); the coarse grid measured 1.99 (1.93 over the last
-// 40 of 80 D/U), so the short form is held to 15 % of 2.26 (its discretisation error) and to
-// a shedding lift.
+// D/U, 160 D/U with the last 120 averaged. The full form gives Cd 2.228 against the
+// experiment's 2.26 (issue tolerance 6 %); the coarse grid measures 2.121, St 0.132 (before
+// the SST fixes of eaad9be, with k dead around the body: 1.99), so the short form is held to
+// 10 % of 2.26 (its discretisation error) and to a shedding lift.
 TEST(Studies, SquareCylinderPaperShortForm) {
   const Json j = run_case_file(study("square_cylinder_paper"), out("sq_paper_short"),
                                {.overrides = {"grid.cells_around=64", "grid.cells_radial=48", "solver.time_step_s=6e-6",
@@ -123,10 +123,10 @@ TEST(Studies, SquareCylinderPaperShortForm) {
                                               "output.fields_every=0", "output.checkpoint_every=0"},
                                 .quiet = true});
   const Json& f = j["forces"]["body"];
-  EXPECT_NEAR(f["cd_mean"].get<double>(), 2.26, 0.15 * 2.26);
+  EXPECT_NEAR(f["cd_mean"].get<double>(), 2.26, 0.10 * 2.26);
   EXPECT_GT(f["cl_rms"].get<double>(), 0.5);
-  EXPECT_GT(f["strouhal"].get<double>(), 0.1);
-  EXPECT_LT(f["strouhal"].get<double>(), 0.2);
+  EXPECT_GT(f["strouhal"].get<double>(), 0.11);
+  EXPECT_LT(f["strouhal"].get<double>(), 0.16);
 }
 
 }  // namespace
