@@ -5,7 +5,9 @@
 //   ∇·u = 0
 //
 // Per step: the momentum matrix a_P u_P + Σ a_N u_N = b_P is assembled with the convecting
-// flux extrapolated to the new time level (2φⁿ − φⁿ⁻¹, keeping second order in time),
+// flux extrapolated to the new time level (2φⁿ − φⁿ⁻¹, keeping second order in time; or
+// lagged at φⁿ, FlowSettings::extrapolate_explicit; PIMPLE outer iterations re-assemble it
+// with the latest iterate, FlowSettings::outer_correctors),
 // upwind implicit convection with a deferred correction to linear-upwind or central,
 // over-relaxed implicit diffusion with an explicit non-orthogonal correction. The optional
 // predictor solves it with the old pressure gradient. Each PISO corrector then forms
