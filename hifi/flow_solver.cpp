@@ -528,7 +528,6 @@ StepReport FlowSolver::step() {
   StepReport rep;
   const auto n = std::size_t(mesh_.n_cells);
   const double dt = s_.dt_s;
-  const bool bdf2 = steps_ > 0;
   // shift time levels
   u00_.swap(u0_);
   v00_.swap(v0_);
@@ -553,193 +552,11 @@ StepReport FlowSolver::step() {
   bface_coef.assign(bphi_.size(), 0.0);
   FaceMatrix& A = work_A_;
   if (A.diag.size() != n) A.resize(mesh_);
-  std::vector<Vec>& gp = grad_p_;
   const int n_outer = std::max(1, s_.outer_correctors);
   for (int outer = 0; outer < n_outer; ++outer) {
-    const bool final_outer = outer + 1 == n_outer;
-    // The first outer iteration takes the convecting flux and the explicit parts of the
-    // momentum equation (deferred convection correction, non-orthogonal and transposed-stress
-    // terms) extrapolated to the new level, 2Xⁿ − Xⁿ⁻¹, or lagged at Xⁿ as OpenFOAM's PISO
-    // (FlowSettings::extrapolate_explicit). Further outer iterations (PIMPLE) take them from
-    // the iterate Xⁿ⁺¹,ᵏ: converged, that is the fully implicit BDF2 step, second order in time
-    // whatever the first guess.
-    const bool extrapolate = outer == 0 && bdf2 && s_.extrapolate_explicit;
-    if (outer > 0) update_gradients();
-    if (extrapolate) {
-      parallel_for(std::size_t(0), n, [&](std::size_t c) {
-        u_[c] = 2 * u0_[c] - u00_[c];
-        v_[c] = 2 * v0_[c] - v00_[c];
-      });
-      update_gradients();
-    }
-    // convecting flux at the new level
-    std::vector<double>& phi_conv = work_phi_conv_;
-    phi_conv.resize(phi_.size());
-    for (std::size_t f = 0; f < phi_.size(); ++f) phi_conv[f] = extrapolate ? 2 * phi0_[f] - phi00_[f] : phi_[f];
-    if (!mesh_phi_.empty())
-      for (std::size_t f = 0; f < phi_.size(); ++f) phi_conv[f] -= mesh_phi_[f];
-    std::vector<double>& bphi_conv = work_bphi_conv_;
-    bphi_conv = bphi_;
-    if (extrapolate)
-      for (std::size_t k = 0; k < bphi_.size(); ++k) bphi_conv[k] = 2 * bphi0_[k] - bphi00_[k];
-    for (std::size_t k = 0; k < bphi_.size(); ++k) {
-      if (!bmesh_phi_.empty()) bphi_conv[k] -= bmesh_phi_[k];
-      // no flow through walls and overset sides relative to their grid
-      if (bfaces_[k].kind == FlowBoundary::Kind::kWall || bfaces_[k].kind == FlowBoundary::Kind::kOverset) bphi_conv[k] = 0;
-    }
-    bphi_.swap(bphi_conv);  // assemble_momentum reads bphi_ as the convecting boundary flux
-    assemble_momentum(phi_conv);
-    bphi_.swap(bphi_conv);
-    M_.diag = aP_;
-    rows_.gather(aN_owner_, aN_neigh_, M_);
-
-    if (s_.momentum_predictor) {
-      pressure_gradient(gp);
-      std::vector<double>&su = work_hu_, &sv = work_hv_;
-      su.resize(n);
-      sv.resize(n);
-      for (std::size_t c = 0; c < n; ++c) {
-        su[c] = bu_[c] - mesh_.V[c] * gp[c].x();
-        sv[c] = bv_[c] - mesh_.V[c] * gp[c].y();
-      }
-      solve_momentum(su, sv, rep.momentum_sweeps);
-    }
-
-    for (int corr = 0; corr < s_.correctors; ++corr) {
-      const bool final_corr = final_outer && corr + 1 == s_.correctors;
-      // HbyA = (b − Σ a_N u_N) / a_P
-      parallel_for(std::size_t(0), n, [&](std::size_t c) {
-        double su = bu_[c], sv = bv_[c];
-        for (int k = M_.row_start[c]; k < M_.row_start[c + 1]; ++k) {
-          const auto o = std::size_t(M_.col[std::size_t(k)]);
-          su -= M_.val[std::size_t(k)] * u_[o];
-          sv -= M_.val[std::size_t(k)] * v_[o];
-        }
-        hu[c] = su / aP_[c];
-        hv[c] = sv / aP_[c];
-        rAU[c] = mesh_.V[c] / aP_[c];
-      });
-      if (overset_) {
-        // A receptor's own (face-based) momentum row is not a balance of its cell: faces to
-        // holes and overset sides are missing. Its H/a_P and V/a_P come from its donors, so
-        // the flux through a face between a field cell and a receptor is that of the donor grid.
-        overset_->interpolate(hu);
-        overset_->interpolate(hv);
-        overset_->interpolate(rAU);
-      }
-      // Rhie–Chow flux with the time-step-consistent correction
-      parallel_for(std::size_t(0), phi_.size(), [&](std::size_t f) {
-        const auto P = std::size_t(mesh_.owner[f]), N = std::size_t(mesh_.neighbour[f]);
-        const double w = mesh_.w[f];
-        const Vec& S = mesh_.Sf[f];
-        const double rAUf = w * rAU[P] + (1 - w) * rAU[N];
-        double flux = (w * hu[P] + (1 - w) * hu[N]) * S.x() + (w * hv[P] + (1 - w) * hv[N]) * S.y();
-        const double c_old = bdf2 ? 2.0 : 1.0, c_old2 = bdf2 ? -0.5 : 0.0;
-        const double u_old_f = c_old * (w * u0_[P] + (1 - w) * u0_[N]) + c_old2 * (w * u00_[P] + (1 - w) * u00_[N]);
-        const double v_old_f = c_old * (w * v0_[P] + (1 - w) * v0_[N]) + c_old2 * (w * v00_[P] + (1 - w) * v00_[N]);
-        flux += rAUf / dt * ((c_old * phi0_[f] + c_old2 * phi00_[f]) - (u_old_f * S.x() + v_old_f * S.y()));
-        phi_star[f] = flux;
-        face_coef[f] = rAUf * S.squaredNorm() / S.dot(mesh_.d[f]);
-      });
-      for (std::size_t k = 0; k < bfaces_.size(); ++k) {
-        const auto& b = bfaces_[k];
-        const auto P = std::size_t(b.cell);
-        switch (b.kind) {
-          case FlowBoundary::Kind::kVelocityInlet: bphi_star[k] = b.U.dot(b.Sf); break;
-          case FlowBoundary::Kind::kWall: bphi_star[k] = b.U.dot(b.Sf); break;  // a moving wall's grid flux
-          case FlowBoundary::Kind::kSlipWall:
-          case FlowBoundary::Kind::kOverset: bphi_star[k] = 0; break;
-          default:
-            bphi_star[k] = hu[P] * b.Sf.x() + hv[P] * b.Sf.y();
-            bface_coef[k] = rAU[P] * b.Sf.norm() / b.d;
-        }
-      }
-      // −∇·(rAU ∇p) = −∇·φ*  (SPD form)
-      parallel_for(std::size_t(0), phi_.size(), [&](std::size_t f) { A.off[f] = -face_coef[f]; });
-      parallel_for(std::size_t(0), n, [&](std::size_t c) {
-        double d = 0, r = 0;
-        for (int k = rows_.row_start[c]; k < rows_.row_start[c + 1]; ++k) {
-          const auto f = std::size_t(rows_.face[std::size_t(k)]);
-          d += face_coef[f];
-          r += rows_.owner_side[std::size_t(k)] ? -phi_star[f] : phi_star[f];
-        }
-        A.diag[c] = d;
-        rhs[c] = r;
-      });
-      for (std::size_t k = 0; k < bfaces_.size(); ++k) {
-        const auto P = std::size_t(bfaces_[k].cell);
-        rhs[P] -= bphi_star[k];
-        if (bfaces_[k].kind == FlowBoundary::Kind::kPressureOutlet) {
-          A.diag[P] += bface_coef[k];
-          rhs[P] += bface_coef[k] * bfaces_[k].p;
-        }
-      }
-      if (!has_fixed_p && !overset_) {
-        // pin cell 0 to its current value, keeping the matrix symmetric
-        const double p_ref = p_[0];
-        for (const auto& [f, sign] : cell_faces_[0]) {
-          const auto fi = std::size_t(f);
-          const std::size_t o = sign > 0 ? std::size_t(mesh_.neighbour[fi]) : std::size_t(mesh_.owner[fi]);
-          rhs[o] -= A.off[fi] * p_ref;
-          A.off[fi] = 0;
-        }
-        A.diag[0] = 1;
-        rhs[0] = p_ref;
-      }
-      const double ptol = final_corr ? s_.pressure.tolerance : s_.pressure_tolerance_nonfinal;
-      LinearSolveReport lr;
-      if (!overset_) {
-        lr = psolver_->solve(A, rhs, p_, ptol);
-      } else {
-        // Field rows keep their couplings to receptors (implicit overset); receptor rows are
-        // p_r − Σ w p_d = 0, hole rows p_h = 0 (set_overset). The preconditioner is the
-        // symmetric matrix of the field rows with those couplings dropped: each component grid
-        // with Dirichlet values at its fringe, the additive-Schwarz picture of the overset system.
-        const OversetAssembly& a = *overset_;
-        FaceMatrix& S = work_A_sym_;
-        S = A;
-        for (std::size_t f = 0; f < phi_.size(); ++f)
-          if (a.type[std::size_t(mesh_.owner[f])] != CellType::field || a.type[std::size_t(mesh_.neighbour[f])] != CellType::field)
-            S.off[f] = 0;
-        for (std::size_t c = 0; c < n; ++c)
-          if (a.type[c] != CellType::field) {
-            S.diag[c] = 1;
-            rhs[c] = receptor_of_[c] >= 0 ? 0.0 : p_[c];
-          }
-        CsrMatrix& Ap = work_p_csr_;
-        if (Ap.n != int(n)) Ap = rows_.matrix();
-        Ap.diag = A.diag;
-        rows_.gather(A.off, A.off, Ap);
-        const CsrMatrix Ao = with_overset_rows(Ap, *overset_);
-        lr = psolver_->solve_nonsymmetric(Ao, S, rhs, p_, ptol);
-        if (!mass_components_.empty()) {
-          // The matrix is the same for all correctors of a step: its responses once per step.
-          const LinearSolveReport lq = correct_fringe_mass(Ao, S, phi_star, face_coef, corr == 0, final_corr, rep);
-          rep.pressure_iterations += lq.iterations;
-        }
-      }
-      rep.pressure_iterations += lr.iterations;
-      rep.pressure_residual = lr.final_residual;
-      if (final_corr) rep.pressure_converged = lr.converged;
-      // conservative flux and cell velocity corrections
-      parallel_for(std::size_t(0), phi_.size(), [&](std::size_t f) {
-        const auto P = std::size_t(mesh_.owner[f]), N = std::size_t(mesh_.neighbour[f]);
-        phi_[f] = phi_star[f] - face_coef[f] * (p_[N] - p_[P]);
-      });
-      for (std::size_t k = 0; k < bfaces_.size(); ++k) {
-        const auto& b = bfaces_[k];
-        bphi_[k] = b.kind == FlowBoundary::Kind::kPressureOutlet
-                       ? bphi_star[k] - bface_coef[k] * (b.p - p_[std::size_t(b.cell)])
-                       : bphi_star[k];
-      }
-      pressure_gradient(gp);
-      parallel_for(std::size_t(0), n, [&](std::size_t c) {
-        if (overset_ && overset_->type[c] == CellType::hole) return;
-        u_[c] = hu[c] - rAU[c] * gp[c].x();
-        v_[c] = hv[c] - rAU[c] * gp[c].y();
-      });
-      apply_overset_to_velocity();
-    }
+    predict_momentum(outer == 0, rep);
+    for (int corr = 0; corr < s_.correctors; ++corr)
+      piso_corrector(corr == 0, outer + 1 == n_outer && corr + 1 == s_.correctors, has_fixed_p, rep);
   }
   if (!mesh_phi_.empty()) {
     rel_phi_.resize(phi_.size());
@@ -792,6 +609,203 @@ StepReport FlowSolver::step() {
   }
   rep.cells_changed_type = changed_type_;
   return rep;
+}
+
+void FlowSolver::predict_momentum(bool first_outer, StepReport& rep) {
+  const auto n = std::size_t(mesh_.n_cells);
+  // The first outer iteration takes the convecting flux and the explicit parts of the
+  // momentum equation (deferred convection correction, non-orthogonal and transposed-stress
+  // terms) extrapolated to the new level, 2Xⁿ − Xⁿ⁻¹, or lagged at Xⁿ as OpenFOAM's PISO
+  // (FlowSettings::extrapolate_explicit). Further outer iterations (PIMPLE) take them from
+  // the iterate Xⁿ⁺¹,ᵏ: converged, that is the fully implicit BDF2 step, second order in time
+  // whatever the first guess.
+  const bool extrapolate = first_outer && steps_ > 0 && s_.extrapolate_explicit;
+  if (!first_outer) update_gradients();
+  if (extrapolate) {
+    parallel_for(std::size_t(0), n, [&](std::size_t c) {
+      u_[c] = 2 * u0_[c] - u00_[c];
+      v_[c] = 2 * v0_[c] - v00_[c];
+    });
+    update_gradients();
+  }
+  // convecting flux at the new level
+  std::vector<double>& phi_conv = work_phi_conv_;
+  phi_conv.resize(phi_.size());
+  for (std::size_t f = 0; f < phi_.size(); ++f) phi_conv[f] = extrapolate ? 2 * phi0_[f] - phi00_[f] : phi_[f];
+  if (!mesh_phi_.empty())
+    for (std::size_t f = 0; f < phi_.size(); ++f) phi_conv[f] -= mesh_phi_[f];
+  std::vector<double>& bphi_conv = work_bphi_conv_;
+  bphi_conv = bphi_;
+  if (extrapolate)
+    for (std::size_t k = 0; k < bphi_.size(); ++k) bphi_conv[k] = 2 * bphi0_[k] - bphi00_[k];
+  for (std::size_t k = 0; k < bphi_.size(); ++k) {
+    if (!bmesh_phi_.empty()) bphi_conv[k] -= bmesh_phi_[k];
+    // no flow through walls and overset sides relative to their grid
+    if (bfaces_[k].kind == FlowBoundary::Kind::kWall || bfaces_[k].kind == FlowBoundary::Kind::kOverset) bphi_conv[k] = 0;
+  }
+  bphi_.swap(bphi_conv);  // assemble_momentum reads bphi_ as the convecting boundary flux
+  assemble_momentum(phi_conv);
+  bphi_.swap(bphi_conv);
+  M_.diag = aP_;
+  rows_.gather(aN_owner_, aN_neigh_, M_);
+
+  if (s_.momentum_predictor) {
+    std::vector<Vec>& gp = grad_p_;
+    pressure_gradient(gp);
+    std::vector<double>&su = work_hu_, &sv = work_hv_;
+    su.resize(n);
+    sv.resize(n);
+    for (std::size_t c = 0; c < n; ++c) {
+      su[c] = bu_[c] - mesh_.V[c] * gp[c].x();
+      sv[c] = bv_[c] - mesh_.V[c] * gp[c].y();
+    }
+    solve_momentum(su, sv, rep.momentum_sweeps);
+  }
+
+}
+
+void FlowSolver::piso_corrector(bool first_corr, bool final_corr, bool has_fixed_p, StepReport& rep) {
+  const auto n = std::size_t(mesh_.n_cells);
+  const double dt = s_.dt_s;
+  const bool bdf2 = steps_ > 0;
+  std::vector<double>&rAU = work_rAU_, &hu = work_hu_, &hv = work_hv_, &phi_star = work_phi_star_,
+                      &bphi_star = work_bphi_star_, &rhs = work_rhs_, &face_coef = work_face_coef_,
+                      &bface_coef = work_bface_coef_;
+  FaceMatrix& A = work_A_;
+  std::vector<Vec>& gp = grad_p_;
+  // HbyA = (b − Σ a_N u_N) / a_P
+  parallel_for(std::size_t(0), n, [&](std::size_t c) {
+    double su = bu_[c], sv = bv_[c];
+    for (int k = M_.row_start[c]; k < M_.row_start[c + 1]; ++k) {
+      const auto o = std::size_t(M_.col[std::size_t(k)]);
+      su -= M_.val[std::size_t(k)] * u_[o];
+      sv -= M_.val[std::size_t(k)] * v_[o];
+    }
+    hu[c] = su / aP_[c];
+    hv[c] = sv / aP_[c];
+    rAU[c] = mesh_.V[c] / aP_[c];
+  });
+  if (overset_) {
+    // A receptor's own (face-based) momentum row is not a balance of its cell: faces to
+    // holes and overset sides are missing. Its H/a_P and V/a_P come from its donors, so
+    // the flux through a face between a field cell and a receptor is that of the donor grid.
+    overset_->interpolate(hu);
+    overset_->interpolate(hv);
+    overset_->interpolate(rAU);
+  }
+  // Rhie–Chow flux with the time-step-consistent correction
+  parallel_for(std::size_t(0), phi_.size(), [&](std::size_t f) {
+    const auto P = std::size_t(mesh_.owner[f]), N = std::size_t(mesh_.neighbour[f]);
+    const double w = mesh_.w[f];
+    const Vec& S = mesh_.Sf[f];
+    const double rAUf = w * rAU[P] + (1 - w) * rAU[N];
+    double flux = (w * hu[P] + (1 - w) * hu[N]) * S.x() + (w * hv[P] + (1 - w) * hv[N]) * S.y();
+    const double c_old = bdf2 ? 2.0 : 1.0, c_old2 = bdf2 ? -0.5 : 0.0;
+    const double u_old_f = c_old * (w * u0_[P] + (1 - w) * u0_[N]) + c_old2 * (w * u00_[P] + (1 - w) * u00_[N]);
+    const double v_old_f = c_old * (w * v0_[P] + (1 - w) * v0_[N]) + c_old2 * (w * v00_[P] + (1 - w) * v00_[N]);
+    flux += rAUf / dt * ((c_old * phi0_[f] + c_old2 * phi00_[f]) - (u_old_f * S.x() + v_old_f * S.y()));
+    phi_star[f] = flux;
+    face_coef[f] = rAUf * S.squaredNorm() / S.dot(mesh_.d[f]);
+  });
+  for (std::size_t k = 0; k < bfaces_.size(); ++k) {
+    const auto& b = bfaces_[k];
+    const auto P = std::size_t(b.cell);
+    switch (b.kind) {
+      case FlowBoundary::Kind::kVelocityInlet: bphi_star[k] = b.U.dot(b.Sf); break;
+      case FlowBoundary::Kind::kWall: bphi_star[k] = b.U.dot(b.Sf); break;  // a moving wall's grid flux
+      case FlowBoundary::Kind::kSlipWall:
+      case FlowBoundary::Kind::kOverset: bphi_star[k] = 0; break;
+      default:
+        bphi_star[k] = hu[P] * b.Sf.x() + hv[P] * b.Sf.y();
+        bface_coef[k] = rAU[P] * b.Sf.norm() / b.d;
+    }
+  }
+  // −∇·(rAU ∇p) = −∇·φ*  (SPD form)
+  parallel_for(std::size_t(0), phi_.size(), [&](std::size_t f) { A.off[f] = -face_coef[f]; });
+  parallel_for(std::size_t(0), n, [&](std::size_t c) {
+    double d = 0, r = 0;
+    for (int k = rows_.row_start[c]; k < rows_.row_start[c + 1]; ++k) {
+      const auto f = std::size_t(rows_.face[std::size_t(k)]);
+      d += face_coef[f];
+      r += rows_.owner_side[std::size_t(k)] ? -phi_star[f] : phi_star[f];
+    }
+    A.diag[c] = d;
+    rhs[c] = r;
+  });
+  for (std::size_t k = 0; k < bfaces_.size(); ++k) {
+    const auto P = std::size_t(bfaces_[k].cell);
+    rhs[P] -= bphi_star[k];
+    if (bfaces_[k].kind == FlowBoundary::Kind::kPressureOutlet) {
+      A.diag[P] += bface_coef[k];
+      rhs[P] += bface_coef[k] * bfaces_[k].p;
+    }
+  }
+  if (!has_fixed_p && !overset_) {
+    // pin cell 0 to its current value, keeping the matrix symmetric
+    const double p_ref = p_[0];
+    for (const auto& [f, sign] : cell_faces_[0]) {
+      const auto fi = std::size_t(f);
+      const std::size_t o = sign > 0 ? std::size_t(mesh_.neighbour[fi]) : std::size_t(mesh_.owner[fi]);
+      rhs[o] -= A.off[fi] * p_ref;
+      A.off[fi] = 0;
+    }
+    A.diag[0] = 1;
+    rhs[0] = p_ref;
+  }
+  const double ptol = final_corr ? s_.pressure.tolerance : s_.pressure_tolerance_nonfinal;
+  LinearSolveReport lr;
+  if (!overset_) {
+    lr = psolver_->solve(A, rhs, p_, ptol);
+  } else {
+    // Field rows keep their couplings to receptors (implicit overset); receptor rows are
+    // p_r − Σ w p_d = 0, hole rows p_h = 0 (set_overset). The preconditioner is the
+    // symmetric matrix of the field rows with those couplings dropped: each component grid
+    // with Dirichlet values at its fringe, the additive-Schwarz picture of the overset system.
+    const OversetAssembly& a = *overset_;
+    FaceMatrix& S = work_A_sym_;
+    S = A;
+    for (std::size_t f = 0; f < phi_.size(); ++f)
+      if (a.type[std::size_t(mesh_.owner[f])] != CellType::field || a.type[std::size_t(mesh_.neighbour[f])] != CellType::field)
+        S.off[f] = 0;
+    for (std::size_t c = 0; c < n; ++c)
+      if (a.type[c] != CellType::field) {
+        S.diag[c] = 1;
+        rhs[c] = receptor_of_[c] >= 0 ? 0.0 : p_[c];
+      }
+    CsrMatrix& Ap = work_p_csr_;
+    if (Ap.n != int(n)) Ap = rows_.matrix();
+    Ap.diag = A.diag;
+    rows_.gather(A.off, A.off, Ap);
+    const CsrMatrix Ao = with_overset_rows(Ap, *overset_);
+    lr = psolver_->solve_nonsymmetric(Ao, S, rhs, p_, ptol);
+    if (!mass_components_.empty()) {
+      // The matrix is the same for all correctors of an outer iteration: its responses once per
+    // outer iteration.
+      const LinearSolveReport lq = correct_fringe_mass(Ao, S, phi_star, face_coef, first_corr, final_corr, rep);
+      rep.pressure_iterations += lq.iterations;
+    }
+  }
+  rep.pressure_iterations += lr.iterations;
+  rep.pressure_residual = lr.final_residual;
+  if (final_corr) rep.pressure_converged = lr.converged;
+  // conservative flux and cell velocity corrections
+  parallel_for(std::size_t(0), phi_.size(), [&](std::size_t f) {
+    const auto P = std::size_t(mesh_.owner[f]), N = std::size_t(mesh_.neighbour[f]);
+    phi_[f] = phi_star[f] - face_coef[f] * (p_[N] - p_[P]);
+  });
+  for (std::size_t k = 0; k < bfaces_.size(); ++k) {
+    const auto& b = bfaces_[k];
+    bphi_[k] = b.kind == FlowBoundary::Kind::kPressureOutlet
+                   ? bphi_star[k] - bface_coef[k] * (b.p - p_[std::size_t(b.cell)])
+                   : bphi_star[k];
+  }
+  pressure_gradient(gp);
+  parallel_for(std::size_t(0), n, [&](std::size_t c) {
+    if (overset_ && overset_->type[c] == CellType::hole) return;
+    u_[c] = hu[c] - rAU[c] * gp[c].x();
+    v_[c] = hv[c] - rAU[c] * gp[c].y();
+  });
+  apply_overset_to_velocity();
 }
 
 }  // namespace panto::hifi

@@ -152,6 +152,14 @@ class FlowSolver {
   void build_boundary_faces();
   void update_gradients();
   void assemble_momentum(const std::vector<double>& phi_conv);
+  /// One outer iteration's momentum equation: its convecting flux and explicit terms
+  /// (extrapolated or lagged on the first outer iteration, the latest iterate on the others),
+  /// the assembly, and the predictor solve with the old pressure gradient.
+  void predict_momentum(bool first_outer, StepReport& rep);
+  /// One PISO corrector: HbyA, the Rhie–Chow flux, the pressure solve (and the fringe mass
+  /// correction), and the conservative flux and velocity corrections. `first_corr`: the first
+  /// of its outer iteration (the matrix is new); `final_corr`: the last of the step.
+  void piso_corrector(bool first_corr, bool final_corr, bool has_fixed_p, StepReport& rep);
   /// Solves the momentum matrix for u and v together (one matrix, two right-hand sides).
   void solve_momentum(const std::vector<double>& su, const std::vector<double>& sv, int& sweeps);
   void pressure_gradient(std::vector<Eigen::Vector2d>& g);

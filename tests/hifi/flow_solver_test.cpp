@@ -30,6 +30,13 @@ struct TaylorGreen {
   }
 };
 
+// RMS over cells of x − ref: the time error of a run against a Δt/16 run on the same grid.
+double rms_distance(const std::vector<double>& x, const std::vector<double>& ref) {
+  double s = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) s += (x[i] - ref[i]) * (x[i] - ref[i]);
+  return std::sqrt(s / double(x.size()));
+}
+
 // L2 velocity error at t_end, relative to the analytic field.
 double tgv_error(int n, double dt, double t_end, ConvectionScheme scheme, std::vector<double>* u_out = nullptr,
                  bool extrapolate = true, int outer_correctors = 1) {
@@ -89,11 +96,7 @@ TEST(FlowSolver, TaylorGreenSecondOrderInTime) {
   tgv_error(n, 0.2, T, ConvectionScheme::kCentral, &a);
   tgv_error(n, 0.1, T, ConvectionScheme::kCentral, &b);
   tgv_error(n, 0.05, T, ConvectionScheme::kCentral, &c);
-  auto dist = [&](const std::vector<double>& x) {
-    double s = 0;
-    for (std::size_t i = 0; i < x.size(); ++i) s += (x[i] - ref[i]) * (x[i] - ref[i]);
-    return std::sqrt(s / double(x.size()));
-  };
+  auto dist = [&](const std::vector<double>& x) { return rms_distance(x, ref); };
   const double ea = dist(a), eb = dist(b), ec = dist(c);
   std::printf("TGV time: errors %.3e %.3e %.3e, observed orders %.3f %.3f\n", ea, eb, ec,
               std::log2(ea / eb), std::log2(eb / ec));
@@ -111,11 +114,7 @@ TEST(FlowSolver, LaggedExplicitTermsAreFirstOrderInTime) {
   tgv_error(n, 0.2 / 16, T, ConvectionScheme::kCentral, &ref);
   tgv_error(n, 0.05, T, ConvectionScheme::kCentral, &a, false);
   tgv_error(n, 0.025, T, ConvectionScheme::kCentral, &b, false);
-  auto dist = [&](const std::vector<double>& x) {
-    double s = 0;
-    for (std::size_t i = 0; i < x.size(); ++i) s += (x[i] - ref[i]) * (x[i] - ref[i]);
-    return std::sqrt(s / double(x.size()));
-  };
+  auto dist = [&](const std::vector<double>& x) { return rms_distance(x, ref); };
   const double order = std::log2(dist(a) / dist(b));
   std::printf("TGV time, lagged explicit terms: errors %.3e %.3e, observed order %.3f\n", dist(a), dist(b), order);
   EXPECT_GT(order, 0.7);
@@ -132,11 +131,7 @@ TEST(FlowSolver, OuterCorrectorsRestoreSecondOrderInTime) {
   tgv_error(n, 0.2 / 16, T, ConvectionScheme::kCentral, &ref);
   tgv_error(n, 0.05, T, ConvectionScheme::kCentral, &a, false, 3);
   tgv_error(n, 0.025, T, ConvectionScheme::kCentral, &b, false, 3);
-  auto dist = [&](const std::vector<double>& x) {
-    double s = 0;
-    for (std::size_t i = 0; i < x.size(); ++i) s += (x[i] - ref[i]) * (x[i] - ref[i]);
-    return std::sqrt(s / double(x.size()));
-  };
+  auto dist = [&](const std::vector<double>& x) { return rms_distance(x, ref); };
   const double order = std::log2(dist(a) / dist(b));
   std::printf("TGV time, lagged first guess, 3 outer iterations: errors %.3e %.3e, observed order %.3f\n", dist(a),
               dist(b), order);
