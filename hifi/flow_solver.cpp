@@ -12,6 +12,12 @@
 
 namespace panto::hifi {
 
+namespace {
+// κ of OversetCoarseOperator: each receptor tied to its donors as strongly as to its own grid.
+// (1, 2, 4 and 0.25–1 measured on the heaving Re-100 cylinder: 1 took the fewest iterations.)
+constexpr double kOversetLinkFactor = 1.0;
+}  // namespace
+
 using Vec = Eigen::Vector2d;
 
 struct FlowSolver::BoundaryFace {
@@ -61,10 +67,13 @@ void FlowSolver::set_overset(const OversetAssembly* a) {
   }
   PANTO_CHECK(a->type.size() == n, "overset assembly of another mesh");
   for (std::size_t k = 0; k < a->receptor.size(); ++k) receptor_of_[std::size_t(a->receptor[k])] = int(k);
+  overset_coarse_.build(mesh_, *a);
+  overset_coarse_.fill_geometric(mesh_, kOversetLinkFactor);
+  psolver_->set_overset_operator(overset_coarse_.matrix());
   // Holes hold zero. Their rows are identity rows x_h = b_h of the momentum and pressure
   // systems, so a value kept there counts in the norm of the right-hand side that the
   // solvers' relative tolerances refer to: the frozen pressures of the holes outweighed the
-  // divergence of the field cells, and a non-final PISO corrector stopped after one BiCGStab
+  // divergence of the field cells, and a non-final PISO corrector stopped after one Krylov
   // iteration. On a moving grid the unconverged pressure came back as a step-to-step (2Δt)
   // oscillation of the wall pressure (docs/overset.md). Hole velocities also drifted, being
   // extrapolated 2uⁿ − uⁿ⁻¹ every step.
@@ -127,7 +136,7 @@ void FlowSolver::fringe_defect(const std::vector<double>& phi, std::vector<doubl
   }
 }
 
-LinearSolveReport FlowSolver::correct_fringe_mass(const CsrMatrix& Ao, const FaceMatrix& S,
+LinearSolveReport FlowSolver::correct_fringe_mass(const CsrMatrix& Ao, const CsrMatrix& S,
                                                   const std::vector<double>& phi_star,
                                                   const std::vector<double>& face_coef, bool new_matrix,
                                                   bool final_corr, StepReport& rep) {
@@ -154,8 +163,11 @@ LinearSolveReport FlowSolver::correct_fringe_mass(const CsrMatrix& Ao, const Fac
     std::vector<double> e(n);
     for (std::size_t j = 0; j < m; ++j) {
       std::fill(e.begin(), e.end(), 0.0);
-      for (int r : overset_->receptor)
-        if (overset_->component[std::size_t(r)] == mass_components_[j]) e[std::size_t(r)] = 1;
+      const auto& scale = overset_coarse_.receptor_scale();  // the receptor rows are scaled
+      for (std::size_t k = 0; k < overset_->receptor.size(); ++k) {
+        const auto r = std::size_t(overset_->receptor[k]);
+        if (overset_->component[r] == mass_components_[j]) e[r] = scale[k];
+      }
       auto& q = fringe_response_[j];
       if (q.size() != n) q.assign(n, 0.0);
       const LinearSolveReport lq = psolver_->solve_nonsymmetric(Ao, S, e, q, s_.pressure.tolerance);
@@ -786,25 +798,19 @@ void FlowSolver::piso_corrector(bool first_corr, bool final_corr, bool has_fixed
     lr = psolver_->solve(A, rhs, p_, ptol);
   } else {
     // Field rows keep their couplings to receptors (implicit overset); receptor rows are
-    // p_r − Σ w p_d = 0, hole rows p_h = 0 (set_overset). The preconditioner is the
-    // symmetric matrix of the field rows with those couplings dropped: each component grid
-    // with Dirichlet values at its fringe, the additive-Schwarz picture of the overset system.
+    // p_r − Σ w p_d = 0, hole rows p_h = 0 (set_overset). The multigrid's coarse levels come
+    // from the symmetric stand-in of OversetCoarseOperator with this matrix's values.
     const OversetAssembly& a = *overset_;
-    FaceMatrix& S = work_A_sym_;
-    S = A;
-    for (std::size_t f = 0; f < phi_.size(); ++f)
-      if (a.type[std::size_t(mesh_.owner[f])] != CellType::field || a.type[std::size_t(mesh_.neighbour[f])] != CellType::field)
-        S.off[f] = 0;
     for (std::size_t c = 0; c < n; ++c)
-      if (a.type[c] != CellType::field) {
-        S.diag[c] = 1;
-        rhs[c] = receptor_of_[c] >= 0 ? 0.0 : p_[c];
-      }
+      if (a.type[c] != CellType::field) rhs[c] = receptor_of_[c] >= 0 ? 0.0 : p_[c];
+    overset_coarse_.fill(A.off, A.diag, kOversetLinkFactor);
+    const CsrMatrix& S = overset_coarse_.matrix();
     CsrMatrix& Ap = work_p_csr_;
     if (Ap.n != int(n)) Ap = rows_.matrix();
     Ap.diag = A.diag;
     rows_.gather(A.off, A.off, Ap);
-    const CsrMatrix Ao = with_overset_rows(Ap, *overset_);
+    CsrMatrix Ao = with_overset_rows(Ap, *overset_);
+    overset_coarse_.scale_receptor_rows(Ao);
     lr = psolver_->solve_nonsymmetric(Ao, S, rhs, p_, ptol);
     if (!mass_components_.empty()) {
       // The matrix is the same for all correctors of an outer iteration: its responses once per

@@ -197,7 +197,7 @@ class FlowSolver {
   int changed_type_ = 0;
   void apply_overset_to_velocity();
   void fringe_defect(const std::vector<double>& phi, std::vector<double>& defect, std::vector<double>& magnitude) const;
-  LinearSolveReport correct_fringe_mass(const CsrMatrix& Ao, const FaceMatrix& S, const std::vector<double>& phi_star,
+  LinearSolveReport correct_fringe_mass(const CsrMatrix& Ao, const CsrMatrix& S, const std::vector<double>& phi_star,
                                         const std::vector<double>& face_coef, bool new_matrix, bool final_corr,
                                         StepReport& rep);
   struct FringeFace {
@@ -214,7 +214,8 @@ class FlowSolver {
   // work arrays of a step, kept to avoid allocating (and page-faulting) them every step
   std::vector<double> work_phi_conv_, work_bphi_conv_, work_rAU_, work_hu_, work_hv_, work_phi_star_, work_bphi_star_,
       work_rhs_, work_face_coef_, work_bface_coef_;
-  FaceMatrix work_A_, work_A_sym_;
+  FaceMatrix work_A_;
+  OversetCoarseOperator overset_coarse_;  ///< the pressure multigrid's stand-in, per assembly
   CsrMatrix work_p_csr_;
 };
 

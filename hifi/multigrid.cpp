@@ -11,16 +11,25 @@ namespace {
 
 // One pass of pairwise matching: each free cell, in index order, is paired with its free
 // neighbour of strongest coupling (largest −a_ij); cells whose free neighbours are all weak
-// (below a quarter of the row's strongest coupling) or taken stay alone. Returns the number
+// (below a quarter of the row's strongest coupling) or taken stay alone, and rows without
+// any coupling share one aggregate. Returns the number
 // of aggregates; agg[i] is cell i's aggregate.
 int pairwise_matching(const CsrMatrix& A, std::vector<int>& agg) {
   agg.assign(std::size_t(A.n), -1);
   int n_agg = 0;
+  int uncoupled = -1;  // the one aggregate of all rows without couplings
   for (int i = 0; i < A.n; ++i) {
     if (agg[std::size_t(i)] >= 0) continue;
     double strongest = 0;
     for (int k = A.row_start[std::size_t(i)]; k < A.row_start[std::size_t(i) + 1]; ++k)
       strongest = std::max(strongest, -A.val[std::size_t(k)]);
+    if (strongest == 0) {
+      // An identity row (an overset hole): left alone it would stay a singleton down to the
+      // coarsest level, whose dense factor grows with their number.
+      if (uncoupled < 0) uncoupled = n_agg++;
+      agg[std::size_t(i)] = uncoupled;
+      continue;
+    }
     int best = -1;
     double best_a = 0.25 * strongest;
     for (int k = A.row_start[std::size_t(i)]; k < A.row_start[std::size_t(i) + 1]; ++k) {
@@ -240,7 +249,7 @@ void AggregationMultigrid::cycle(std::size_t l) {
     }
     C.b[std::size_t(I)] = s;
   });
-  const bool krylov = s_.k_cycle && !linear_ && l + 2 < levels_.size();
+  const bool krylov = s_.k_cycle && l + 2 < levels_.size();
   if (krylov)
     krylov_coarse_solve(l + 1);
   else

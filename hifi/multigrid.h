@@ -20,7 +20,8 @@
 //
 // Range: symmetric positive-definite M-matrices (a Dirichlet row or a pinned cell somewhere).
 // Overset receptor rows (non-symmetric) are smoothed on the finest level through
-// set_fine_operator; the coarse levels come from the symmetric matrix.
+// set_fine_operator; the coarse levels come from a symmetric stand-in (OversetCoarseOperator).
+// Rows without couplings (overset holes) share one aggregate.
 #pragma once
 
 #include <vector>
@@ -58,16 +59,12 @@ class AggregationMultigrid {
   /// operator that differs from the set-up matrix in a few rows (overset receptors), whose
   /// coarse levels still come from the symmetric one. The cycle is then not symmetric.
   void set_fine_operator(const CsrMatrix* A) { fine_override_ = A; }
-  /// true: plain V-cycles even if set up as a K-cycle, a fixed linear preconditioner (what
-  /// BiCGStab needs; with the K-cycle it stalled at 200 iterations in about one step in 20 on
-  /// the moving Chang grids, with the V-cycle in one in 300).
-  void set_linear(bool linear) { linear_ = linear; }
 
   int levels() const { return int(levels_.size()); }
   /// Unknowns on each level, finest first.
   std::vector<int> level_sizes() const;
   bool ready() const { return !levels_.empty(); }
-  bool nonlinear() const { return s_.k_cycle && !linear_; }
+  bool nonlinear() const { return s_.k_cycle; }
 
  private:
   struct Level {
@@ -88,7 +85,6 @@ class AggregationMultigrid {
 
   MultigridSettings s_;
   std::vector<Level> levels_;
-  bool linear_ = false;
   const CsrMatrix* fine_override_ = nullptr;
   Eigen::LLT<Eigen::MatrixXd> coarse_llt_;
 };

@@ -759,3 +759,129 @@ void set_overset_rhs(const OversetAssembly& a, const std::vector<double>& x, std
 }
 
 }  // namespace panto::hifi
+
+namespace panto::hifi {
+
+void OversetCoarseOperator::build(const Mesh& mesh, const OversetAssembly& a) {
+  const int n = mesh.n_cells;
+  PANTO_CHECK(a.type.size() == std::size_t(n), "overset assembly of another mesh");
+  a_ = &a;
+  owner_ = mesh.owner;
+  neighbour_ = mesh.neighbour;
+  std::vector<int> receptor_of(std::size_t(n), -1);
+  for (std::size_t k = 0; k < a.receptor.size(); ++k) receptor_of[std::size_t(a.receptor[k])] = int(k);
+  // Rows that take part: field cells and receptors. Holes and orphans are identity rows.
+  auto solved = [&](int c) { return a.type[std::size_t(c)] == CellType::field || receptor_of[std::size_t(c)] >= 0; };
+  std::vector<std::pair<int, int>> entries;
+  entries.reserve(4 * std::size_t(mesh.n_faces()) / 2 + 2 * a.stencil_cell.size());
+  for (int f = 0; f < mesh.n_faces(); ++f) {
+    const int P = mesh.owner[std::size_t(f)], N = mesh.neighbour[std::size_t(f)];
+    if (!solved(P) || !solved(N)) continue;
+    entries.emplace_back(P, N);
+    entries.emplace_back(N, P);
+  }
+  for (std::size_t k = 0; k < a.receptor.size(); ++k) {
+    const int r = a.receptor[k];
+    for (int s = a.stencil_offset[k]; s < a.stencil_offset[k + 1]; ++s) {
+      const int d = a.stencil_cell[std::size_t(s)];
+      if (d == r || !solved(d)) continue;
+      entries.emplace_back(r, d);
+      entries.emplace_back(d, r);
+    }
+  }
+  std::sort(entries.begin(), entries.end());
+  entries.erase(std::unique(entries.begin(), entries.end()), entries.end());
+  M_ = CsrMatrix{};
+  M_.n = n;
+  M_.row_start.assign(std::size_t(n) + 1, 0);
+  for (const auto& [i, j] : entries) ++M_.row_start[std::size_t(i) + 1];
+  for (int i = 0; i < n; ++i) M_.row_start[std::size_t(i) + 1] += M_.row_start[std::size_t(i)];
+  M_.col.resize(entries.size());
+  for (std::size_t e = 0; e < entries.size(); ++e) M_.col[e] = entries[e].second;  // sorted by row, then column
+  M_.val.assign(entries.size(), 0.0);
+  M_.diag.assign(std::size_t(n), 1.0);
+  auto slot = [&](int i, int j) {
+    const auto b = M_.col.begin() + M_.row_start[std::size_t(i)], e = M_.col.begin() + M_.row_start[std::size_t(i) + 1];
+    const auto it = std::lower_bound(b, e, j);
+    return it != e && *it == j ? int(it - M_.col.begin()) : -1;
+  };
+  face_slot_owner_.assign(std::size_t(mesh.n_faces()), -1);
+  face_slot_neighbour_.assign(std::size_t(mesh.n_faces()), -1);
+  for (int f = 0; f < mesh.n_faces(); ++f) {
+    const int P = mesh.owner[std::size_t(f)], N = mesh.neighbour[std::size_t(f)];
+    if (!solved(P) || !solved(N)) continue;
+    face_slot_owner_[std::size_t(f)] = slot(P, N);
+    face_slot_neighbour_[std::size_t(f)] = slot(N, P);
+  }
+  link_slot_rd_.assign(a.stencil_cell.size(), -1);
+  link_slot_dr_.assign(a.stencil_cell.size(), -1);
+  for (std::size_t k = 0; k < a.receptor.size(); ++k) {
+    const int r = a.receptor[k];
+    for (int s = a.stencil_offset[k]; s < a.stencil_offset[k + 1]; ++s) {
+      const int d = a.stencil_cell[std::size_t(s)];
+      if (d == r || !solved(d)) continue;
+      link_slot_rd_[std::size_t(s)] = slot(r, d);
+      link_slot_dr_[std::size_t(s)] = slot(d, r);
+    }
+  }
+}
+
+void OversetCoarseOperator::fill(const std::vector<double>& off, const std::vector<double>& diag, double link_factor) {
+  PANTO_CHECK(a_ && off.size() == face_slot_owner_.size() && diag.size() == std::size_t(M_.n),
+              "overset coarse operator: values of another mesh or assembly");
+  const OversetAssembly& a = *a_;
+  std::fill(M_.val.begin(), M_.val.end(), 0.0);
+  face_sum_.assign(std::size_t(M_.n), 0.0);
+  for (std::size_t f = 0; f < off.size(); ++f) {
+    const int so = face_slot_owner_[f];
+    if (so < 0) continue;
+    M_.val[std::size_t(so)] += off[f];
+    M_.val[std::size_t(face_slot_neighbour_[f])] += off[f];
+    face_sum_[std::size_t(owner_[f])] += std::abs(off[f]);
+    face_sum_[std::size_t(neighbour_[f])] += std::abs(off[f]);
+  }
+  for (std::size_t c = 0; c < diag.size(); ++c) M_.diag[c] = a.type[c] == CellType::field ? diag[c] : 1.0;
+  receptor_scale_.assign(a.receptor.size(), 1.0);
+  for (std::size_t k = 0; k < a.receptor.size(); ++k) {
+    const auto r = std::size_t(a.receptor[k]);
+    // a receptor whose neighbours are all holes or orphans keeps a unit scale
+    const double s_r = face_sum_[r] > 0 ? face_sum_[r] : 1.0;
+    M_.diag[r] = s_r;
+    receptor_scale_[k] = link_factor * s_r;
+    double wsum = 0;
+    for (int s = a.stencil_offset[k]; s < a.stencil_offset[k + 1]; ++s)
+      if (link_slot_rd_[std::size_t(s)] >= 0) wsum += std::abs(a.stencil_weight[std::size_t(s)]);
+    if (wsum <= 0) continue;
+    for (int s = a.stencil_offset[k]; s < a.stencil_offset[k + 1]; ++s) {
+      if (link_slot_rd_[std::size_t(s)] < 0) continue;
+      const double l = link_factor * s_r * std::abs(a.stencil_weight[std::size_t(s)]) / wsum;
+      M_.val[std::size_t(link_slot_rd_[std::size_t(s)])] -= l;
+      M_.val[std::size_t(link_slot_dr_[std::size_t(s)])] -= l;
+      M_.diag[r] += l;
+      M_.diag[std::size_t(a.stencil_cell[std::size_t(s)])] += l;
+    }
+  }
+}
+
+void OversetCoarseOperator::scale_receptor_rows(CsrMatrix& A) const {
+  const OversetAssembly& a = *a_;
+  PANTO_CHECK(A.n == M_.n && receptor_scale_.size() == a.receptor.size(), "receptor scales of another matrix");
+  for (std::size_t k = 0; k < a.receptor.size(); ++k) {
+    const auto r = std::size_t(a.receptor[k]);
+    const double c = receptor_scale_[k];
+    A.diag[r] *= c;
+    for (int e = A.row_start[r]; e < A.row_start[r + 1]; ++e) A.val[std::size_t(e)] *= c;
+  }
+}
+
+void OversetCoarseOperator::fill_geometric(const Mesh& mesh, double link_factor) {
+  std::vector<double> off(std::size_t(mesh.n_faces())), diag(std::size_t(mesh.n_cells), 0.0);
+  for (std::size_t f = 0; f < off.size(); ++f) {
+    off[f] = -mesh.Sf[f].squaredNorm() / mesh.Sf[f].dot(mesh.d[f]);
+    diag[std::size_t(mesh.owner[f])] -= 1.001 * off[f];
+    diag[std::size_t(mesh.neighbour[f])] -= 1.001 * off[f];
+  }
+  fill(off, diag, link_factor);
+}
+
+}  // namespace panto::hifi

@@ -136,6 +136,47 @@ CsrMatrix with_overset_rows(const CsrMatrix& M, const OversetAssembly& a);
 /// The right-hand side of those rows: 0 for receptors, the present value x_h for holes.
 void set_overset_rhs(const OversetAssembly& a, const std::vector<double>& x, std::vector<double>& b);
 
+/// The symmetric stand-in for the overset pressure matrix from which the multigrid takes its
+/// coarse levels. The true matrix (with_overset_rows) couples the component grids only through
+/// the receptor rows x_r − Σ w x_d = 0, which are not symmetric; a hierarchy built from the
+/// field rows alone (each grid with Dirichlet values at its fringe) never couples the grids
+/// on its coarse levels, and the Krylov solver has to carry every error that crosses a fringe.
+/// Here each receptor keeps its face couplings inside its own grid and is tied to each of its
+/// donors by a symmetric link −ℓ_rd = −κ s_r |w_d| / Σ|w|, s_r the sum of the receptor's
+/// kept face couplings: a Laplacian on the grids glued at their fringes, an M-matrix, so the
+/// aggregation can pair receptors with their donors and the coarse levels span all grids.
+/// Faces to holes are dropped; hole rows are identity rows without couplings.
+///
+/// The pattern depends on the mesh and the assembly only (`build`, once per assembly); `fill`
+/// writes the values of a given face matrix into it, so the hierarchy can be set up from the
+/// geometric coefficients and updated with each pressure matrix.
+class OversetCoarseOperator {
+ public:
+  void build(const Mesh& mesh, const OversetAssembly& a);
+  /// Values from a symmetric face matrix (off-diagonal per internal face, diagonal per cell;
+  /// the diagonal is used for field rows only) and the link factor κ.
+  void fill(const std::vector<double>& off, const std::vector<double>& diag, double link_factor);
+  /// Values from the geometric face coefficients −|S|²/(S·d), the field diagonals made
+  /// slightly dominant: the matrix the aggregates are chosen from.
+  void fill_geometric(const Mesh& mesh, double link_factor);
+  const CsrMatrix& matrix() const { return M_; }
+  /// The scale of each receptor's row in the stand-in (per receptor, after `fill`): the true
+  /// receptor rows x_r − Σ w x_d = b_r are multiplied by it, so that the residuals the
+  /// multigrid restricts from them are in the units of the field rows beside them.
+  const std::vector<double>& receptor_scale() const { return receptor_scale_; }
+  /// Multiplies the receptor rows of A (with_overset_rows) by receptor_scale().
+  void scale_receptor_rows(CsrMatrix& A) const;
+
+ private:
+  CsrMatrix M_;
+  const OversetAssembly* a_ = nullptr;
+  std::vector<int> face_slot_owner_, face_slot_neighbour_;  ///< per internal face, −1: dropped
+  std::vector<int> link_slot_rd_, link_slot_dr_;            ///< per stencil entry
+  std::vector<int> owner_, neighbour_;
+  std::vector<double> face_sum_;                            ///< per cell, work
+  std::vector<double> receptor_scale_;
+};
+
 /// A composite mesh and the component of each of its blocks.
 struct CompositeMesh {
   Mesh mesh;

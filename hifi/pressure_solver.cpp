@@ -48,6 +48,14 @@ void ensure_hypre_initialised() {
   });
 }
 
+namespace {
+struct FgmresWork {
+  std::vector<std::vector<double>> V, Z;  // the Krylov basis and its preconditioned images
+  std::vector<double> w;
+};
+
+}  // namespace
+
 struct PressureSolver::Impl {
   const Mesh& mesh;
   PressureSolverSettings s;
@@ -65,9 +73,12 @@ struct PressureSolver::Impl {
   RowPattern pattern;
   CsrMatrix csr;
   AggregationMultigrid mg;
+  AggregationMultigrid mg_overset;  // hierarchy of the overset stand-in, rebuilt per assembly
+  FgmresWork fgmres;
   std::vector<double> r, z, p, q, r_old;
 
-  Impl(const Mesh& m, PressureSolverSettings st) : mesh(m), s(st), mg(MultigridSettings{.k_cycle = st.k_cycle}) {
+  Impl(const Mesh& m, PressureSolverSettings st) : mesh(m), s(st), mg(MultigridSettings{.k_cycle = st.k_cycle}),
+        mg_overset(MultigridSettings{.k_cycle = st.k_cycle}) {
     const int n = m.n_cells;
     pattern = RowPattern::of(m);
     csr = pattern.matrix();
@@ -146,6 +157,90 @@ double dot(const std::vector<double>& a, const std::vector<double>& b) {
 }
 }  // namespace
 
+namespace {
+
+// Restarted flexible GMRES, right-preconditioned (Saad 1993, "A flexible inner-outer
+// preconditioned GMRES algorithm", SIAM J. Sci. Comput. 14): one multigrid cycle and one
+// product per iteration, and the preconditioner may change from one iteration to the next
+// (the K-cycle's coarse Krylov steps make it nonlinear). Modified Gram–Schmidt, Givens
+// rotations; the residual norm is monotone. Ends at ‖b − A x‖ ≤ tol ‖b‖ or max_iterations.
+void fgmres(const CsrMatrix& A, AggregationMultigrid& M, const std::vector<double>& b, std::vector<double>& x,
+            double tol, double bnorm, int max_iterations, FgmresWork& work, LinearSolveReport& rep) {
+  constexpr int kRestart = 30;
+  const auto n = b.size();
+  auto& V = work.V;
+  auto& Z = work.Z;
+  auto& w = work.w;
+  V.resize(kRestart + 1);
+  Z.resize(kRestart);
+  for (auto* set : {&V, &Z})
+    for (auto& v : *set) v.resize(n);  // kept between solves: no allocation per solve
+  w.resize(n);
+  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(kRestart + 1, kRestart);
+  Eigen::VectorXd g(kRestart + 1), cs(kRestart), sn(kRestart);
+  int it = 0;
+  double rnorm = 0;
+  bool first = true;
+  for (;;) {
+    A.multiply(x.data(), w.data());
+    parallel_for(std::size_t(0), n, [&](std::size_t i) { V[0][i] = b[i] - w[i]; });
+    rnorm = std::sqrt(dot(V[0], V[0]));
+    if (first) rep.initial_residual = rnorm / bnorm;
+    first = false;
+    if (!(rnorm > tol * bnorm) || it >= max_iterations) break;
+    const double inv = 1.0 / rnorm;
+    parallel_for(std::size_t(0), n, [&](std::size_t i) { V[0][i] *= inv; });
+    g.setZero();
+    g(0) = rnorm;
+    int j = 0;
+    for (; j < kRestart && it < max_iterations; ++j, ++it) {
+      M.apply(V[std::size_t(j)].data(), Z[std::size_t(j)].data());
+      A.multiply(Z[std::size_t(j)].data(), w.data());
+      for (int i = 0; i <= j; ++i) {
+        const double h = dot(w, V[std::size_t(i)]);
+        H(i, j) = h;
+        const auto& vi = V[std::size_t(i)];
+        parallel_for(std::size_t(0), n, [&](std::size_t q) { w[q] -= h * vi[q]; });
+      }
+      const double hn = std::sqrt(dot(w, w));
+      H(j + 1, j) = hn;
+      if (hn > 0) {
+        auto& vn = V[std::size_t(j) + 1];
+        parallel_for(std::size_t(0), n, [&](std::size_t q) { vn[q] = w[q] / hn; });
+      }
+      for (int i = 0; i < j; ++i) {
+        const double t = cs(i) * H(i, j) + sn(i) * H(i + 1, j);
+        H(i + 1, j) = -sn(i) * H(i, j) + cs(i) * H(i + 1, j);
+        H(i, j) = t;
+      }
+      const double d = std::hypot(H(j, j), H(j + 1, j));
+      cs(j) = d > 0 ? H(j, j) / d : 1.0;
+      sn(j) = d > 0 ? H(j + 1, j) / d : 0.0;
+      H(j, j) = d;
+      H(j + 1, j) = 0;
+      g(j + 1) = -sn(j) * g(j);
+      g(j) = cs(j) * g(j);
+      if (std::abs(g(j + 1)) <= tol * bnorm || hn == 0) {
+        ++j;
+        ++it;
+        break;
+      }
+    }
+    // x += Z y with H y = g on the j columns built
+    Eigen::VectorXd y = H.topLeftCorner(j, j).triangularView<Eigen::Upper>().solve(g.head(j));
+    for (int i = 0; i < j; ++i) {
+      const double yi = y(i);
+      const auto& zi = Z[std::size_t(i)];
+      parallel_for(std::size_t(0), n, [&](std::size_t q) { x[q] += yi * zi[q]; });
+    }
+  }
+  rep.iterations = it;
+  rep.final_residual = rnorm / bnorm;
+  rep.converged = std::isfinite(rnorm) && rnorm <= tol * bnorm * 1.0001;
+}
+
+}  // namespace
+
 // The start both multigrid solves share: the tolerance, ‖b‖ (x = 0 and nothing to do when
 // b = 0: returns false) and the coarse matrices of P.
 bool PressureSolver::begin_multigrid_solve(const FaceMatrix& P, const std::vector<double>& b, std::vector<double>& x,
@@ -212,88 +307,28 @@ LinearSolveReport PressureSolver::solve(const FaceMatrix& A, const std::vector<d
   return rep;
 }
 
-LinearSolveReport PressureSolver::solve_nonsymmetric(const CsrMatrix& A, const FaceMatrix& P,
+void PressureSolver::set_overset_operator(const CsrMatrix& coarse_pattern) { impl_->mg_overset.setup(coarse_pattern); }
+
+LinearSolveReport PressureSolver::solve_nonsymmetric(const CsrMatrix& A, const CsrMatrix& coarse_source,
                                                      const std::vector<double>& b, std::vector<double>& x,
                                                      double rel_tol) {
   Impl& im = *impl_;
-  PANTO_CHECK(im.s.preconditioner == PressurePreconditioner::kAggregationMultigrid,
-              "the non-symmetric pressure solve needs the aggregation multigrid");
-  const auto n = b.size();
+  PANTO_CHECK(im.mg_overset.ready(), "the overset pressure solve needs set_overset_operator first");
   LinearSolveReport rep;
-  double tol = 0, bnorm = 0;
   const auto ts = std::chrono::steady_clock::now();
-  if (!begin_multigrid_solve(P, b, x, rel_tol, rep, tol, bnorm)) return rep;
-  im.mg.set_fine_operator(&A);
-  im.mg.set_linear(true);
-  const auto op = [&A](const std::vector<double>& in, std::vector<double>& out) { A.multiply(in.data(), out.data()); };
+  const double tol = rel_tol > 0 ? rel_tol : im.s.tolerance;
+  const double bnorm = std::sqrt(dot(b, b));
+  if (bnorm == 0) {
+    std::fill(x.begin(), x.end(), 0.0);
+    rep.converged = true;
+    return rep;
+  }
+  AggregationMultigrid& mg = im.mg_overset;
+  mg.update_values(coarse_source);
+  mg.set_fine_operator(&A);
   const auto te = std::chrono::steady_clock::now();
-  std::vector<double> r(n), r0(n), p(n), v(n), s(n), t(n), ph(n), sh(n);
-  op(x, v);
-  for (std::size_t i = 0; i < n; ++i) r[i] = b[i] - v[i];
-  r0 = r;
-  double rnorm = std::sqrt(dot(r, r));
-  rep.initial_residual = rnorm / bnorm;
-  double rho = 1, alpha = 1, omega = 1;
-  std::fill(p.begin(), p.end(), 0.0);
-  std::fill(v.begin(), v.end(), 0.0);
-  // BiCGStab's residual is not monotone and can run away near a breakdown: on the moving Chang
-  // grids a final-corrector solve once went from 0.27 to 8e7 and that pressure was used. The
-  // best iterate is kept and returned if the solve ends worse; an exact breakdown ((r̂₀, r) = 0
-  // or ω = 0) restarts with the present residual as the new shadow residual.
-  std::vector<double> x_best = x;
-  double best = rnorm;
-  auto restart = [&] {
-    r0 = r;
-    rho = alpha = omega = 1;
-    std::fill(p.begin(), p.end(), 0.0);
-    std::fill(v.begin(), v.end(), 0.0);
-  };
-  int it = 0;
-  while (rnorm > tol * bnorm && it < im.s.max_iterations) {
-    double rho_new = dot(r0, r);
-    if (rho_new == 0) {
-      restart();
-      rho_new = dot(r0, r);
-      if (rho_new == 0) break;  // r = 0
-    }
-    const double beta = (rho_new / rho) * (alpha / omega);
-    rho = rho_new;
-    for (std::size_t i = 0; i < n; ++i) p[i] = r[i] + beta * (p[i] - omega * v[i]);
-    im.mg.apply(p.data(), ph.data());
-    op(ph, v);
-    alpha = rho / dot(r0, v);
-    for (std::size_t i = 0; i < n; ++i) s[i] = r[i] - alpha * v[i];
-    ++it;
-    if (std::sqrt(dot(s, s)) <= tol * bnorm) {
-      for (std::size_t i = 0; i < n; ++i) x[i] += alpha * ph[i];
-      r = s;
-      rnorm = std::sqrt(dot(r, r));
-      break;
-    }
-    im.mg.apply(s.data(), sh.data());
-    op(sh, t);
-    const double tt = dot(t, t);
-    omega = tt > 0 ? dot(t, s) / tt : 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      x[i] += alpha * ph[i] + omega * sh[i];
-      r[i] = s[i] - omega * t[i];
-    }
-    rnorm = std::sqrt(dot(r, r));
-    if (rnorm < best) {
-      best = rnorm;
-      x_best = x;
-    }
-    if (omega == 0) restart();
-  }
-  if (!(rnorm <= best)) {
-    x = x_best;
-    rnorm = best;
-  }
-  im.mg.set_fine_operator(nullptr);
-  im.mg.set_linear(false);
-  rep.iterations = it;
-  rep.final_residual = rnorm / bnorm;
-  rep.converged = std::isfinite(rnorm) && rnorm <= tol * bnorm * 1.0001;
+  fgmres(A, mg, b, x, tol, bnorm, im.s.max_iterations, im.fgmres, rep);
+  mg.set_fine_operator(nullptr);
   rep.setup_s = std::chrono::duration<double>(te - ts).count();
   rep.solve_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - te).count();
   return rep;

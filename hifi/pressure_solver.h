@@ -1,6 +1,6 @@
 // The pressure-equation solver: a symmetric matrix on the mesh's face graph solved by
-// conjugate gradients preconditioned with one multigrid V-cycle, warm-started from the last
-// pressure. Two preconditioners:
+// conjugate gradients preconditioned with one multigrid cycle, warm-started from the last
+// pressure; the overset matrix by flexible GMRES with the same multigrid. Two preconditioners:
 //  - kAggregationMultigrid (default): multigrid.h. The aggregates are built for the first
 //    matrix and kept; each later solve only sums the new values into the coarse matrices.
 //  - kHypreBoomerAmg: hypre BoomerAMG (HMIS coarsening, extended+i interpolation, hybrid
@@ -59,12 +59,19 @@ class PressureSolver {
   LinearSolveReport solve(const FaceMatrix& A, const std::vector<double>& b, std::vector<double>& x,
                           double relative_tolerance = 0);
 
-  /// Solves A x = b for a non-symmetric A that differs from the symmetric `coarse_source`
-  /// matrix in a few rows (overset receptor rows), by BiCGStab (van der Vorst 1992) right-
-  /// preconditioned with a multigrid V-cycle (a V-cycle even with k_cycle: BiCGStab needs a
-  /// fixed preconditioner) that smooths A itself on the finest level and takes its coarse
-  /// levels from `coarse_source`.
-  LinearSolveReport solve_nonsymmetric(const CsrMatrix& A, const FaceMatrix& coarse_source, const std::vector<double>& b,
+  /// Sets up the hierarchy of the overset solve from the symmetric stand-in `coarse_pattern`
+  /// (OversetCoarseOperator, geometric values): once per overset assembly. Its aggregates
+  /// then depend on the mesh and the assembly alone, so a restarted run continues with the
+  /// preconditioner it had.
+  void set_overset_operator(const CsrMatrix& coarse_pattern);
+
+  /// Solves A x = b for the non-symmetric overset matrix A (receptor rows, scaled by
+  /// OversetCoarseOperator::scale_receptor_rows), by restarted flexible GMRES (Saad 1993)
+  /// right-preconditioned with one multigrid cycle per iteration (the K-cycle where
+  /// `k_cycle`: flexible GMRES takes a nonlinear preconditioner). The cycle smooths A itself
+  /// on the finest level and takes its coarse levels from `coarse_source`, the stand-in of
+  /// set_overset_operator with this matrix's values.
+  LinearSolveReport solve_nonsymmetric(const CsrMatrix& A, const CsrMatrix& coarse_source, const std::vector<double>& b,
                                        std::vector<double>& x, double relative_tolerance = 0);
 
  private:
