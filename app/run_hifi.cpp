@@ -364,7 +364,7 @@ Json run_hifi(Config& config, const fs::path& dir, bool quiet, const Json& param
   if (assembler) {
     std::vector<std::string> cols{"time_s", "cells_changed_type"};
     for (const auto& comp : assembler->components())
-      for (const char* q : {"mass_defect_", "mass_defect_uncorrected_", "fringe_flux_"})
+      for (const char* q : {"mass_defect_", "fringe_flux_"})
         cols.push_back(q + comp.name + "_m2ps");
     for (const auto& comp : assembler->components()) cols.push_back("fringe_pressure_offset_" + comp.name + "_m2ps2");
     overset_csv = std::make_unique<CsvWriter>(
@@ -372,7 +372,6 @@ Json run_hifi(Config& config, const fs::path& dir, bool quiet, const Json& param
         std::vector<std::pair<std::string, std::string>>{
             {"mass_defect", "net flux out of a component's field cells into its receptors and holes after the last "
                             "corrector, m^2/s per unit span"},
-            {"mass_defect_uncorrected", "the same before the fringe mass correction (solver.fringe_mass_correction)"},
             {"fringe_flux", "sum of |flux| over those faces, m^2/s per unit span"},
             {"fringe_pressure_offset", "the kinematic pressure offset of the component's receptors that removed "
                                        "its defect, m^2/s^2 (0: not corrected)"}},
@@ -546,7 +545,6 @@ Json run_hifi(Config& config, const fs::path& dir, bool quiet, const Json& param
       for (std::size_t k = 0; k < nc; ++k) {
         const double d = r.fringe_mass_defect_m2ps.at(k);
         row.push_back(d);
-        row.push_back(at(r.fringe_mass_defect_uncorrected_m2ps, k, d));
         row.push_back(r.fringe_flux_m2ps.at(k));
       }
       for (std::size_t k = 0; k < nc; ++k) row.push_back(at(r.fringe_pressure_offset_m2ps2, k, 0.0));

@@ -105,7 +105,6 @@ void FlowSolver::set_overset(const OversetAssembly* a) {
         if (has_receptor[k] && has_outlet[k]) mass_components_.push_back(int(k));
     }
   }
-  if (fringe_response_.size() != mass_components_.size()) fringe_response_.clear();
   changed_type_ = 0;
   if (!prev_type_.empty())
     for (std::size_t c = 0; c < n; ++c) changed_type_ += a->type[c] != prev_type_[c];
@@ -136,72 +135,56 @@ void FlowSolver::fringe_defect(const std::vector<double>& phi, std::vector<doubl
   }
 }
 
-LinearSolveReport FlowSolver::correct_fringe_mass(const CsrMatrix& Ao, const CsrMatrix& S,
-                                                  const std::vector<double>& phi_star,
-                                                  const std::vector<double>& face_coef, bool new_matrix,
-                                                  bool final_corr, StepReport& rep) {
-  // Net flux out of component k's field cells through its fringe faces for the pressure x,
-  // and its part that is linear in x.
+LinearSolveReport FlowSolver::solve_with_fringe_mass(const CsrMatrix& Ao, const CsrMatrix& S,
+                                                     const std::vector<double>& rhs, const std::vector<double>& phi_star,
+                                                     const std::vector<double>& face_coef, double tolerance,
+                                                     bool final_corr, StepReport& rep) {
+  // One bordered system: the pressure and, per corrected component j, an offset λ_j of its
+  // receptor rows (p_r − Σ w p_d = λ_j; those rows are scaled by c_r, so the column holds
+  // −c_r), with the row "component k's fringe defect vanishes":
+  //   D_k(p) = Σ_faces sign (φ*_f − a_f (p_N − p_P)) = 0.
   const auto m = mass_components_.size();
-  auto defect = [&](const std::vector<double>& x, std::size_t k, bool with_star) {
-    double d = 0;
-    for (const FringeFace& ff : fringe_faces_) {
-      if (ff.component != mass_components_[k]) continue;
-      const auto f = std::size_t(ff.face);
-      const double flux = (with_star ? phi_star[f] : 0.0) -
-                          face_coef[f] * (x[std::size_t(mesh_.neighbour[f])] - x[std::size_t(mesh_.owner[f])]);
-      d += ff.sign * flux;
-    }
-    return d;
-  };
-  LinearSolveReport total;
   const auto n = std::size_t(mesh_.n_cells);
-  if (new_matrix) {
-    // q_j: the pressure response to a unit offset of the receptor rows of component j
-    // (p_r − Σ w p_d = 1 there, every other row homogeneous), warm-started from the last step's.
-    fringe_response_.resize(m);
-    std::vector<double> e(n);
-    for (std::size_t j = 0; j < m; ++j) {
-      std::fill(e.begin(), e.end(), 0.0);
-      const auto& scale = overset_coarse_.receptor_scale();  // the receptor rows are scaled
-      for (std::size_t k = 0; k < overset_->receptor.size(); ++k) {
-        const auto r = std::size_t(overset_->receptor[k]);
-        if (overset_->component[r] == mass_components_[j]) e[r] = scale[k];
-      }
-      auto& q = fringe_response_[j];
-      if (q.size() != n) q.assign(n, 0.0);
-      const LinearSolveReport lq = psolver_->solve_nonsymmetric(Ao, S, e, q, s_.pressure.tolerance);
-      total.iterations += lq.iterations;
-      // An unconverged response would break the continuity of the field cells by λ times
-      // its residual (seen once, on an impulsive start): then this step goes uncorrected.
-      fringe_response_ok_ = j == 0 ? lq.converged : fringe_response_ok_ && lq.converged;
-    }
-  }
-  // λ from Σ_j λ_j L_k(q_j) = −D_k(p): every corrected component's fringe defect vanishes,
-  // and the field rows, homogeneous in every q_j, stay satisfied.
-  Eigen::MatrixXd M(m, m);
-  Eigen::VectorXd D(m);
-  for (std::size_t k = 0; k < m; ++k) {
-    D(Eigen::Index(k)) = defect(p_, k, true);
-    for (std::size_t j = 0; j < m; ++j) M(Eigen::Index(k), Eigen::Index(j)) = defect(fringe_response_[j], k, false);
-  }
-  const Eigen::VectorXd lambda =
-      fringe_response_ok_ ? Eigen::VectorXd(M.fullPivLu().solve(-D)) : Eigen::VectorXd::Zero(Eigen::Index(m));
+  const OversetAssembly& a = *overset_;
+  const auto& scale = overset_coarse_.receptor_scale();
+  PressureSolver::Border B;
+  B.column.resize(m);
+  B.row.resize(m);
+  B.rhs.assign(m, 0.0);
+  B.scale.assign(m, 0.0);
+  std::vector<double> offset_sum(m, 0.0), weight_sum(m, 0.0);
   for (std::size_t j = 0; j < m; ++j) {
-    const double l = lambda(Eigen::Index(j));
-    if (!std::isfinite(l)) continue;
-    const auto& q = fringe_response_[j];
-    for (std::size_t c = 0; c < n; ++c) p_[c] += l * q[c];
-  }
-  if (final_corr) {
-    rep.fringe_mass_defect_uncorrected_m2ps.assign(fringe_component_count_, 0.0);
-    rep.fringe_pressure_offset_m2ps2.assign(fringe_component_count_, 0.0);
-    for (std::size_t k = 0; k < m; ++k) {
-      rep.fringe_mass_defect_uncorrected_m2ps[std::size_t(mass_components_[k])] = D(Eigen::Index(k));
-      rep.fringe_pressure_offset_m2ps2[std::size_t(mass_components_[k])] = lambda(Eigen::Index(k));
+    for (std::size_t k = 0; k < a.receptor.size(); ++k) {
+      const int r = a.receptor[k];
+      if (a.component[std::size_t(r)] != mass_components_[j]) continue;
+      B.column[j].emplace_back(r, -scale[k]);
+      // the offset the present pressure already has there: λ's starting value
+      double o = p_[std::size_t(r)];
+      for (int st = a.stencil_offset[k]; st < a.stencil_offset[k + 1]; ++st)
+        o -= a.stencil_weight[std::size_t(st)] * p_[std::size_t(a.stencil_cell[std::size_t(st)])];
+      offset_sum[j] += o;
+      weight_sum[j] += 1;
     }
+    for (const FringeFace& ff : fringe_faces_) {
+      if (ff.component != mass_components_[j]) continue;
+      const auto f = std::size_t(ff.face);
+      B.row[j].emplace_back(mesh_.owner[f], ff.sign * face_coef[f]);
+      B.row[j].emplace_back(mesh_.neighbour[f], -ff.sign * face_coef[f]);
+      B.rhs[j] -= ff.sign * phi_star[f];
+      B.scale[j] += face_coef[f];
+    }
+    if (!(B.scale[j] > 0)) B.scale[j] = 1;
   }
-  return total;
+  std::vector<double>& x = work_bordered_x_;
+  x.assign(p_.begin(), p_.end());
+  for (std::size_t j = 0; j < m; ++j) x.push_back(weight_sum[j] > 0 ? offset_sum[j] / weight_sum[j] : 0.0);
+  const LinearSolveReport lr = psolver_->solve_nonsymmetric(Ao, S, rhs, x, tolerance, &B);
+  std::copy(x.begin(), x.begin() + std::ptrdiff_t(n), p_.begin());
+  if (final_corr) {
+    rep.fringe_pressure_offset_m2ps2.assign(fringe_component_count_, 0.0);
+    for (std::size_t j = 0; j < m; ++j) rep.fringe_pressure_offset_m2ps2[std::size_t(mass_components_[j])] = x[n + j];
+  }
+  return lr;
 }
 
 void FlowSolver::set_grid_velocity(std::vector<Vec> Ug) {
@@ -519,11 +502,9 @@ void FlowSolver::save(std::ostream& o) const {
   for (std::size_t c = 0; c < types.size(); ++c) types[c] = double(int(prev_type_[c]));
   binary::write(o, std::int64_t(types.size()));
   if (!types.empty()) binary::write(o, types);
-  // the fringe mass correction's responses q_j, the next step's warm start: without them a
-  // repeated step started its response solves elsewhere and came out different
-  // (each one is a full cell field once its first solve has run)
-  binary::write(o, std::int64_t(fringe_response_.size()));
-  for (const auto& q : fringe_response_) binary::write(o, q);
+  // (checkpoints before the bordered fringe mass correction held its response fields here;
+  // the count stays, now 0, and a reader skips what an older file has)
+  binary::write(o, std::int64_t(0));
 }
 
 void FlowSolver::load(std::istream& i) {
@@ -560,8 +541,8 @@ void FlowSolver::load(std::istream& i) {
   }
   std::int64_t nq = 0;
   binary::read(i, nq);
-  fringe_response_.assign(std::size_t(nq), {});
-  for (auto& q : fringe_response_) binary::read(i, q, n);
+  std::vector<double> unused;
+  for (std::int64_t q = 0; q < nq; ++q) binary::read(i, unused, n);
 }
 
 StepReport FlowSolver::step() {
@@ -596,7 +577,7 @@ StepReport FlowSolver::step() {
   for (int outer = 0; outer < n_outer; ++outer) {
     predict_momentum(outer == 0, rep);
     for (int corr = 0; corr < s_.correctors; ++corr)
-      piso_corrector(corr == 0, outer + 1 == n_outer && corr + 1 == s_.correctors, has_fixed_p, rep);
+      piso_corrector(outer + 1 == n_outer && corr + 1 == s_.correctors, has_fixed_p, rep);
   }
   if (!mesh_phi_.empty()) {
     rel_phi_.resize(phi_.size());
@@ -642,10 +623,6 @@ StepReport FlowSolver::step() {
   rep.time_s = t_;
   if (overset_) {
     fringe_defect(phi_, rep.fringe_mass_defect_m2ps, rep.fringe_flux_m2ps);
-    auto& before = rep.fringe_mass_defect_uncorrected_m2ps;
-    for (std::size_t k = 0; k < before.size(); ++k)
-      if (std::find(mass_components_.begin(), mass_components_.end(), int(k)) == mass_components_.end())
-        before[k] = rep.fringe_mass_defect_m2ps[k];
   }
   rep.cells_changed_type = changed_type_;
   return rep;
@@ -704,7 +681,7 @@ void FlowSolver::predict_momentum(bool first_outer, StepReport& rep) {
 
 }
 
-void FlowSolver::piso_corrector(bool first_corr, bool final_corr, bool has_fixed_p, StepReport& rep) {
+void FlowSolver::piso_corrector(bool final_corr, bool has_fixed_p, StepReport& rep) {
   const auto n = std::size_t(mesh_.n_cells);
   const double dt = s_.dt_s;
   const bool bdf2 = steps_ > 0;
@@ -811,13 +788,12 @@ void FlowSolver::piso_corrector(bool first_corr, bool final_corr, bool has_fixed
     rows_.gather(A.off, A.off, Ap);
     CsrMatrix Ao = with_overset_rows(Ap, *overset_);
     overset_coarse_.scale_receptor_rows(Ao);
-    lr = psolver_->solve_nonsymmetric(Ao, S, rhs, p_, ptol);
-    if (!mass_components_.empty()) {
-      // The matrix is the same for all correctors of an outer iteration: its responses once per
-    // outer iteration.
-      const LinearSolveReport lq = correct_fringe_mass(Ao, S, phi_star, face_coef, first_corr, final_corr, rep);
-      rep.pressure_iterations += lq.iterations;
-    }
+    // The fringe mass correction in the final corrector only: in a non-final one the defect
+    // row holds only to that solve's loose tolerance (1e-2), and the heaving cylinder's lift
+    // then grew a step-to-step oscillation of ±0.04 within 1.5 s (docs/overset.md).
+    lr = mass_components_.empty() || !final_corr
+             ? psolver_->solve_nonsymmetric(Ao, S, rhs, p_, ptol)
+             : solve_with_fringe_mass(Ao, S, rhs, phi_star, face_coef, ptol, final_corr, rep);
   }
   rep.pressure_iterations += lr.iterations;
   rep.pressure_residual = lr.final_residual;

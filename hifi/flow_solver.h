@@ -92,10 +92,10 @@ struct StepReport {
   /// own receptors and holes after the last corrector (the fringe mass defect), m²/s, and the
   /// sum of |φ| over those faces, m²/s. Empty without overset grids.
   std::vector<double> fringe_mass_defect_m2ps, fringe_flux_m2ps;
-  /// With FlowSettings::fringe_mass_correction, per component grid: the defect the final
-  /// corrector's pressure had before the correction, m²/s, and the offset λ of its receptor
-  /// pressures that removed it, m²/s² (zero for components not corrected). Empty otherwise.
-  std::vector<double> fringe_mass_defect_uncorrected_m2ps, fringe_pressure_offset_m2ps2;
+  /// With FlowSettings::fringe_mass_correction, per component grid: the offset λ of its
+  /// receptor pressures that removed its defect in the final corrector, m²/s² (zero for
+  /// components not corrected). Empty otherwise.
+  std::vector<double> fringe_pressure_offset_m2ps2;
   int cells_changed_type = 0;  ///< overset: cells whose type differs from that of the previous step
 };
 
@@ -157,9 +157,9 @@ class FlowSolver {
   /// the assembly, and the predictor solve with the old pressure gradient.
   void predict_momentum(bool first_outer, StepReport& rep);
   /// One PISO corrector: HbyA, the Rhie–Chow flux, the pressure solve (and the fringe mass
-  /// correction), and the conservative flux and velocity corrections. `first_corr`: the first
-  /// of its outer iteration (the matrix is new); `final_corr`: the last of the step.
-  void piso_corrector(bool first_corr, bool final_corr, bool has_fixed_p, StepReport& rep);
+  /// correction), and the conservative flux and velocity corrections. `final_corr`: the last
+  /// corrector of the step.
+  void piso_corrector(bool final_corr, bool has_fixed_p, StepReport& rep);
   /// Solves the momentum matrix for u and v together (one matrix, two right-hand sides).
   void solve_momentum(const std::vector<double>& su, const std::vector<double>& sv, int& sweeps);
   void pressure_gradient(std::vector<Eigen::Vector2d>& g);
@@ -197,9 +197,9 @@ class FlowSolver {
   int changed_type_ = 0;
   void apply_overset_to_velocity();
   void fringe_defect(const std::vector<double>& phi, std::vector<double>& defect, std::vector<double>& magnitude) const;
-  LinearSolveReport correct_fringe_mass(const CsrMatrix& Ao, const CsrMatrix& S, const std::vector<double>& phi_star,
-                                        const std::vector<double>& face_coef, bool new_matrix, bool final_corr,
-                                        StepReport& rep);
+  LinearSolveReport solve_with_fringe_mass(const CsrMatrix& Ao, const CsrMatrix& S, const std::vector<double>& rhs,
+                                           const std::vector<double>& phi_star, const std::vector<double>& face_coef,
+                                           double tolerance, bool final_corr, StepReport& rep);
   struct FringeFace {
     int face;
     int component;
@@ -208,8 +208,7 @@ class FlowSolver {
   std::vector<FringeFace> fringe_faces_;
   std::size_t fringe_component_count_ = 0;
   std::vector<int> mass_components_;                   // components whose fringe defect is corrected
-  std::vector<std::vector<double>> fringe_response_;   // per corrected component: the response q_j
-  bool fringe_response_ok_ = false;                    // all q_j of this step converged
+  std::vector<double> work_bordered_x_;                // the pressure and the components' offsets λ
   std::vector<Eigen::Vector2d> fu_, fv_, gu_, gv_;  // per-face and per-cell work of the face loops
   // work arrays of a step, kept to avoid allocating (and page-faulting) them every step
   std::vector<double> work_phi_conv_, work_bphi_conv_, work_rAU_, work_hu_, work_hv_, work_phi_star_, work_bphi_star_,

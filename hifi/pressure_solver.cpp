@@ -75,6 +75,7 @@ struct PressureSolver::Impl {
   AggregationMultigrid mg;
   AggregationMultigrid mg_overset;  // hierarchy of the overset stand-in, rebuilt per assembly
   FgmresWork fgmres;
+  std::vector<double> bordered_rhs;
   std::vector<double> r, z, p, q, r_old;
 
   Impl(const Mesh& m, PressureSolverSettings st) : mesh(m), s(st), mg(MultigridSettings{.k_cycle = st.k_cycle}),
@@ -164,7 +165,8 @@ namespace {
 // product per iteration, and the preconditioner may change from one iteration to the next
 // (the K-cycle's coarse Krylov steps make it nonlinear). Modified Gram–Schmidt, Givens
 // rotations; the residual norm is monotone. Ends at ‖b − A x‖ ≤ tol ‖b‖ or max_iterations.
-void fgmres(const CsrMatrix& A, AggregationMultigrid& M, const std::vector<double>& b, std::vector<double>& x,
+template <class Op, class Prec>
+void fgmres(const Op& A, const Prec& M, const std::vector<double>& b, std::vector<double>& x,
             double tol, double bnorm, int max_iterations, FgmresWork& work, LinearSolveReport& rep) {
   constexpr int kRestart = 30;
   const auto n = b.size();
@@ -182,7 +184,7 @@ void fgmres(const CsrMatrix& A, AggregationMultigrid& M, const std::vector<doubl
   double rnorm = 0;
   bool first = true;
   for (;;) {
-    A.multiply(x.data(), w.data());
+    A(x.data(), w.data());
     parallel_for(std::size_t(0), n, [&](std::size_t i) { V[0][i] = b[i] - w[i]; });
     rnorm = std::sqrt(dot(V[0], V[0]));
     if (first) rep.initial_residual = rnorm / bnorm;
@@ -194,8 +196,8 @@ void fgmres(const CsrMatrix& A, AggregationMultigrid& M, const std::vector<doubl
     g(0) = rnorm;
     int j = 0;
     for (; j < kRestart && it < max_iterations; ++j, ++it) {
-      M.apply(V[std::size_t(j)].data(), Z[std::size_t(j)].data());
-      A.multiply(Z[std::size_t(j)].data(), w.data());
+      M(V[std::size_t(j)].data(), Z[std::size_t(j)].data());
+      A(Z[std::size_t(j)].data(), w.data());
       for (int i = 0; i <= j; ++i) {
         const double h = dot(w, V[std::size_t(i)]);
         H(i, j) = h;
@@ -311,13 +313,21 @@ void PressureSolver::set_overset_operator(const CsrMatrix& coarse_pattern) { imp
 
 LinearSolveReport PressureSolver::solve_nonsymmetric(const CsrMatrix& A, const CsrMatrix& coarse_source,
                                                      const std::vector<double>& b, std::vector<double>& x,
-                                                     double rel_tol) {
+                                                     double rel_tol, const Border* border) {
   Impl& im = *impl_;
   PANTO_CHECK(im.mg_overset.ready(), "the overset pressure solve needs set_overset_operator first");
+  const std::size_t n = b.size();
+  const std::size_t m = border ? border->rhs.size() : 0;
+  PANTO_CHECK(x.size() == n + m && (!border || (border->column.size() == m && border->row.size() == m &&
+                                                 border->scale.size() == m)),
+              "bordered overset solve: one column, row, right-hand side and scale per extra unknown");
   LinearSolveReport rep;
   const auto ts = std::chrono::steady_clock::now();
   const double tol = rel_tol > 0 ? rel_tol : im.s.tolerance;
-  const double bnorm = std::sqrt(dot(b, b));
+  std::vector<double>& bb = im.bordered_rhs;
+  bb.assign(b.begin(), b.end());
+  if (border) bb.insert(bb.end(), border->rhs.begin(), border->rhs.end());
+  const double bnorm = std::sqrt(dot(bb, bb));
   if (bnorm == 0) {
     std::fill(x.begin(), x.end(), 0.0);
     rep.converged = true;
@@ -326,8 +336,21 @@ LinearSolveReport PressureSolver::solve_nonsymmetric(const CsrMatrix& A, const C
   AggregationMultigrid& mg = im.mg_overset;
   mg.update_values(coarse_source);
   mg.set_fine_operator(&A);
+  const auto op = [&](const double* in, double* out) {
+    A.multiply(in, out);
+    for (std::size_t k = 0; k < m; ++k) {
+      for (const auto& [i, v] : border->column[k]) out[i] += v * in[n + k];
+      double s = 0;
+      for (const auto& [i, v] : border->row[k]) s += v * in[i];
+      out[n + k] = s;
+    }
+  };
+  const auto prec = [&](const double* in, double* out) {
+    mg.apply(in, out);
+    for (std::size_t k = 0; k < m; ++k) out[n + k] = in[n + k] / border->scale[k];
+  };
   const auto te = std::chrono::steady_clock::now();
-  fgmres(A, mg, b, x, tol, bnorm, im.s.max_iterations, im.fgmres, rep);
+  fgmres(op, prec, bb, x, tol, bnorm, im.s.max_iterations, im.fgmres, rep);
   mg.set_fine_operator(nullptr);
   rep.setup_s = std::chrono::duration<double>(te - ts).count();
   rep.solve_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - te).count();

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "hifi/face_matrix_solve.h"
@@ -71,8 +72,21 @@ class PressureSolver {
   /// `k_cycle`: flexible GMRES takes a nonlinear preconditioner). The cycle smooths A itself
   /// on the finest level and takes its coarse levels from `coarse_source`, the stand-in of
   /// set_overset_operator with this matrix's values.
+  ///
+  /// With a `border`, m extra unknowns λ join the system: A x + Σ_j λ_j b_j = b and
+  /// c_kᵀ x = g_k (b_j, c_k sparse), a bordered matrix that flexible GMRES solves as it is,
+  /// preconditioned by the multigrid for x and λ_k ≈ r_k / scale_k. x then holds n + m values,
+  /// the cells' first. (The overset fringe mass correction: λ_j offsets the receptor rows of
+  /// component j, c_k is its fringe defect; docs/overset.md.)
+  struct Border {
+    std::vector<std::vector<std::pair<int, double>>> column;  ///< b_j
+    std::vector<std::vector<std::pair<int, double>>> row;     ///< c_k
+    std::vector<double> rhs;                                  ///< g_k
+    std::vector<double> scale;                                ///< size of c_kᵀ A⁻¹ b_k, roughly
+  };
   LinearSolveReport solve_nonsymmetric(const CsrMatrix& A, const CsrMatrix& coarse_source, const std::vector<double>& b,
-                                       std::vector<double>& x, double relative_tolerance = 0);
+                                       std::vector<double>& x, double relative_tolerance = 0,
+                                       const Border* border = nullptr);
 
  private:
   bool begin_multigrid_solve(const FaceMatrix& P, const std::vector<double>& b, std::vector<double>& x,

@@ -1,5 +1,6 @@
 // The flow solver on overset grids that move: free-stream preservation (the first test of
 // any moving-overset code, HIFI_NOTES.md "How developers test overset/FSI codes").
+#include <cstdio>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -151,8 +152,8 @@ DefectRun heaving_cylinder_defects(bool correction, int steps) {
     EXPECT_TRUE(r.finite);
     EXPECT_EQ(r.fringe_mass_defect_m2ps.size(), 2u);
     out.continuity = std::max(out.continuity, r.continuity_error);
-    // The impulsive start: the response solve of the correction does not converge within the
-    // iteration limit on the first step, which therefore goes uncorrected (flow_solver.cpp).
+    // The impulsive start: the first step's pressure solve starts from nothing (its defect is
+    // not a measure of the correction).
     if (step == 1) continue;
     out.background = std::max(out.background, std::abs(r.fringe_mass_defect_m2ps[0]) / r.fringe_flux_m2ps[0]);
     out.body = std::max(out.body, std::abs(r.fringe_mass_defect_m2ps[1]) / r.fringe_flux_m2ps[1]);
@@ -165,8 +166,9 @@ DefectRun heaving_cylinder_defects(bool correction, int steps) {
 // before it did. The heaving cylinder of heaving_cylinder_defects, laminar and with SST: 6
 // steps, then step 7 is first tried at another position and at rest, the state restored, and
 // step 7 taken at the right one; that must equal step 7 taken directly, to the last bit. Two
-// pieces of state had been left out of save/load: the fringe mass correction's responses
-// (the warm start of their solves) and ∇u, which load recomputed with the trial's wall velocity.
+// pieces of state had once been left out of save/load: the fringe mass correction's responses
+// (the warm start of their solves, since replaced by the bordered solve) and ∇u, which load
+// recomputed with the trial's wall velocity.
 TEST(OversetFlow, ARepeatedStepFromASavedStateIsThatStep) {
   const Polygon& circle = circle_of_heaving_cylinder();
   const CompositeMesh ref = heaving_cylinder_grids();
@@ -226,14 +228,17 @@ TEST(OversetFlow, ARepeatedStepFromASavedStateIsThatStep) {
 TEST(OversetFlow, FringeMassCorrectionLeavesTheBackgroundFringeWithoutNetFlux) {
   // Without the correction the background's fringe around the holes passes a net flux, the
   // interpolation error of the receptors: measured 1e-4 to 1e-3 of Σ|φ| over its faces. The
-  // correction removes it to round-off (the final fluxes are affine in the pressure and the
-  // offset is solved for exactly), keeping the field cells conservative. The body grid is
-  // closed (walls and fringe), so the continuity of its field cells already fixes its defect
-  // to the pressure tolerance (1e-8 relative), with or without the correction.
+  // correction removes it to the pressure tolerance (its defect is a row of the bordered
+  // pressure system, solved to 1e-8 relative; measured 6e-12 of Σ|φ|), keeping the field
+  // cells conservative. The body grid is closed (walls and fringe), so the continuity of its
+  // field cells already fixes its defect to the pressure tolerance, with or without the
+  // correction.
   const DefectRun off = heaving_cylinder_defects(false, 20);
   const DefectRun on = heaving_cylinder_defects(true, 20);
+  std::printf("fringe defect / sum |flux|: background %.2e uncorrected, %.2e corrected; body %.2e, %.2e\n",
+              off.background, on.background, off.body, on.body);
   EXPECT_GT(off.background, 1e-5);
-  EXPECT_LT(on.background, 1e-13);
+  EXPECT_LT(on.background, 1e-9);
   EXPECT_LT(off.body, 1e-5);
   EXPECT_LT(on.body, 1e-5);
   EXPECT_LT(on.continuity, 10 * off.continuity + 1e-12);
