@@ -118,6 +118,26 @@ Colouring greedy_colouring(const CsrMatrix& A) {
   return g;
 }
 
+Colouring greedy_colouring_nonsymmetric(const CsrMatrix& A) {
+  // rows of Aᵀ appended to those of A (duplicates do no harm to the colouring)
+  CsrMatrix G;
+  G.n = A.n;
+  std::vector<int> count(std::size_t(A.n), 0);
+  for (int i = 0; i < A.n; ++i) count[std::size_t(i)] += A.row_start[std::size_t(i) + 1] - A.row_start[std::size_t(i)];
+  for (int c : A.col) ++count[std::size_t(c)];
+  G.row_start.assign(std::size_t(A.n) + 1, 0);
+  for (int i = 0; i < A.n; ++i) G.row_start[std::size_t(i) + 1] = G.row_start[std::size_t(i)] + count[std::size_t(i)];
+  G.col.resize(std::size_t(G.row_start.back()));
+  std::vector<int> fill(G.row_start.begin(), G.row_start.end() - 1);
+  for (int i = 0; i < A.n; ++i)
+    for (int k = A.row_start[std::size_t(i)]; k < A.row_start[std::size_t(i) + 1]; ++k) {
+      const int j = A.col[std::size_t(k)];
+      G.col[std::size_t(fill[std::size_t(i)]++)] = j;
+      G.col[std::size_t(fill[std::size_t(j)]++)] = i;
+    }
+  return greedy_colouring(G);
+}
+
 void coloured_gauss_seidel_sweeps(const CsrMatrix& A, const Colouring& g, const std::vector<double>& inv_diag,
                                   const double* b, double* x, int sweeps, bool backward, bool from_zero) {
   const int G = g.groups();

@@ -76,6 +76,9 @@ struct Colouring {
 /// Greedy colouring in row order: each row takes the lowest colour none of its coupled rows
 /// has. A structured quadrilateral block gets the two colours of a checkerboard.
 Colouring greedy_colouring(const CsrMatrix& A);
+/// The same for a matrix whose pattern is not symmetric (overset receptor rows): colours of
+/// the pattern of A + Aᵀ, so that no row of a group reads another row of it.
+Colouring greedy_colouring_nonsymmetric(const CsrMatrix& A);
 
 /// `sweeps` multicolour Gauss–Seidel sweeps, colours ascending (forward) or descending
 /// (backward): a forward sweep followed by a backward one is a symmetric smoother.

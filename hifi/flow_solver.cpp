@@ -68,6 +68,7 @@ void FlowSolver::set_overset(const OversetAssembly* a) {
   PANTO_CHECK(a->type.size() == n, "overset assembly of another mesh");
   for (std::size_t k = 0; k < a->receptor.size(); ++k) receptor_of_[std::size_t(a->receptor[k])] = int(k);
   overset_coarse_.build(mesh_, *a);
+  overset_colours_ = Colouring{};  // of the new pattern, at the first pressure solve
   overset_coarse_.fill_geometric(mesh_, kOversetLinkFactor);
   psolver_->set_overset_operator(overset_coarse_.matrix());
   // Holes hold zero. Their rows are identity rows x_h = b_h of the momentum and pressure
@@ -178,7 +179,7 @@ LinearSolveReport FlowSolver::solve_with_fringe_mass(const CsrMatrix& Ao, const 
   std::vector<double>& x = work_bordered_x_;
   x.assign(p_.begin(), p_.end());
   for (std::size_t j = 0; j < m; ++j) x.push_back(weight_sum[j] > 0 ? offset_sum[j] / weight_sum[j] : 0.0);
-  const LinearSolveReport lr = psolver_->solve_nonsymmetric(Ao, S, rhs, x, tolerance, &B);
+  const LinearSolveReport lr = psolver_->solve_nonsymmetric(Ao, S, rhs, x, tolerance, &B, &overset_colours_);
   std::copy(x.begin(), x.begin() + std::ptrdiff_t(n), p_.begin());
   if (final_corr) {
     rep.fringe_pressure_offset_m2ps2.assign(fringe_component_count_, 0.0);
@@ -788,11 +789,12 @@ void FlowSolver::piso_corrector(bool final_corr, bool has_fixed_p, StepReport& r
     rows_.gather(A.off, A.off, Ap);
     CsrMatrix Ao = with_overset_rows(Ap, *overset_);
     overset_coarse_.scale_receptor_rows(Ao);
+    if (overset_colours_.groups() <= 0) overset_colours_ = greedy_colouring_nonsymmetric(Ao);  // once per assembly
     // The fringe mass correction in the final corrector only: in a non-final one the defect
     // row holds only to that solve's loose tolerance (1e-2), and the heaving cylinder's lift
     // then grew a step-to-step oscillation of ±0.04 within 1.5 s (docs/overset.md).
     lr = mass_components_.empty() || !final_corr
-             ? psolver_->solve_nonsymmetric(Ao, S, rhs, p_, ptol)
+             ? psolver_->solve_nonsymmetric(Ao, S, rhs, p_, ptol, nullptr, &overset_colours_)
              : solve_with_fringe_mass(Ao, S, rhs, phi_star, face_coef, ptol, final_corr, rep);
   }
   rep.pressure_iterations += lr.iterations;

@@ -215,6 +215,7 @@ class FlowSolver {
       work_rhs_, work_face_coef_, work_bface_coef_;
   FaceMatrix work_A_;
   OversetCoarseOperator overset_coarse_;  ///< the pressure multigrid's stand-in, per assembly
+  Colouring overset_colours_;             ///< of the overset pressure matrix's pattern, per assembly
   CsrMatrix work_p_csr_;
 };
 

@@ -195,6 +195,15 @@ void AggregationMultigrid::factor_coarsest() {
                              std::to_string(C.n) + " unknowns): the pressure matrix needs a fixed value somewhere");
 }
 
+void AggregationMultigrid::set_fine_operator(const CsrMatrix* A, const Colouring* colours) {
+  fine_override_ = A;
+  fine_colours_ = A ? colours : nullptr;
+  if (fine_colours_) {
+    fine_inv_diag_.resize(std::size_t(A->n));
+    for (int i = 0; i < A->n; ++i) fine_inv_diag_[std::size_t(i)] = 1.0 / A->diag[std::size_t(i)];
+  }
+}
+
 std::vector<int> AggregationMultigrid::level_sizes() const {
   std::vector<int> s;
   for (const auto& L : levels_) s.push_back(L.A.n);
@@ -228,7 +237,9 @@ void AggregationMultigrid::cycle(std::size_t l) {
       L.x[std::size_t(i)] = r / Af->diag[std::size_t(i)];
     }
   };
-  if (Af)
+  if (Af && fine_colours_)
+    coloured_gauss_seidel_sweeps(*Af, *fine_colours_, fine_inv_diag_, L.b.data(), L.x.data(), s_.pre_sweeps, false, true);
+  else if (Af)
     for (int s = 0; s < s_.pre_sweeps; ++s) lexicographic(false);
   else
     coloured_gauss_seidel_sweeps(A, L.colours, L.inv_diag, L.b.data(), L.x.data(), s_.pre_sweeps, false, true);
@@ -256,7 +267,9 @@ void AggregationMultigrid::cycle(std::size_t l) {
     cycle(l + 1);
   const double alpha = krylov ? 1.0 : s_.correction_scale;
   parallel_for(0, n, [&](int i) { L.x[std::size_t(i)] += alpha * C.x[std::size_t(L.agg[std::size_t(i)])]; });
-  if (Af)
+  if (Af && fine_colours_)
+    coloured_gauss_seidel_sweeps(*Af, *fine_colours_, fine_inv_diag_, L.b.data(), L.x.data(), s_.post_sweeps, true);
+  else if (Af)
     for (int s = 0; s < s_.post_sweeps; ++s) lexicographic(true);
   else
     coloured_gauss_seidel_sweeps(A, L.colours, L.inv_diag, L.b.data(), L.x.data(), s_.post_sweeps, true);

@@ -55,10 +55,11 @@ class AggregationMultigrid {
   /// z = M⁻¹ r: one V-cycle from a zero guess.
   void apply(const double* r, double* z);
   /// Smooths and forms residuals on the finest level with `A` instead of the set-up matrix
-  /// (null: no override), by sequential lexicographic Gauss–Seidel: for a non-symmetric
-  /// operator that differs from the set-up matrix in a few rows (overset receptors), whose
-  /// coarse levels still come from the symmetric one. The cycle is then not symmetric.
-  void set_fine_operator(const CsrMatrix* A) { fine_override_ = A; }
+  /// (null: no override): for a non-symmetric operator that differs from the set-up matrix in
+  /// a few rows (overset receptors), whose coarse levels still come from the symmetric one.
+  /// The cycle is then not symmetric. With `colours` (greedy_colouring_nonsymmetric of A's
+  /// pattern) the sweeps are multicolour, otherwise sequential lexicographic.
+  void set_fine_operator(const CsrMatrix* A, const Colouring* colours = nullptr);
 
   int levels() const { return int(levels_.size()); }
   /// Unknowns on each level, finest first.
@@ -86,6 +87,8 @@ class AggregationMultigrid {
   MultigridSettings s_;
   std::vector<Level> levels_;
   const CsrMatrix* fine_override_ = nullptr;
+  const Colouring* fine_colours_ = nullptr;
+  std::vector<double> fine_inv_diag_;
   Eigen::LLT<Eigen::MatrixXd> coarse_llt_;
 };
 

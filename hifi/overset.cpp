@@ -772,33 +772,53 @@ void OversetCoarseOperator::build(const Mesh& mesh, const OversetAssembly& a) {
   for (std::size_t k = 0; k < a.receptor.size(); ++k) receptor_of[std::size_t(a.receptor[k])] = int(k);
   // Rows that take part: field cells and receptors. Holes and orphans are identity rows.
   auto solved = [&](int c) { return a.type[std::size_t(c)] == CellType::field || receptor_of[std::size_t(c)] >= 0; };
-  std::vector<std::pair<int, int>> entries;
-  entries.reserve(4 * std::size_t(mesh.n_faces()) / 2 + 2 * a.stencil_cell.size());
+  // Columns per row: face neighbours and stencil links, then each (short) row sorted and
+  // cleared of duplicates (a link can be listed from both of its ends).
+  M_ = CsrMatrix{};
+  M_.n = n;
+  std::vector<int> count(std::size_t(n) + 1, 0);
   for (int f = 0; f < mesh.n_faces(); ++f) {
     const int P = mesh.owner[std::size_t(f)], N = mesh.neighbour[std::size_t(f)];
     if (!solved(P) || !solved(N)) continue;
-    entries.emplace_back(P, N);
-    entries.emplace_back(N, P);
+    ++count[std::size_t(P)];
+    ++count[std::size_t(N)];
   }
   for (std::size_t k = 0; k < a.receptor.size(); ++k) {
     const int r = a.receptor[k];
     for (int s = a.stencil_offset[k]; s < a.stencil_offset[k + 1]; ++s) {
       const int d = a.stencil_cell[std::size_t(s)];
       if (d == r || !solved(d)) continue;
-      entries.emplace_back(r, d);
-      entries.emplace_back(d, r);
+      ++count[std::size_t(r)];
+      ++count[std::size_t(d)];
     }
   }
-  std::sort(entries.begin(), entries.end());
-  entries.erase(std::unique(entries.begin(), entries.end()), entries.end());
-  M_ = CsrMatrix{};
-  M_.n = n;
+  std::vector<int> start(std::size_t(n) + 1, 0);
+  for (int i = 0; i < n; ++i) start[std::size_t(i) + 1] = start[std::size_t(i)] + count[std::size_t(i)];
+  std::vector<int> cols(std::size_t(start.back())), fill(start.begin(), start.end() - 1);
+  for (int f = 0; f < mesh.n_faces(); ++f) {
+    const int P = mesh.owner[std::size_t(f)], N = mesh.neighbour[std::size_t(f)];
+    if (!solved(P) || !solved(N)) continue;
+    cols[std::size_t(fill[std::size_t(P)]++)] = N;
+    cols[std::size_t(fill[std::size_t(N)]++)] = P;
+  }
+  for (std::size_t k = 0; k < a.receptor.size(); ++k) {
+    const int r = a.receptor[k];
+    for (int s = a.stencil_offset[k]; s < a.stencil_offset[k + 1]; ++s) {
+      const int d = a.stencil_cell[std::size_t(s)];
+      if (d == r || !solved(d)) continue;
+      cols[std::size_t(fill[std::size_t(r)]++)] = d;
+      cols[std::size_t(fill[std::size_t(d)]++)] = r;
+    }
+  }
   M_.row_start.assign(std::size_t(n) + 1, 0);
-  for (const auto& [i, j] : entries) ++M_.row_start[std::size_t(i) + 1];
-  for (int i = 0; i < n; ++i) M_.row_start[std::size_t(i) + 1] += M_.row_start[std::size_t(i)];
-  M_.col.resize(entries.size());
-  for (std::size_t e = 0; e < entries.size(); ++e) M_.col[e] = entries[e].second;  // sorted by row, then column
-  M_.val.assign(entries.size(), 0.0);
+  M_.col.reserve(cols.size());
+  for (int i = 0; i < n; ++i) {
+    const auto b = cols.begin() + start[std::size_t(i)], e = cols.begin() + start[std::size_t(i) + 1];
+    std::sort(b, e);
+    M_.col.insert(M_.col.end(), b, std::unique(b, e));
+    M_.row_start[std::size_t(i) + 1] = int(M_.col.size());
+  }
+  M_.val.assign(M_.col.size(), 0.0);
   M_.diag.assign(std::size_t(n), 1.0);
   auto slot = [&](int i, int j) {
     const auto b = M_.col.begin() + M_.row_start[std::size_t(i)], e = M_.col.begin() + M_.row_start[std::size_t(i) + 1];

@@ -313,7 +313,8 @@ void PressureSolver::set_overset_operator(const CsrMatrix& coarse_pattern) { imp
 
 LinearSolveReport PressureSolver::solve_nonsymmetric(const CsrMatrix& A, const CsrMatrix& coarse_source,
                                                      const std::vector<double>& b, std::vector<double>& x,
-                                                     double rel_tol, const Border* border) {
+                                                     double rel_tol, const Border* border,
+                                                     const Colouring* colours) {
   Impl& im = *impl_;
   PANTO_CHECK(im.mg_overset.ready(), "the overset pressure solve needs set_overset_operator first");
   const std::size_t n = b.size();
@@ -335,7 +336,7 @@ LinearSolveReport PressureSolver::solve_nonsymmetric(const CsrMatrix& A, const C
   }
   AggregationMultigrid& mg = im.mg_overset;
   mg.update_values(coarse_source);
-  mg.set_fine_operator(&A);
+  mg.set_fine_operator(&A, colours);
   const auto op = [&](const double* in, double* out) {
     A.multiply(in, out);
     for (std::size_t k = 0; k < m; ++k) {
