@@ -121,6 +121,16 @@ void FlowSolver::set_overset(const OversetAssembly* a) {
       }
     for (std::size_t f = 0; f < phi_.size(); ++f)
       if (emerging[std::size_t(mesh_.owner[f])] || emerging[std::size_t(mesh_.neighbour[f])]) phi0_[f] = phi_[f];
+    // Holes turned receptors held zero: their pressure from their donors, the pressure
+    // solve's starting value (zero there made its initial residual 2–3 ‖b‖ in such steps).
+    for (std::size_t k = 0; k < a->receptor.size(); ++k) {
+      const auto r = std::size_t(a->receptor[k]);
+      if (prev_type_[r] != CellType::hole) continue;
+      double q = 0;
+      for (int st = a->stencil_offset[k]; st < a->stencil_offset[k + 1]; ++st)
+        q += a->stencil_weight[std::size_t(st)] * p_[std::size_t(a->stencil_cell[std::size_t(st)])];
+      p_[r] = q;
+    }
   }
   prev_type_ = a->type;
 }
@@ -134,6 +144,23 @@ void FlowSolver::fringe_defect(const std::vector<double>& phi, std::vector<doubl
     defect[std::size_t(ff.component)] += ff.sign * F;
     magnitude[std::size_t(ff.component)] += std::abs(F);
   }
+}
+
+std::vector<double> FlowSolver::receptor_offsets() const {
+  const OversetAssembly& a = *overset_;
+  std::vector<double> sum(mass_components_.size(), 0.0), count(mass_components_.size(), 0.0);
+  for (std::size_t j = 0; j < mass_components_.size(); ++j)
+    for (std::size_t k = 0; k < a.receptor.size(); ++k) {
+      const auto r = std::size_t(a.receptor[k]);
+      if (a.component[r] != mass_components_[j]) continue;
+      double o = p_[r];
+      for (int st = a.stencil_offset[k]; st < a.stencil_offset[k + 1]; ++st)
+        o -= a.stencil_weight[std::size_t(st)] * p_[std::size_t(a.stencil_cell[std::size_t(st)])];
+      sum[j] += o;
+      count[j] += 1;
+    }
+  for (std::size_t j = 0; j < sum.size(); ++j) sum[j] = count[j] > 0 ? sum[j] / count[j] : 0.0;
+  return sum;
 }
 
 LinearSolveReport FlowSolver::solve_with_fringe_mass(const CsrMatrix& Ao, const CsrMatrix& S,
@@ -153,18 +180,10 @@ LinearSolveReport FlowSolver::solve_with_fringe_mass(const CsrMatrix& Ao, const 
   B.row.resize(m);
   B.rhs.assign(m, 0.0);
   B.scale.assign(m, 0.0);
-  std::vector<double> offset_sum(m, 0.0), weight_sum(m, 0.0);
   for (std::size_t j = 0; j < m; ++j) {
     for (std::size_t k = 0; k < a.receptor.size(); ++k) {
       const int r = a.receptor[k];
-      if (a.component[std::size_t(r)] != mass_components_[j]) continue;
-      B.column[j].emplace_back(r, -scale[k]);
-      // the offset the present pressure already has there: λ's starting value
-      double o = p_[std::size_t(r)];
-      for (int st = a.stencil_offset[k]; st < a.stencil_offset[k + 1]; ++st)
-        o -= a.stencil_weight[std::size_t(st)] * p_[std::size_t(a.stencil_cell[std::size_t(st)])];
-      offset_sum[j] += o;
-      weight_sum[j] += 1;
+      if (a.component[std::size_t(r)] == mass_components_[j]) B.column[j].emplace_back(r, -scale[k]);
     }
     for (const FringeFace& ff : fringe_faces_) {
       if (ff.component != mass_components_[j]) continue;
@@ -178,7 +197,8 @@ LinearSolveReport FlowSolver::solve_with_fringe_mass(const CsrMatrix& Ao, const 
   }
   std::vector<double>& x = work_bordered_x_;
   x.assign(p_.begin(), p_.end());
-  for (std::size_t j = 0; j < m; ++j) x.push_back(weight_sum[j] > 0 ? offset_sum[j] / weight_sum[j] : 0.0);
+  const std::vector<double> lambda0 = receptor_offsets();  // what the present pressure has
+  x.insert(x.end(), lambda0.begin(), lambda0.end());
   const LinearSolveReport lr = psolver_->solve_nonsymmetric(Ao, S, rhs, x, tolerance, &B, &overset_colours_);
   std::copy(x.begin(), x.begin() + std::ptrdiff_t(n), p_.begin());
   if (final_corr) {
@@ -787,12 +807,24 @@ void FlowSolver::piso_corrector(bool final_corr, bool has_fixed_p, StepReport& r
     if (Ap.n != int(n)) Ap = rows_.matrix();
     Ap.diag = A.diag;
     rows_.gather(A.off, A.off, Ap);
-    CsrMatrix Ao = with_overset_rows(Ap, *overset_);
+    CsrMatrix& Ao = work_overset_p_;
+    with_overset_rows(Ap, *overset_, Ao);
     overset_coarse_.scale_receptor_rows(Ao);
     if (overset_colours_.groups() <= 0) overset_colours_ = greedy_colouring_nonsymmetric(Ao);  // once per assembly
     // The fringe mass correction in the final corrector only: in a non-final one the defect
     // row holds only to that solve's loose tolerance (1e-2), and the heaving cylinder's lift
     // then grew a step-to-step oscillation of ±0.04 within 1.5 s (docs/overset.md).
+    if (!final_corr && !mass_components_.empty()) {
+      // a non-final corrector keeps the receptor offsets the present pressure has (those of
+      // the last final corrector): with zero there, the solve started from a residual that
+      // alternated 0.3 / 3 of ‖b‖ step to step as λ did
+      const std::vector<double> lambda0 = receptor_offsets();
+      const auto& scale = overset_coarse_.receptor_scale();
+      for (std::size_t j = 0; j < mass_components_.size(); ++j)
+        for (std::size_t k = 0; k < a.receptor.size(); ++k)
+          if (a.component[std::size_t(a.receptor[k])] == mass_components_[j])
+            rhs[std::size_t(a.receptor[k])] = scale[k] * lambda0[j];
+    }
     lr = mass_components_.empty() || !final_corr
              ? psolver_->solve_nonsymmetric(Ao, S, rhs, p_, ptol, nullptr, &overset_colours_)
              : solve_with_fringe_mass(Ao, S, rhs, phi_star, face_coef, ptol, final_corr, rep);

@@ -197,6 +197,9 @@ class FlowSolver {
   int changed_type_ = 0;
   void apply_overset_to_velocity();
   void fringe_defect(const std::vector<double>& phi, std::vector<double>& defect, std::vector<double>& magnitude) const;
+  /// Per corrected component: the mean offset p_r − Σ w p_d of its receptors in the present
+  /// pressure (λ of the last final corrector, as far as the new receptors allow).
+  std::vector<double> receptor_offsets() const;
   LinearSolveReport solve_with_fringe_mass(const CsrMatrix& Ao, const CsrMatrix& S, const std::vector<double>& rhs,
                                            const std::vector<double>& phi_star, const std::vector<double>& face_coef,
                                            double tolerance, bool final_corr, StepReport& rep);
@@ -216,7 +219,7 @@ class FlowSolver {
   FaceMatrix work_A_;
   OversetCoarseOperator overset_coarse_;  ///< the pressure multigrid's stand-in, per assembly
   Colouring overset_colours_;             ///< of the overset pressure matrix's pattern, per assembly
-  CsrMatrix work_p_csr_;
+  CsrMatrix work_p_csr_, work_overset_p_;
 };
 
 }  // namespace panto::hifi

@@ -102,6 +102,26 @@ void galerkin_values(const CsrMatrix& A, const std::vector<int>& agg, const std:
 
 }  // namespace
 
+// After a forward multicolour sweep the rows of the last colour satisfy their equations
+// exactly (they were updated last, from neighbours of other colours that did not change
+// since), so the restricted residual needs only the other rows: half of them on a
+// checkerboard. The members of each of the nc aggregates without those rows.
+void AggregationMultigrid::residual_rows(const Colouring& g, const std::vector<int>& member_start,
+                                         const std::vector<int>& members, int nc, std::vector<int>& start,
+                                         std::vector<int>& rows) const {
+  std::vector<char> last(members.size(), 0);
+  if (s_.pre_sweeps > 0 && g.groups() > 1)
+    for (int q = g.group_start[std::size_t(g.groups() - 1)]; q < g.group_start[std::size_t(g.groups())]; ++q)
+      last[std::size_t(g.rows[std::size_t(q)])] = 1;
+  start.assign(std::size_t(nc) + 1, 0);
+  rows.clear();
+  for (int I = 0; I < nc; ++I) {
+    for (int m = member_start[std::size_t(I)]; m < member_start[std::size_t(I) + 1]; ++m)
+      if (!last[std::size_t(members[std::size_t(m)])]) rows.push_back(members[std::size_t(m)]);
+    start[std::size_t(I) + 1] = int(rows.size());
+  }
+}
+
 void AggregationMultigrid::setup(const CsrMatrix& A) {
   levels_.clear();
   levels_.push_back(Level{});
@@ -137,25 +157,9 @@ void AggregationMultigrid::setup(const CsrMatrix& A) {
     for (std::size_t i = 0; i < L.agg.size(); ++i) L.members[std::size_t(fill[std::size_t(L.agg[i])]++)] = int(i);
   }
   for (auto& L : levels_) L.colours = greedy_colouring(L.A);
-  // After a forward multicolour sweep the rows of the last colour satisfy their equations
-  // exactly (they were updated last, from neighbours of other colours that did not change
-  // since), so the restricted residual needs only the other rows: half of them on a
-  // checkerboard.
   for (std::size_t l = 0; l + 1 < levels_.size(); ++l) {
     Level& L = levels_[l];
-    const Colouring& g = L.colours;
-    std::vector<char> last(std::size_t(L.A.n), 0);
-    if (s_.pre_sweeps > 0 && g.groups() > 1)
-      for (int q = g.group_start[std::size_t(g.groups() - 1)]; q < g.group_start[std::size_t(g.groups())]; ++q)
-        last[std::size_t(g.rows[std::size_t(q)])] = 1;
-    const int nc = levels_[l + 1].A.n;
-    L.residual_start.assign(std::size_t(nc) + 1, 0);
-    L.residual_members.clear();
-    for (int I = 0; I < nc; ++I) {
-      for (int m = L.member_start[std::size_t(I)]; m < L.member_start[std::size_t(I) + 1]; ++m)
-        if (!last[std::size_t(L.members[std::size_t(m)])]) L.residual_members.push_back(L.members[std::size_t(m)]);
-      L.residual_start[std::size_t(I) + 1] = int(L.residual_members.size());
-    }
+    residual_rows(L.colours, L.member_start, L.members, levels_[l + 1].A.n, L.residual_start, L.residual_members);
   }
   for (auto& L : levels_) {
     L.inv_diag.resize(std::size_t(L.A.n));
@@ -201,6 +205,9 @@ void AggregationMultigrid::set_fine_operator(const CsrMatrix* A, const Colouring
   if (fine_colours_) {
     fine_inv_diag_.resize(std::size_t(A->n));
     for (int i = 0; i < A->n; ++i) fine_inv_diag_[std::size_t(i)] = 1.0 / A->diag[std::size_t(i)];
+    if (levels_.size() > 1)
+      residual_rows(*colours, levels_[0].member_start, levels_[0].members, levels_[1].A.n, fine_residual_start_,
+                    fine_residual_members_);
   }
 }
 
@@ -247,8 +254,10 @@ void AggregationMultigrid::cycle(std::size_t l) {
   // lexicographic sweep: all of them)
   Level& C = levels_[l + 1];
   const CsrMatrix& Ar = Af ? *Af : A;
-  const std::vector<int>& start = Af ? L.member_start : L.residual_start;
-  const std::vector<int>& members = Af ? L.members : L.residual_members;
+  const std::vector<int>& start =
+      Af ? (fine_colours_ ? fine_residual_start_ : L.member_start) : L.residual_start;
+  const std::vector<int>& members =
+      Af ? (fine_colours_ ? fine_residual_members_ : L.members) : L.residual_members;
   parallel_for(0, C.A.n, [&](int I) {
     double s = 0;
     for (int m = start[std::size_t(I)]; m < start[std::size_t(I) + 1]; ++m) {

@@ -83,12 +83,15 @@ class AggregationMultigrid {
   void cycle(std::size_t l);
   void krylov_coarse_solve(std::size_t l);
   void factor_coarsest();
+  void residual_rows(const Colouring& g, const std::vector<int>& member_start, const std::vector<int>& members, int nc,
+                     std::vector<int>& start, std::vector<int>& rows) const;
 
   MultigridSettings s_;
   std::vector<Level> levels_;
   const CsrMatrix* fine_override_ = nullptr;
   const Colouring* fine_colours_ = nullptr;
   std::vector<double> fine_inv_diag_;
+  std::vector<int> fine_residual_start_, fine_residual_members_;  // residual_rows of the override's colours
   Eigen::LLT<Eigen::MatrixXd> coarse_llt_;
 };
 

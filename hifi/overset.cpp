@@ -724,12 +724,20 @@ OversetAssembly OversetAssembler::assemble(const Mesh& mesh, const std::vector<s
 }
 
 CsrMatrix with_overset_rows(const CsrMatrix& M, const OversetAssembly& a) {
-  std::vector<int> receptor_of(std::size_t(M.n), -1);
-  for (std::size_t k = 0; k < a.receptor.size(); ++k) receptor_of[std::size_t(a.receptor[k])] = int(k);
   CsrMatrix R;
+  with_overset_rows(M, a, R);
+  return R;
+}
+
+void with_overset_rows(const CsrMatrix& M, const OversetAssembly& a, CsrMatrix& R) {
+  thread_local std::vector<int> receptor_of;
+  receptor_of.assign(std::size_t(M.n), -1);
+  for (std::size_t k = 0; k < a.receptor.size(); ++k) receptor_of[std::size_t(a.receptor[k])] = int(k);
   R.n = M.n;
   R.row_start.assign(std::size_t(M.n) + 1, 0);
   R.diag.assign(std::size_t(M.n), 1.0);
+  R.col.clear();  // keeps its capacity: no allocation when R is reused
+  R.val.clear();
   R.col.reserve(M.col.size());
   R.val.reserve(M.val.size());
   for (int i = 0; i < M.n; ++i) {
@@ -749,7 +757,6 @@ CsrMatrix with_overset_rows(const CsrMatrix& M, const OversetAssembly& a) {
     }
     R.row_start[c + 1] = int(R.col.size());
   }
-  return R;
 }
 
 void set_overset_rhs(const OversetAssembly& a, const std::vector<double>& x, std::vector<double>& b) {

@@ -133,6 +133,8 @@ struct OversetAssembly {
 /// M with the rows of the cells the discretisation does not solve replaced: receptor r gives
 /// x_r − Σ w x_d = 0 (diagonal 1), a hole h gives x_h = b_h (diagonal 1, no entries).
 CsrMatrix with_overset_rows(const CsrMatrix& M, const OversetAssembly& a);
+/// The same into R, reusing its storage.
+void with_overset_rows(const CsrMatrix& M, const OversetAssembly& a, CsrMatrix& R);
 /// The right-hand side of those rows: 0 for receptors, the present value x_h for holes.
 void set_overset_rhs(const OversetAssembly& a, const std::vector<double>& x, std::vector<double>& b);
 
