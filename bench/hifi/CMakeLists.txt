@@ -1,0 +1,5 @@
+# Speed of the flow step: a fixed single grid against moving and coupled overset grids of the
+# same cell count (issue 4: a coupled overset step at most 1.5x a fixed single-grid step).
+add_executable(bench_hifi hifi_bench.cpp)
+target_link_libraries(bench_hifi PRIVATE panto::app benchmark::benchmark)
+target_compile_definitions(bench_hifi PRIVATE PANTO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

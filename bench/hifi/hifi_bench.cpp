@@ -1,0 +1,101 @@
+// Speed of the flow step on one core: the Re-100 cylinder on one body-fitted O-grid (fixed)
+// against the same cylinder on a body O-grid over a Cartesian background, with the body
+// heaving (prescribed) and coupled to a spring (explicit and with sub-iterations); all about
+// 33 000 cells, 100 steps from the impulsive start. Each benchmark runs the study's case
+// through `panto run` (app::run_hifi) into a scratch directory and reports, per cell and
+// step, the time loop's wall time (`timing.us_per_cell_step` of summary.json) and the whole
+// run's CPU time (set-up included), with the pressure iterations per step. Run with
+//   build/bench/hifi/bench_hifi --benchmark_repetitions=3 --benchmark_out=bench_hifi.json --benchmark_out_format=json
+// The target: overset_coupled_explicit ≤ 1.5 × single_grid_fixed (docs/PERFORMANCE.md).
+#include <sys/resource.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <benchmark/benchmark.h>
+
+#include "app/run_hifi.h"
+#include "core/config.h"
+#include "core/log.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+double cpu_seconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return double(u.ru_utime.tv_sec) + 1e-6 * double(u.ru_utime.tv_usec) + double(u.ru_stime.tv_sec) +
+         1e-6 * double(u.ru_stime.tv_usec);
+}
+
+void run_case(benchmark::State& state, const std::string& study, const std::vector<std::string>& overrides) {
+  const fs::path dir = fs::temp_directory_path() / ("panto_bench_hifi_" + std::to_string(state.range(0)));
+  double us_loop = 0, us_cpu = 0, iterations = 0, cells = 0;
+  for (auto _ : state) {
+    panto::Config config = panto::Config::from_file(fs::path(PANTO_SOURCE_DIR) / "studies" / study / "case.toml");
+    for (const auto& o : overrides) config.apply_override(o);
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    panto::Log log;
+    log.set_quiet(true);
+    const double c0 = cpu_seconds();
+    const panto::Json j = panto::app::run_hifi(config, dir, true, panto::Json::object(), log);
+    const double cpu = cpu_seconds() - c0;
+    const auto& t = j["timing"];
+    cells = t["cells"].get<double>();
+    us_loop = t["us_per_cell_step"].get<double>();
+    us_cpu = 1e6 * cpu / (cells * t["steps"].get<double>());
+    iterations = t["pressure_iterations_per_step"].get<double>();
+  }
+  fs::remove_all(dir);
+  state.counters["us_per_cell_step"] = us_loop;
+  state.counters["cpu_us_per_cell_step"] = us_cpu;
+  state.counters["pressure_iterations"] = iterations;
+  state.counters["cells"] = cells;
+}
+
+const std::vector<std::string> kShort = {"solver.end_time_s=2", "solver.spin_up_s=1", "solver.threads=1",
+                                         "output.fields_every=0", "output.checkpoint_every=0"};
+
+std::vector<std::string> with(std::vector<std::string> extra) {
+  std::vector<std::string> all = kShort;
+  all.insert(all.end(), extra.begin(), extra.end());
+  return all;
+}
+
+// One O-grid of 256 × 129 = 33 024 cells, the body fixed.
+void BM_SingleGridFixed(benchmark::State& state) {
+  run_case(state, "cylinder_re100", with({"grid.cells_around=256", "grid.cells_radial=129"}));
+}
+// Body O-grid 128 × 40 over a 200 × 140 background (33 120 cells), heaving A = 0.2 D at 0.17 Hz.
+void BM_OversetHeaving(benchmark::State& state) {
+  run_case(state, "cylinder_re100_overset",
+           with({"motion.type=\"harmonic\"", "motion.amplitude_m=[0.0, 0.2]", "motion.frequency_Hz=0.17"}));
+}
+// The same grids with the body on a transverse spring (mass ratio 10, f_n = 0.17 Hz, 2 %
+// damping), the structure and flow exchanging forces and poses every step.
+const std::vector<std::string> kSpring = {
+    "motion.type=\"spring\"", "structure.name=\"body\"", "structure.dofs=[\"y\"]",
+    "structure.mass_kg_per_m=7.854", "structure.stiffness_N_per_m2=[8.961, 8.961]",
+    "structure.damping_Ns_per_m2=[0.3357, 0.3357]"};
+void BM_OversetCoupledExplicit(benchmark::State& state) {
+  std::vector<std::string> o = with(kSpring);
+  o.push_back("coupling.max_iterations=1");
+  run_case(state, "cylinder_re100_overset", o);
+}
+void BM_OversetCoupledSubIterations(benchmark::State& state) {
+  std::vector<std::string> o = with(kSpring);
+  o.insert(o.end(), {"coupling.max_iterations=6", "coupling.relative_tolerance=1e-4", "coupling.tolerance_m=1e-7"});
+  run_case(state, "cylinder_re100_overset", o);
+}
+
+}  // namespace
+
+BENCHMARK(BM_SingleGridFixed)->Arg(0)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+BENCHMARK(BM_OversetHeaving)->Arg(1)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+BENCHMARK(BM_OversetCoupledExplicit)->Arg(2)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+BENCHMARK(BM_OversetCoupledSubIterations)->Arg(3)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+
+BENCHMARK_MAIN();
