@@ -38,6 +38,10 @@ Case file sections (every key has a default except where noted; unknown keys are
   [aero]        model = "none" | "constant" (forces_N = [...]) |
                 "table" (file = "forces.csv", time_column = "time_s",
                          columns = { pan_head = "lift_head_N" }, scale, repeat)
+  [frame_aero]  model = "none" | "quasi_steady": lower-arm and upper-frame lift of tubes in
+                cross-flow (lower_arm_diameter_m = 0.08, upper_frame_diameter_m = 0.06,
+                normal_drag_coefficient = 1.2, density_kg_per_m3 = 1.225), added to [aero]
+                and, in a CFD case with motion "pantograph", to the CFD loads
   [sweep]       mode = "grid" | "zip";  [[sweep.parameter]] key = "pantograph.pan_head_mass_kg",
                 values = [6.5, 7.5] or start/stop/count; points run in parallel
   [compare]     reference_csv = "reference.csv"  (columns "<source>/<summary key>")
@@ -53,7 +57,8 @@ CFD cases (kind = "hifi"; the studies/*/case.toml files are worked examples):
   [motion]      (overset) type = "fixed" | "harmonic" (amplitude_m = [Ax, Ay], frequency_Hz)
                 | "constant_velocity" (velocity_mps) | "table" (file = a CSV of time_s, y_m
                 [, x_m, u_mps, v_mps], e.g. a run's timeseries/motion.csv)
-                | "spring" ([structure], [coupling]) | "pantograph"
+                | "spring" ([structure], [coupling]) | "pantograph" ([pantograph_coupling]:
+                contact_strip_span_m, pan_head_span_m; and the pcs sections above)
   [solver]      time_step_s, end_time_s, spin_up_s, correctors, outer_correctors,
                 explicit_terms = "extrapolated" | "lagged", convection, max_courant
   [output]      fields_every, checkpoint_every, restart = "latest" | path

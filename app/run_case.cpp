@@ -162,7 +162,9 @@ Json run_single(Config& config, const fs::path& dir, bool quiet, const Json& par
   config.check_all_keys_used();
   write_text_atomic(dir / "case.resolved.toml", config.resolved_toml() + "\n");
 
-  auto aero = c.aero.make(c.pantograph.dof());
+  auto table_aero = c.aero.make(c.pantograph.dof());
+  auto frame_aero = c.make_frame_aero(*table_aero);
+  pcs::AeroLoad* aero = frame_aero ? frame_aero.get() : table_aero.get();
   log.detail("case " + c.name + ": " + std::to_string(c.pantograph.dof()) + " masses, " +
              fmt(c.speed_kmh, 1) + " km/h, dt " + format_value(c.time_step_s) + " s, " +
              fmt(c.duration_s(), 3) + " s simulated, aero " + aero->describe());

@@ -411,7 +411,8 @@ PantographStructure::PantographStructure(pcs::PcsCase c, PantographStructureConf
   check_forces(force_now_, 2, "pantograph initial");
   force_trial_ = force_now_;
   aero_.set(lumped_forces_N(force_now_));
-  committed_.emplace(case_, aero_);
+  frame_aero_ = case_.make_frame_aero(aero_);
+  committed_.emplace(case_, frame_aero_ ? *frame_aero_ : static_cast<pcs::AeroLoad&>(aero_));
   committed_->initialise();
   motion_ = trial_motion_ = motions_of(*committed_);
   const pcs::FourBarPose working = kin_.working_pose();

@@ -13,6 +13,7 @@
 
 #include <array>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -361,6 +362,7 @@ class PantographStructure final : public StructureModel {
   pcs::PcsCase case_;
   PantographStructureConfig cfg_;
   pcs::SettableAero aero_;
+  std::unique_ptr<pcs::AeroLoad> frame_aero_;  ///< aero_ plus the quasi-steady frame lift ([frame_aero])
   pcs::FourBarKinematics kin_;
   int strip_ = 0, head_ = 0, frame_ = 0;
   std::vector<std::string> names_{"contact_strip", "pan_head"};

@@ -74,4 +74,49 @@ Eigen::VectorXd TableAero::mean_forces(double t0, double t1, int dof) {
   return sum / n;
 }
 
+double tube_cross_flow_lift_N(double rho, double d, double L, double cn, double theta, double ux, double uy) {
+  const Eigen::Vector2d e(std::cos(theta), std::sin(theta)), U(ux, uy);
+  const Eigen::Vector2d Un = U - U.dot(e) * e;
+  return 0.5 * rho * d * L * cn * Un.norm() * Un.y();
+}
+
+FrameAero::FrameAero(AeroLoad& inner, const FrameAeroSettings& s, double speed, int lower_arm, int upper_frame,
+                     double lower_angle, double upper_axis_angle, double lower_length, double upper_length)
+    : inner_(inner), s_(s), speed_(speed) {
+  index_[0] = lower_arm;
+  index_[1] = upper_frame;
+  angle_[0] = lower_angle;
+  angle_[1] = upper_axis_angle;
+  diameter_[0] = s.lower_arm_diameter_m;
+  diameter_[1] = s.upper_frame_diameter_m;
+  length_[0] = lower_length;
+  length_[1] = upper_length;
+}
+
+double FrameAero::lift(int k, double vy) const {
+  return tube_cross_flow_lift_N(s_.density_kg_per_m3, diameter_[k], length_[k], s_.normal_drag_coefficient, angle_[k],
+                                -speed_, -vy);
+}
+
+void FrameAero::forces(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v, Eigen::VectorXd& out) {
+  inner_.forces(t, q, v, out);
+  for (int k = 0; k < 2; ++k) out(index_[k]) += lift(k, v(index_[k]));
+}
+
+Eigen::VectorXd FrameAero::mean_forces(double t0, double t1, int dof) {
+  Eigen::VectorXd f = inner_.mean_forces(t0, t1, dof);
+  for (int k = 0; k < 2; ++k) f(index_[k]) += lift(k, 0.0);
+  return f;
+}
+
+Eigen::Vector2d FrameAero::lifts_at_rest_N() const { return {lift(0, 0.0), lift(1, 0.0)}; }
+
+std::string FrameAero::describe() const {
+  std::ostringstream o;
+  const Eigen::Vector2d f = lifts_at_rest_N();
+  o << inner_.describe() << " + quasi-steady frame lift (lower arm " << f(0) << " N, upper frame " << f(1)
+    << " N at rest)";
+  return o.str();
+}
+
 }  // namespace panto::pcs

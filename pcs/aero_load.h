@@ -96,4 +96,50 @@ class TableAero final : public AeroLoad {
   mutable std::size_t hint_ = 0;
 };
 
+/// Quasi-steady lift of the two frame members, the lower arm and the upper frame, added to the
+/// loads of another model (the CFD's, on the pan head and strip). Each member is a circular
+/// tube at its working-pose inclination θ from the horizontal (four-bar kinematics), in the
+/// air's velocity relative to it, U = (−v_train, −ẏ) with ẏ the velocity of the member's
+/// lumped mass. By the cross-flow (independence) principle (Hoerner 1965, "Fluid-Dynamic
+/// Drag", §3-11) only the velocity component normal to the axis, U_n = U − (U·e) e, loads the
+/// tube: F = ½ ρ d L C_n |U_n| U_n, of which the vertical part acts on the mass. At rest
+/// F_y = ½ ρ v² d L C_n |sin θ| sin θ cos θ: upwards on the lower arm (inclined up towards the
+/// knee, which leads), downwards on the upper frame (inclined the other way), and the ẏ term
+/// is the members' aerodynamic damping.
+struct FrameAeroSettings {
+  std::string model = "none";            ///< none | quasi_steady
+  double lower_arm_diameter_m = 0.08;    ///< assumed (the paper gives no member sizes)
+  double upper_frame_diameter_m = 0.06;  ///< assumed: one equivalent tube for the frame
+  double normal_drag_coefficient = 1.2;  ///< C_n of a circular cylinder in cross-flow, subcritical
+  double density_kg_per_m3 = 1.225;
+};
+
+/// The vertical force on a tube of diameter d and length L whose axis is at θ from the
+/// horizontal (+x), in air moving at (u_x, u_y) relative to it.
+double tube_cross_flow_lift_N(double density, double diameter_m, double length_m, double normal_drag_coefficient,
+                              double theta_rad, double u_x, double u_y);
+
+class FrameAero final : public AeroLoad {
+ public:
+  /// Adds the frame loads to `inner` (kept by reference). `lower_arm`/`upper_frame`: mass
+  /// indices; angles of the lower arm δ and the upper frame's axis θ_uf (from the knee towards
+  /// the pan head); member lengths.
+  FrameAero(AeroLoad& inner, const FrameAeroSettings& s, double train_speed_mps, int lower_arm, int upper_frame,
+            double lower_arm_angle_rad, double upper_frame_axis_angle_rad, double lower_arm_length_m,
+            double upper_frame_length_m);
+  void forces(double t_s, const Eigen::VectorXd& q_m, const Eigen::VectorXd& v_mps, Eigen::VectorXd& out_N) override;
+  Eigen::VectorXd mean_forces(double t0_s, double t1_s, int dof) override;
+  std::string describe() const override;
+  /// The frame lifts at rest (lower arm, upper frame), N.
+  Eigen::Vector2d lifts_at_rest_N() const;
+
+ private:
+  double lift(int member, double member_velocity_mps) const;
+  AeroLoad& inner_;
+  FrameAeroSettings s_;
+  double speed_;
+  int index_[2];
+  double angle_[2], diameter_[2], length_[2];
+};
+
 }  // namespace panto::pcs

@@ -23,7 +23,36 @@ std::unique_ptr<AeroLoad> AeroConfig::make(int dof) const {
                                      repeat, file);
 }
 
+std::unique_ptr<AeroLoad> PcsCase::make_frame_aero(AeroLoad& inner) const {
+  if (frame_aero.model != "quasi_steady") return nullptr;
+  const FourBarKinematics kin(kinematics);
+  const FourBarPose& w = kin.working_pose();
+  const Eigen::Vector2d upper = w.F_m - w.D_m;
+  return std::make_unique<FrameAero>(inner, frame_aero, speed_mps(), frame_mass("lower_arm"), frame_mass("upper_frame"),
+                                     w.delta_rad, std::atan2(upper.y(), upper.x()), kinematics.AD_m,
+                                     kinematics.DF_m);
+}
+
+int PcsCase::frame_mass(const std::string& name) const {
+  for (int i = 0; i < pantograph.dof(); ++i)
+    if (pantograph.names[std::size_t(i)] == name) return i;
+  throw InputError("frame_aero.model", "\"quasi_steady\"",
+                   "a pantograph with a mass named \"" + name + "\" (the Table 1 preset has lower_arm and upper_frame)");
+}
+
 namespace {
+
+void read_frame_aero(ConfigSection s, PcsCase& c) {
+  auto& f = c.frame_aero;
+  f.model = s.string("model", "none", {"none", "quasi_steady"});
+  if (f.model == "none") return;
+  f.lower_arm_diameter_m = s.number("lower_arm_diameter_m", f.lower_arm_diameter_m, Range::positive());
+  f.upper_frame_diameter_m = s.number("upper_frame_diameter_m", f.upper_frame_diameter_m, Range::positive());
+  f.normal_drag_coefficient = s.number("normal_drag_coefficient", f.normal_drag_coefficient, Range::positive());
+  f.density_kg_per_m3 = s.number("density_kg_per_m3", f.density_kg_per_m3, Range::positive());
+  c.frame_mass("lower_arm");  // fail now, naming the key
+  c.frame_mass("upper_frame");
+}
 
 void read_pantograph(ConfigSection s, PcsCase& c) {
   const std::string preset = s.string("preset", "li2025_table1", LumpedPantograph::preset_names());
@@ -194,6 +223,7 @@ PcsCase PcsCase::from_config(ConfigSection root, const Config& config) {
   read_run(root.section("run"), c);
   read_statistics(root.section("statistics"), c);
   read_aero(root.section("aero"), config, c);
+  read_frame_aero(root.section("frame_aero"), c);
   return c;
 }
 

@@ -54,11 +54,17 @@ struct PcsCase {
   double contact_point_band_Hz[2] = {0.5, 20};
   double lower_arm_band_Hz[2] = {0.1, 5};
   AeroConfig aero;
+  FrameAeroSettings frame_aero;  ///< [frame_aero]: quasi-steady lower-arm and upper-frame lift
   FourBarGeometry kinematics = FourBarGeometry::reference();
 
   double speed_mps() const;
   double duration_s() const;
-  /// Reads [pantograph], [catenary], [run], [statistics], [aero] of a case.
+  /// With frame_aero.model = "quasi_steady": `inner` plus the frame members' quasi-steady
+  /// lift at this case's speed and working pose; otherwise null (use `inner` as it is).
+  std::unique_ptr<AeroLoad> make_frame_aero(AeroLoad& inner) const;
+  /// The index of the mass called `name`; InputError naming frame_aero.model if none.
+  int frame_mass(const std::string& name) const;
+  /// Reads [pantograph], [catenary], [run], [statistics], [aero], [frame_aero] of a case.
   static PcsCase from_config(ConfigSection root, const Config& config);
 };
 

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -57,6 +58,65 @@ TEST(AeroLoad, UpliftTargetAccountsForAeroLift) {
   // The uplift drops by the net lift of 20 N; K1 (130 N/m) times the change of x̄1 (the
   // aero loads change the spring deflections by < 2 mm) is below 0.3 N.
   EXPECT_NEAR(with.uplift_N - without.uplift_N, -20.0, 0.3);
+}
+
+// The cross-flow principle for one tube: only the normal velocity component loads it.
+TEST(FrameAero, TubeInCrossFlowFollowsTheIndependencePrinciple) {
+  const double rho = 1.2, d = 0.1, L = 2.0, cn = 1.2, v = 100.0;
+  const double q = 0.5 * rho * v * v * d * L * cn;
+  EXPECT_NEAR(tube_cross_flow_lift_N(rho, d, L, cn, 0.0, -v, 0.0), 0.0, 1e-12);         // along the flow
+  EXPECT_NEAR(tube_cross_flow_lift_N(rho, d, L, cn, M_PI / 2, -v, 0.0), 0.0, 1e-9 * q);  // upright: drag only
+  for (double theta : {0.2, 0.35, 0.8, 2.5}) {
+    const double s = std::sin(theta), c = std::cos(theta);
+    EXPECT_NEAR(tube_cross_flow_lift_N(rho, d, L, cn, theta, -v, 0.0), q * std::abs(s) * s * c, 1e-9 * q) << theta;
+    // mirrored inclination, mirrored lift
+    EXPECT_NEAR(tube_cross_flow_lift_N(rho, d, L, cn, -theta, -v, 0.0),
+                -tube_cross_flow_lift_N(rho, d, L, cn, theta, -v, 0.0), 1e-9 * q);
+  }
+}
+
+// Table 1 pantograph at 450 km/h: the lower arm (rising towards the leading knee) is lifted,
+// the upper frame (falling from the knee to the pan head) pushed down, and a member moving up
+// feels less lift than at rest (aerodynamic damping). Masses without the frame's names are an
+// input error naming the key.
+TEST(FrameAero, LiftsTheLowerArmLoadsTheUpperFrameAndDampsTheirMotion) {
+  const std::string base =
+      "[pantograph]\npreset = \"li2025_table1\"\n[catenary]\nk0_from = \"midspan_string\"\n"
+      "[run]\nspeed_kmh = 450\nevaluation = 1\n[frame_aero]\nmodel = \"quasi_steady\"\n";
+  Config c = Config::from_string(base, "case.toml");
+  const PcsCase pc = PcsCase::from_config(c.root(), c);
+  NoAero none;
+  auto fa = pc.make_frame_aero(none);
+  ASSERT_TRUE(fa);
+  auto* frame = dynamic_cast<FrameAero*>(fa.get());
+  ASSERT_NE(frame, nullptr);
+  const Eigen::Vector2d rest = frame->lifts_at_rest_N();
+  EXPECT_GT(rest(0), 50.0);
+  EXPECT_LT(rest(1), -20.0);
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(4), v = Eigen::VectorXd::Zero(4), out(4);
+  v(0) = v(1) = 0.5;  // both members moving up at 0.5 m/s
+  fa->forces(0.0, q, v, out);
+  EXPECT_LT(out(0), rest(0));
+  EXPECT_LT(out(1), rest(1));
+  EXPECT_EQ(out(2), 0.0);
+  EXPECT_EQ(out(3), 0.0);
+  const Eigen::VectorXd mean = fa->mean_forces(0, 1, 4);
+  EXPECT_DOUBLE_EQ(mean(0), rest(0));
+  EXPECT_DOUBLE_EQ(mean(1), rest(1));
+  // the uplift target still holds with the frame loads in
+  const PcsResult r = run_pcs(pc, *fa);
+  EXPECT_NEAR(r.raw.mean_N, 266.4, 0.01 * 266.4);
+
+  Config two = Config::from_string(
+      "[pantograph]\npreset = \"en50318\"\n[catenary]\nk0_from = \"midspan_string\"\n[run]\nspeed_kmh = 250\n"
+      "[frame_aero]\nmodel = \"quasi_steady\"\n",
+      "case.toml");
+  try {
+    PcsCase::from_config(two.root(), two);
+    FAIL() << "a pantograph without a lower arm was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("frame_aero.model"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
