@@ -635,6 +635,11 @@ Json run_hifi(Config& config, const fs::path& dir, bool quiet, const Json& param
         {"gap_max_m", *minmax(pc_gap).second},
         {"contact_strip_span_m", c.pantograph_coupling.contact_strip_span_m},
         {"pan_head_span_m", c.pantograph_coupling.pan_head_span_m}};
+    if (pantograph && pantograph->frame_lifts_at_rest_N()) {
+      const Eigen::Vector2d f = *pantograph->frame_lifts_at_rest_N();
+      j["pantograph"]["lower_arm_lift_at_rest_N"] = f(0);
+      j["pantograph"]["upper_frame_lift_at_rest_N"] = f(1);
+    }
   }
   if (y_hist.size() > 16) {
     // response of the body: amplitude √2·σ of y over D, dominant frequency of y

@@ -460,6 +460,12 @@ FramePose PantographStructure::pose_of(const pcs::PcsSimulator& s, const FramePo
   return out;
 }
 
+std::optional<Eigen::Vector2d> PantographStructure::frame_lifts_at_rest_N() const {
+  const auto* f = dynamic_cast<const pcs::FrameAero*>(frame_aero_.get());
+  if (!f) return std::nullopt;
+  return f->lifts_at_rest_N();
+}
+
 void PantographStructure::advance(const SectionForces& f) {
   check_forces(f, 2, "pantograph");
   trial_.emplace(*committed_);  // the step restarts from tⁿ

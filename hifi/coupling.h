@@ -344,6 +344,8 @@ class PantographStructure final : public StructureModel {
   const Motions& trial_motion() const override { return trial_motion_; }
   const Motions& motion() const override { return motion_; }
   const SectionForces& committed_forces_N_per_m() const override { return force_now_; }
+  /// With [frame_aero]: the quasi-steady lifts of the lower arm and upper frame at rest, N.
+  std::optional<Eigen::Vector2d> frame_lifts_at_rest_N() const;
   void commit() override;
 
   /// The lumped loads (N, one per mass) that sectional forces give.
