@@ -365,6 +365,42 @@ void render_forces(const Run& run, ImageWriter& out) {
   }
 }
 
+// A CFD run coupled to the pantograph (timeseries/pantograph.csv): the contact force, and
+// the displacements of the strip and pan-head grids with the strip–pan-head gap.
+void render_pantograph(const Run& run, ImageWriter& out) {
+  const fs::path path = run.dir / "timeseries" / "pantograph.csv";
+  if (!fs::is_regular_file(path)) return;
+  const CsvTable ts = load_csv(path);
+  for (const char* required : {"time_s", "contact_force_N", "gap_m"})
+    if (!ts.has(required)) fail(path, std::string("column ") + required + " missing");
+  const auto& t = ts.column("time_s");
+  LinePlot force, motion;
+  for (LinePlot* p : {&force, &motion}) {
+    p->width_px = kTimePlotWidth_px;
+    p->height_px = kTimePlotHeight_px;
+    p->x_label = "time (s)";
+  }
+  force.title = "Contact force (CFD-coupled pantograph)";
+  force.y_label = "force (N)";
+  force.series.push_back(make_series("contact force", t, ts.column("contact_force_N")));
+  motion.title = "Strip and pan-head displacements and the strip - pan-head gap";
+  motion.y_label = "displacement (mm)";
+  auto mm = [](std::vector<double> v) {
+    for (double& x : v) x *= 1e3;
+    return v;
+  };
+  for (const std::string& n : ts.names)
+    if (n.rfind("y_", 0) == 0 && ends_with(n, "_m"))
+      motion.series.push_back(make_series(n.substr(2, n.size() - 4), t, mm(ts.column(n))));  // y_<grid>_m
+  motion.series.push_back(make_series("gap", t, mm(ts.column("gap_m"))));
+  out.add("pantograph_contact_force.png", render_plot(force), "Contact force of the coupled run (timeseries/pantograph.csv).",
+          "pantograph");
+  out.add("pantograph_gap.png", render_plot(motion),
+          "Displacements of the strip and pan-head grids from where they stood when the coupling started, and the "
+          "strip - pan-head gap (the strip minus the pan head).",
+          "pantograph");
+}
+
 // The wall of a body-fitted block: a closed grid line (i = 0 ≡ i = ni−1 nodes coincide, as in
 // an O-grid) at j = 0 or j = nj−1, whichever is shorter.
 std::optional<Polygon2D> body_outline(const Block2D& b) {
@@ -688,6 +724,7 @@ std::vector<fs::path> render_run(const fs::path& run_dir) {
   } else if (run.kind == "hifi") {
     render_fields(run, out);
     render_forces(run, out);
+    render_pantograph(run, out);
     if (fs::is_regular_file(run_dir / "timeseries" / "pcs.csv")) render_pcs(run, out);
   } else {
     fail(run_dir / "summary.json", "kind = \"" + run.kind + "\": expected \"pcs\", \"sweep\" or \"hifi\"");
