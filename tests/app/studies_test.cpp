@@ -52,6 +52,9 @@ TEST(Studies, En50367At250kmh) {
   EXPECT_TRUE(j["en50367"]["mean_ok"].get<bool>());
   EXPECT_TRUE(j["en50367"].contains("pass"));
   EXPECT_GT(j["frequencies"]["contact_force_Hz"].get<double>(), 0);
+  // The aerodynamic loads are in: their mean (strip +105 N, pan head −71 N, frame +18 N) lowers
+  // the uplift that meets the target from 139.4 N without them to 84.3 N.
+  EXPECT_NEAR(j["uplift"]["static_uplift_N"].get<double>(), 84.3, 1.0);
 }
 
 }  // namespace
