@@ -329,7 +329,7 @@ TEST(Studies, CylinderHeavingInStillWaterFeelsItsAddedMass) {
 // Short form of studies/panhead_450_coupled: 40 steps of 8 µs, the strip and support grids
 // held for 10, then moved by the pcs pantograph at 450 km/h. The chain must run on the
 // product case: contact kept, the contact force near its target (266.4 N: the lifts have
-// barely changed since the hold), the grids moving.
+// barely changed since the hold), the grids moving, the frame loads in.
 TEST(Studies, PanHeadCoupledShortForm) {
   const fs::path dir = out("panhead_coupled_short");
   const Json j = run_case_file(study("panhead_450_coupled"), dir,
@@ -343,6 +343,9 @@ TEST(Studies, PanHeadCoupledShortForm) {
   EXPECT_NEAR(p["contact_force_mean_N"].get<double>(), 0.00097 * 450 * 450 + 70, 30.0);
   EXPECT_GT(p["strip_displacement_std_m"].get<double>(), 0.0);
   EXPECT_EQ(read_csv(dir / "timeseries" / "pantograph.csv").rows(), 30u);
+  // the frame's quasi-steady lift is in: the lower arm lifted, the upper frame pushed down
+  EXPECT_NEAR(p["lower_arm_lift_at_rest_N"].get<double>(), 161.6, 0.5);
+  EXPECT_NEAR(p["upper_frame_lift_at_rest_N"].get<double>(), -101.6, 0.5);
 }
 
 }  // namespace
