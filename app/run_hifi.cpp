@@ -104,8 +104,12 @@ void write_snapshot(const fs::path& dir, const hifi::FlowSolver& flow, long step
                          {"snapshots", out.snapshot_index}});
 }
 
+/// A checkpoint: "pan2", the step, the flow's and the turbulence model's states, then (since
+/// overset runs can restart) the run's own state: the structure's and the coupling's bytes and a
+/// JSON record of what the summary and the field index need from before the checkpoint. Files
+/// without that tail still restart single-grid runs.
 void write_checkpoint(const fs::path& dir, const hifi::FlowSolver& flow, const hifi::SstModel* sst, long step,
-                      int keep) {
+                      int keep, const std::string& structure_state, const Json& run_state) {
   fs::create_directories(dir / "checkpoint");
   const fs::path path = dir / "checkpoint" / ("state_" + step_name(step) + ".bin");
   const fs::path tmp = path.string() + ".tmp";
@@ -116,6 +120,11 @@ void write_checkpoint(const fs::path& dir, const hifi::FlowSolver& flow, const h
     o.write(reinterpret_cast<const char*>(&s), sizeof s);
     flow.save(o);
     if (sst) sst->save(o);
+    for (const std::string& bytes : {structure_state, run_state.dump()}) {
+      const std::int64_t n = std::int64_t(bytes.size());
+      o.write(reinterpret_cast<const char*>(&n), sizeof n);
+      o.write(bytes.data(), std::streamsize(n));
+    }
     if (!o) throw IoError("cannot write checkpoint '" + tmp.string() + "'");
   }
   fs::rename(tmp, path);
@@ -139,7 +148,13 @@ fs::path latest_checkpoint(const fs::path& dir) {
   return all.back();
 }
 
-long read_checkpoint(const fs::path& path, hifi::FlowSolver& flow, hifi::SstModel* sst) {
+struct RestartState {
+  long step = 0;
+  std::string structure;  ///< the structure's and the coupling's bytes ("" in older files)
+  Json run;               ///< field and snapshot index, surface-pressure sums (null in older files)
+};
+
+RestartState read_checkpoint(const fs::path& path, hifi::FlowSolver& flow, hifi::SstModel* sst) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError("output.restart", "\"" + path.string() + "\"", "cannot open this checkpoint");
   std::uint32_t magic = 0;
@@ -152,7 +167,45 @@ long read_checkpoint(const fs::path& path, hifi::FlowSolver& flow, hifi::SstMode
   in.read(reinterpret_cast<char*>(&step), sizeof step);
   flow.load(in);
   if (sst) sst->load(in);
-  return long(step);
+  RestartState r;
+  r.step = long(step);
+  std::string* parts[] = {&r.structure, nullptr};
+  std::string run;
+  parts[1] = &run;
+  for (std::string* part : parts) {
+    std::int64_t n = 0;
+    if (!in.read(reinterpret_cast<char*>(&n), sizeof n)) break;  // an older file ends here
+    if (n < 0 || n > (std::int64_t(1) << 32)) throw InputError("output.restart", "\"" + path.string() + "\"", "a checkpoint that is not damaged");
+    part->resize(std::size_t(n));
+    if (!in.read(part->data(), std::streamsize(n)))
+      throw InputError("output.restart", "\"" + path.string() + "\"", "a complete checkpoint (this one is truncated)");
+  }
+  if (!run.empty()) r.run = Json::parse(run);
+  return r;
+}
+
+/// The rows of a time series that a restarted run keeps: those up to the checkpoint's time.
+/// Read before the writer opens (and truncates) the file; empty for a run from the start.
+CsvTable earlier_rows(const fs::path& path, long step0, const std::vector<std::string>& names) {
+  CsvTable t;
+  if (step0 == 0 || !fs::exists(path)) return t;
+  t = read_csv(path);
+  if (t.names != names)
+    throw InputError("output.restart", "\"" + path.string() + "\"",
+                     "a time series with the columns this case writes (this one has other columns: a run of another case?)");
+  return t;
+}
+
+/// Writes the rows of `t` up to `t_max` (+½Δt); returns how many.
+std::size_t copy_rows(const CsvTable& t, CsvWriter& w, double t_max) {
+  std::size_t r = 0;
+  for (; r < t.rows(); ++r) {
+    if (t.columns[0][r] > t_max) break;
+    std::vector<double> row;
+    for (const auto& col : t.columns) row.push_back(col[r]);
+    w.row(row);
+  }
+  return r;
 }
 
 }  // namespace
@@ -236,18 +289,27 @@ Json run_hifi(Config& config, const fs::path& dir, bool quiet, const Json& param
     sst->initialise();
     flow.set_eddy_viscosity(sst->nu_t());
   }
-  long step0 = 0;
+  RestartState restart;
   if (!c.restart.empty()) {
+    if (c.motion == "pantograph")
+      throw InputError("output.restart", "\"" + c.restart + "\"",
+                       "a run without motion.type = \"pantograph\" (the pcs model's state is not checkpointed: run "
+                       "the pantograph-coupled case from the start)");
     const fs::path cp = c.restart == "latest" ? latest_checkpoint(dir) : config.resolve_path(c.restart);
-    step0 = read_checkpoint(cp, flow, sst.get());
-    log.info("restart from " + cp.string() + " at step " + std::to_string(step0) + ", t = " + format_value(flow.time_s()) + " s");
+    restart = read_checkpoint(cp, flow, sst.get());
+    if (c.grid_type == "overset" && c.motion != "fixed" && restart.structure.empty())
+      throw InputError("output.restart", "\"" + cp.string() + "\"",
+                       "a checkpoint with the structure's state (this one has none: it was written before overset "
+                       "runs could restart; run the case from the start)");
+    log.info("restart from " + cp.string() + " at step " + std::to_string(restart.step) + ", t = " +
+             format_value(flow.time_s()) + " s");
   }
+  const long step0 = restart.step;
 
   // ---- time loop
   const double qdyn = 0.5 * c.density_kg_per_m3 * c.speed_mps * c.speed_mps * c.reference_length_m;
-  // A continued run keeps the rows of forces.csv up to its checkpoint and appends to them.
-  CsvTable earlier;
-  if (step0 > 0 && fs::exists(dir / "timeseries" / "forces.csv")) earlier = read_csv(dir / "timeseries" / "forces.csv");
+  // A continued run keeps the rows of its time series up to its checkpoint and appends to them.
+  const double t_restart = flow.time_s() + 0.5 * c.flow.dt_s;
   // several walls: each one's force after the totals
   std::vector<std::string> force_columns = {"time_s", "Fx_N_per_m", "Fy_N_per_m", "Cd", "Cl", "max_courant",
                                             "continuity_error_m2ps", "pressure_iterations"};
@@ -256,18 +318,14 @@ Json run_hifi(Config& config, const fs::path& dir, bool quiet, const Json& param
       force_columns.push_back("Fx_" + w + "_N_per_m");
       force_columns.push_back("Fy_" + w + "_N_per_m");
     }
+  const CsvTable earlier_forces = earlier_rows(dir / "timeseries" / "forces.csv", step0, force_columns);
   std::string body_names;
   for (const auto& b : c.bodies) body_names += (body_names.empty() ? "" : ", ") + b.name + " (" + b.shape + ")";
   CsvWriter forces(dir / "timeseries" / "forces.csv", force_columns,
                    {{"body", c.bodies.size() == 1 ? c.bodies.front().shape : body_names}, {"reference_length_m", format_value(c.reference_length_m)},
                     {"dynamic_pressure_times_length_N_per_m", format_value(qdyn)}},
                    100);
-  for (std::size_t r = 0; r < earlier.rows(); ++r) {
-    if (earlier.column("time_s")[r] > flow.time_s() + 0.5 * c.flow.dt_s) break;
-    std::vector<double> row;
-    for (const auto& col : earlier.columns) row.push_back(col[r]);
-    forces.row(row);
-  }
+  const std::size_t earlier_force_rows = copy_rows(earlier_forces, forces, t_restart);
   // ---- overset assembly and the motion of the body grid
   std::unique_ptr<hifi::OversetAssembler> assembler;
   hifi::OversetAssembly assembly;
@@ -311,7 +369,6 @@ Json run_hifi(Config& config, const fs::path& dir, bool quiet, const Json& param
     if (sst) sst->set_overset(&assembly);
   };
   if (c.grid_type == "overset") {
-    if (!c.restart.empty()) throw InputError("output.restart", c.restart, "restart of overset runs is not available yet");
     std::vector<hifi::OversetComponent> components = {{"background", 0}};
     for (const auto& b : c.bodies) components.push_back({b.name, b.priority});
     assembler = std::make_unique<hifi::OversetAssembler>(mesh, block_component, components);
@@ -328,6 +385,15 @@ Json run_hifi(Config& config, const fs::path& dir, bool quiet, const Json& param
     } else if (c.motion == "spring") {
       structure = std::make_unique<hifi::SpringMassDamper>(c.structure, Vec::Zero());
       aitken = std::make_unique<hifi::AitkenRelaxation>(c.coupling);
+    }
+    if (structure && step0 > 0) {
+      std::istringstream in(restart.structure);
+      try {
+        structure->load(in);
+        if (aitken) aitken->load(in);
+      } catch (const std::runtime_error& e) {
+        throw InputError("output.restart", "\"" + c.restart + "\"", std::string("a checkpoint of this case: ") + e.what());
+      }
     }
     place_bodies(structure ? structure->motion() : hifi::Motions(moving.size()));
     if (!failure.empty()) throw InputError("grid", "overset", failure);
@@ -348,7 +414,9 @@ Json run_hifi(Config& config, const fs::path& dir, bool quiet, const Json& param
   motion_columns.push_back("interface_residual_m");
   std::string moving_list;
   for (const auto& name : moving_names) moving_list += (moving_list.empty() ? "" : ", ") + name;
+  const CsvTable earlier_motion = earlier_rows(dir / "timeseries" / "motion.csv", step0, motion_columns);
   CsvWriter motion_csv(dir / "timeseries" / "motion.csv", motion_columns, {{"component", moving_list}}, 100);
+  const std::size_t earlier_motion_rows = copy_rows(earlier_motion, motion_csv, t_restart);
   auto motion_row = [&](const hifi::Motions& m, const hifi::SectionForces& F, int iterations, double residual) {
     std::vector<double> row{flow.time_s()};
     for (std::size_t i = 0; i < m.size(); ++i)
@@ -367,6 +435,7 @@ Json run_hifi(Config& config, const fs::path& dir, bool quiet, const Json& param
       for (const char* q : {"mass_defect_", "fringe_flux_"})
         cols.push_back(q + comp.name + "_m2ps");
     for (const auto& comp : assembler->components()) cols.push_back("fringe_pressure_offset_" + comp.name + "_m2ps2");
+    const CsvTable earlier_overset = earlier_rows(dir / "timeseries" / "overset.csv", step0, cols);
     overset_csv = std::make_unique<CsvWriter>(
         dir / "timeseries" / "overset.csv", cols,
         std::vector<std::pair<std::string, std::string>>{
@@ -376,6 +445,7 @@ Json run_hifi(Config& config, const fs::path& dir, bool quiet, const Json& param
             {"fringe_pressure_offset", "the kinematic pressure offset of the component's receptors that removed "
                                        "its defect, m^2/s^2 (0: not corrected)"}},
         100);
+    copy_rows(earlier_overset, *overset_csv, t_restart);
   }
   std::vector<double> y_hist;
   long coupling_iterations = 0, coupled_steps = 0;  // over the coupled steps (not the hold before motion.start_s)
@@ -417,6 +487,48 @@ Json run_hifi(Config& config, const fs::path& dir, bool quiet, const Json& param
   std::vector<std::vector<double>> patch_fx(walls.size()), patch_fy(walls.size());
   std::vector<double> p_sum;
   long p_samples = 0;
+  // a restarted run's statistics cover the whole run: the rows kept from before the
+  // checkpoint feed them again, and the checkpoint carries the rest
+  for (std::size_t r = 0; r < earlier_force_rows; ++r) {
+    const double t = earlier_forces.columns[0][r];
+    if (t < c.spin_up_s - 1e-12) continue;
+    t_hist.push_back(t);
+    fx_hist.push_back(earlier_forces.column("Fx_N_per_m")[r]);
+    fy_hist.push_back(earlier_forces.column("Fy_N_per_m")[r]);
+    cd_hist.push_back(earlier_forces.column("Cd")[r]);
+    cl_hist.push_back(earlier_forces.column("Cl")[r]);
+    for (std::size_t w = 0; w < walls.size(); ++w) {
+      patch_fx[w].push_back(earlier_forces.column(walls.size() > 1 ? "Fx_" + walls[w] + "_N_per_m" : "Fx_N_per_m")[r]);
+      patch_fy[w].push_back(earlier_forces.column(walls.size() > 1 ? "Fy_" + walls[w] + "_N_per_m" : "Fy_N_per_m")[r]);
+    }
+  }
+  for (std::size_t r = 0; r < earlier_motion_rows; ++r) {
+    if (c.motion == "spring") {
+      coupling_iterations += long(earlier_motion.column("coupling_iterations")[r]);
+      ++coupled_steps;
+    }
+    if (earlier_motion.columns[0][r] >= c.spin_up_s - 1e-12) y_hist.push_back(earlier_motion.columns[2][r]);  // y of the first
+  }
+  if (restart.run.is_object()) {
+    for (const auto& e : restart.run.at("fields"))
+      out.pvd.emplace_back(e.at(0).get<double>(), e.at(1).get<std::string>(), e.at(2).get<int>());
+    out.snapshot_index = restart.run.at("snapshots");
+    p_sum = restart.run.at("surface_cp_sum").get<std::vector<double>>();
+    p_samples = restart.run.at("surface_cp_samples").get<long>();
+  }
+  // what a checkpoint keeps besides the flow: the structure, the coupling, the run's indexes
+  auto checkpoint = [&](long at_step) {
+    std::ostringstream so;
+    if (structure && c.motion != "pantograph") {
+      structure->save(so);
+      if (aitken) aitken->save(so);
+    }
+    Json fields = Json::array();
+    for (const auto& [t, file, block] : out.pvd) fields.push_back({t, file, block});
+    const Json run{{"fields", fields}, {"snapshots", out.snapshot_index}, {"surface_cp_sum", p_sum},
+                   {"surface_cp_samples", p_samples}};
+    write_checkpoint(dir, flow, sst.get(), at_step, c.keep_checkpoints, so.str(), run);
+  };
   const auto wall0 = std::chrono::steady_clock::now();
   double solve_s = 0;
   long pressure_iterations = 0;
@@ -569,7 +681,7 @@ Json run_hifi(Config& config, const fs::path& dir, bool quiet, const Json& param
     }
     if (c.fields_every > 0 && step % c.fields_every == 0) write_fields(dir, mesh, flow, sst.get(), step, out, assembler ? &assembly : nullptr);
     if (c.snapshots_every > 0 && step % c.snapshots_every == 0) write_snapshot(dir, flow, step, out);
-    if (c.checkpoint_every > 0 && step % c.checkpoint_every == 0) write_checkpoint(dir, flow, sst.get(), step, c.keep_checkpoints);
+    if (c.checkpoint_every > 0 && step % c.checkpoint_every == 0) checkpoint(step);
     progress.update(double(step));
   }
   progress.finish();
@@ -679,7 +791,7 @@ Json run_hifi(Config& config, const fs::path& dir, bool quiet, const Json& param
                              "; kept " + dir.string() + " (forces, fields and checkpoints written so far)");
   }
   write_fields(dir, mesh, flow, sst.get(), step, out, assembler ? &assembly : nullptr);
-  write_checkpoint(dir, flow, sst.get(), step, c.keep_checkpoints);
+  checkpoint(step);
 
   // ---- statistics after spin-up
   const double fs_Hz = 1.0 / c.flow.dt_s;

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "hifi/binary_io.h"
 #include "core/units.h"
 
 namespace panto::hifi {
@@ -35,6 +36,41 @@ void check_forces(const SectionForces& f, std::size_t n, const std::string& who)
   for (const auto& v : f)
     if (!v.allFinite())
       throw InputError(who + " forces", "non-finite", "the flow solver returned NaN or Inf");
+}
+
+// Checkpoint records: a tag naming the model, then motions and forces as doubles.
+void write_tag(std::ostream& o, const std::string& tag) {
+  binary::write(o, std::int64_t(tag.size()));
+  o.write(tag.data(), std::streamsize(tag.size()));
+}
+void expect_tag(std::istream& i, const std::string& tag) {
+  std::int64_t n = 0;
+  binary::read(i, n);
+  std::string got(std::size_t(std::clamp<std::int64_t>(n, 0, 64)), '\0');
+  if (n < 0 || n > 64 || !i.read(got.data(), std::streamsize(got.size())) || got != tag)
+    throw std::runtime_error("checkpoint holds the state of another structure model (expected " + tag + ")");
+}
+void write_motions(std::ostream& o, const Motions& m, const SectionForces& f) {
+  binary::write(o, std::int64_t(m.size()));
+  for (const auto& c : m)
+    for (const Eigen::Vector2d* v : {&c.displacement_m, &c.velocity_mps, &c.acceleration_mps2}) {
+      binary::write(o, v->x());
+      binary::write(o, v->y());
+    }
+  binary::write(o, f);
+}
+void read_motions(std::istream& i, Motions& m, SectionForces& f) {
+  std::int64_t n = 0;
+  binary::read(i, n);
+  if (std::size_t(n) != m.size())
+    throw std::runtime_error("checkpoint holds " + std::to_string(n) + " moving components where the case has " +
+                             std::to_string(m.size()));
+  for (auto& c : m)
+    for (Eigen::Vector2d* v : {&c.displacement_m, &c.velocity_mps, &c.acceleration_mps2}) {
+      binary::read(i, v->x());
+      binary::read(i, v->y());
+    }
+  binary::read(i, f, m.size());
 }
 
 Eigen::Vector2d vec2(const std::vector<double>& v, const std::string& key, ConfigSection s) {
@@ -148,6 +184,21 @@ void SpringMassDamper::commit() {
   has_trial_ = false;
 }
 
+void SpringMassDamper::save(std::ostream& o) const {
+  write_tag(o, "spring_mass_damper");
+  binary::write(o, t_s_);
+  write_motions(o, now_, force_now_);
+}
+
+void SpringMassDamper::load(std::istream& i) {
+  expect_tag(i, "spring_mass_damper");
+  binary::read(i, t_s_);
+  read_motions(i, now_, force_now_);
+  trial_ = now_;
+  force_trial_ = force_now_;
+  has_trial_ = false;
+}
+
 double SpringMassDamper::energy_J_per_m() const {
   const ComponentMotion& n = now_[0];
   return 0.5 * c_.mass_kg_per_m * n.velocity_mps.squaredNorm() +
@@ -176,6 +227,23 @@ void PrescribedMotion::commit() {
   now_ = trial_;
   force_now_ = force_trial_;
   ++step_;
+  has_trial_ = false;
+}
+
+void PrescribedMotion::save(std::ostream& o) const {
+  write_tag(o, "prescribed_motion");
+  binary::write(o, std::int64_t(step_));
+  write_motions(o, now_, force_now_);
+}
+
+void PrescribedMotion::load(std::istream& i) {
+  expect_tag(i, "prescribed_motion");
+  std::int64_t s = 0;
+  binary::read(i, s);
+  step_ = long(s);
+  read_motions(i, now_, force_now_);
+  trial_ = now_;
+  force_trial_ = force_now_;
   has_trial_ = false;
 }
 
@@ -294,6 +362,21 @@ AitkenRelaxation::AitkenRelaxation(CouplingConfig c) : c_(c), omega_(c.initial_o
 void AitkenRelaxation::begin_step() {
   k_ = 0;
   r_prev_.resize(0);
+}
+
+void AitkenRelaxation::save(std::ostream& o) const {
+  write_tag(o, "aitken");
+  binary::write(o, omega_);
+  binary::write(o, std::int64_t(first_step_ ? 1 : 0));
+}
+
+void AitkenRelaxation::load(std::istream& i) {
+  expect_tag(i, "aitken");
+  binary::read(i, omega_);
+  std::int64_t f = 0;
+  binary::read(i, f);
+  first_step_ = f != 0;
+  begin_step();
 }
 
 double AitkenRelaxation::relax(const Eigen::VectorXd& x, const Eigen::VectorXd& x_tilde,
@@ -483,6 +566,14 @@ void PantographStructure::commit() {
   motion_ = trial_motion_;
   pose_ = trial_pose_;
   force_now_ = force_trial_;
+}
+
+void PantographStructure::save(std::ostream&) const {
+  throw std::logic_error("the pantograph structure keeps no checkpoint (the pcs model's state is not saved)");
+}
+
+void PantographStructure::load(std::istream&) {
+  throw std::logic_error("the pantograph structure keeps no checkpoint (the pcs model's state is not saved)");
 }
 
 }  // namespace panto::hifi

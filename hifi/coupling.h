@@ -13,8 +13,10 @@
 
 #include <array>
 #include <functional>
+#include <istream>
 #include <memory>
 #include <optional>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -58,6 +60,11 @@ class StructureModel {
   virtual const SectionForces& committed_forces_N_per_m() const = 0;
   /// tⁿ⁺¹ becomes tⁿ; needs an `advance` since the last commit.
   virtual void commit() = 0;
+  /// The committed state at tⁿ (motion, forces, time), for checkpoints: a model built from
+  /// the same settings and `load`ed continues bit-identically. A trial step is not kept.
+  virtual void save(std::ostream& o) const = 0;
+  /// Throws std::runtime_error for a state of another model or size.
+  virtual void load(std::istream& i) = 0;
 
   /// First guess of the motion at tⁿ⁺¹: the step solved with the last committed forces. Being
   /// a structural state, its velocity and acceleration agree with its displacement, which
@@ -122,6 +129,8 @@ class SpringMassDamper final : public StructureModel {
   const Motions& motion() const override { return now_; }
   const SectionForces& committed_forces_N_per_m() const override { return force_now_; }
   void commit() override;
+  void save(std::ostream& o) const override;
+  void load(std::istream& i) override;
 
   /// ½ m |v|² + ½ (k_x x² + k_y y²) at tⁿ, J/m.
   double energy_J_per_m() const;
@@ -150,6 +159,8 @@ class PrescribedMotion : public StructureModel {
   const Motions& motion() const override { return now_; }
   const SectionForces& committed_forces_N_per_m() const override { return force_now_; }
   void commit() override;
+  void save(std::ostream& o) const override;
+  void load(std::istream& i) override;
   /// The motion at time t.
   virtual ComponentMotion at(double t_s) const = 0;
 
@@ -257,6 +268,9 @@ class AitkenRelaxation {
   int iteration() const { return k_; }
   double last_omega() const { return omega_; }
   const CouplingConfig& config() const { return c_; }
+  /// What carries from step to step (the last ω), for checkpoints.
+  void save(std::ostream& o) const;
+  void load(std::istream& i);
 
  private:
   CouplingConfig c_;
@@ -347,6 +361,10 @@ class PantographStructure final : public StructureModel {
   /// With [frame_aero]: the quasi-steady lifts of the lower arm and upper frame at rest, N.
   std::optional<Eigen::Vector2d> frame_lifts_at_rest_N() const;
   void commit() override;
+  /// Not available: the pcs model (catenary, contact, Newmark history) keeps no checkpoint
+  /// yet. Both throw std::logic_error; run_hifi refuses a restart of such a run up front.
+  void save(std::ostream& o) const override;
+  void load(std::istream& i) override;
 
   /// The lumped loads (N, one per mass) that sectional forces give.
   Eigen::VectorXd lumped_forces_N(const SectionForces& force_N_per_m) const;

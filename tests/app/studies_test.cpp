@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -293,6 +295,52 @@ TEST(Studies, VivCylinderChangShortForm) {
   EXPECT_GT(j["response"]["amplitude_ratio"].get<double>(), 0.0);
   EXPECT_NEAR(j["response"]["natural_frequency_Hz"].get<double>(), 1.12, 0.01);  // in water, C_a = 1
   EXPECT_GE(j["response"]["coupling_iterations_per_step"].get<double>(), 1.0);
+}
+
+// A coupled overset run continued from a checkpoint after the coupling started ends in
+// exactly the state of the uninterrupted run: the structure's motion, forces and Aitken ω are
+// checkpointed with the flow, the time series keep their earlier rows, and the summary's
+// response covers the whole run.
+TEST(Studies, VivCylinderChangRestartContinuesBitIdentically) {
+  const std::vector<std::string> o = coarse_chang({"solver.end_time_s=0.4", "solver.spin_up_s=0.1",
+                                                   "motion.start_s=0.1", "output.checkpoint_every=40"});
+  const fs::path a = out("viv_restart_a");
+  const Json ja = run_case_file(study("viv_cylinder_chang"), a, {.overrides = o, .quiet = true});
+  ASSERT_EQ(ja["status"], "ok");
+  const fs::path b = out("viv_restart_b");
+  fs::create_directories(b / "checkpoint");
+  fs::copy_file(a / "checkpoint" / "state_00000040.bin", b / "checkpoint" / "state_00000040.bin");
+  fs::copy(a / "timeseries", b / "timeseries");  // with the rows past the checkpoint, which go
+  std::vector<std::string> ob = o;
+  ob.push_back("output.restart=\"latest\"");
+  const Json jb = run_case_file(study("viv_cylinder_chang"), b, {.overrides = ob, .quiet = true});
+  ASSERT_EQ(jb["status"], "ok");
+  auto bytes = [](const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), {});
+  };
+  const std::string sa = bytes(a / "checkpoint" / "state_00000080.bin");
+  ASSERT_FALSE(sa.empty());
+  EXPECT_TRUE(sa == bytes(b / "checkpoint" / "state_00000080.bin")) << "restarted state differs";
+  for (const char* f : {"motion.csv", "forces.csv", "overset.csv"})
+    EXPECT_TRUE(bytes(a / "timeseries" / f) == bytes(b / "timeseries" / f)) << f;
+  EXPECT_EQ(ja["response"]["amplitude_ratio"].get<double>(), jb["response"]["amplitude_ratio"].get<double>());
+  EXPECT_EQ(ja["response"]["coupling_iterations_per_step"].get<double>(),
+            jb["response"]["coupling_iterations_per_step"].get<double>());
+  EXPECT_EQ(ja["forces"]["body"]["cl_rms"].get<double>(), jb["forces"]["body"]["cl_rms"].get<double>());
+}
+
+// The pcs pantograph keeps no checkpoint: a restart of a pantograph-coupled run is refused
+// before it starts, with the field named.
+TEST(Studies, PantographCoupledRestartIsRefused) {
+  try {
+    run_case_file(fs::path(PANTO_SOURCE_DIR) / "tests/data/pantograph_overset.toml", out("pantograph_restart"),
+                  {.overrides = {"output.restart=\"latest\""}, .quiet = true});
+    FAIL() << "expected a refusal";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("output.restart"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("pantograph"), std::string::npos) << e.what();
+  }
 }
 
 // studies/viv_cylinder_chang/still_water.toml on coarse grids: the cylinder heaving in still

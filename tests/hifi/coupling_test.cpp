@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <sstream>
 
 #include "core/config.h"
 #include "core/error.h"
@@ -388,6 +389,44 @@ TEST(CouplingConfig, ReadsAndValidates) {
   CouplingConfig bad;
   bad.max_iterations = 0;
   EXPECT_THROW(AitkenRelaxation{bad}, InputError);
+}
+
+// A spring–mass–damper and its Aitken relaxation saved mid-run and loaded into fresh objects
+// go on exactly as the originals (the checkpoint of a coupled run); a state of another model
+// is refused.
+TEST(SpringMassDamper, SavedStateContinuesBitIdentically) {
+  SpringMassDamperConfig c = chang2010(0.01);
+  c.initial_velocity_mps = {0, 0.3};
+  CouplingConfig cc;
+  cc.max_iterations = 8;
+  // an added-mass load (0.8 of the structural mass) and a lift that follows the velocity
+  const FlowStep flow = [&](const Motions& m, int) {
+    return SectionForces{Eigen::Vector2d(0, -0.8 * c.mass_kg_per_m * m[0].acceleration_mps2.y() + 2.0 * m[0].velocity_mps.y())};
+  };
+  SpringMassDamper a(c);
+  AitkenRelaxation ra(cc);
+  for (int n = 0; n < 30; ++n) coupled_step(a, flow, ra);
+  std::stringstream state;
+  a.save(state);
+  ra.save(state);
+  SpringMassDamper b(c);
+  AitkenRelaxation rb(cc);
+  b.load(state);
+  rb.load(state);
+  for (int n = 0; n < 20; ++n) {
+    const CouplingStepSummary sa = coupled_step(a, flow, ra), sb = coupled_step(b, flow, rb);
+    ASSERT_EQ(sa.omega, sb.omega) << "step " << n;
+  }
+  EXPECT_EQ(a.time_s(), b.time_s());
+  EXPECT_EQ(a.motion()[0].displacement_m, b.motion()[0].displacement_m);
+  EXPECT_EQ(a.motion()[0].velocity_mps, b.motion()[0].velocity_mps);
+  EXPECT_EQ(a.committed_forces_N_per_m()[0], b.committed_forces_N_per_m()[0]);
+  std::stringstream spring;
+  a.save(spring);
+  HarmonicMotionConfig hc;
+  hc.time_step_s = 0.01;
+  HarmonicMotion h(hc);
+  EXPECT_THROW(h.load(spring), std::runtime_error);
 }
 
 TEST(HarmonicMotion, PrescribedMotionConvergesInOnePassAndKeepsTheForces) {
