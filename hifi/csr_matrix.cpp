@@ -108,6 +108,18 @@ Colouring greedy_colouring(const CsrMatrix& A) {
     }
     colour[std::size_t(i)] = c;
   }
+  // Order the groups: the largest first (a sweep from zero skips its products) and the
+  // second largest last (its rows have no residual after a forward sweep, which the
+  // restriction skips); the small groups that receptor rows add in between.
+  std::vector<int> size(std::size_t(n_colours), 0);
+  std::vector<int> order(static_cast<std::size_t>(n_colours));
+  for (int c : colour) ++size[std::size_t(c)];
+  for (int c = 0; c < n_colours; ++c) order[std::size_t(c)] = c;
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return size[std::size_t(a)] > size[std::size_t(b)]; });
+  if (n_colours > 2) std::rotate(order.begin() + 1, order.begin() + 2, order.end());
+  std::vector<int> rank(static_cast<std::size_t>(n_colours));
+  for (int r = 0; r < n_colours; ++r) rank[std::size_t(order[std::size_t(r)])] = r;
+  for (int& c : colour) c = rank[std::size_t(c)];
   Colouring g;
   g.group_start.assign(std::size_t(n_colours) + 1, 0);
   for (int c : colour) ++g.group_start[std::size_t(c) + 1];

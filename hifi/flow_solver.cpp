@@ -69,6 +69,7 @@ void FlowSolver::set_overset(const OversetAssembly* a) {
   for (std::size_t k = 0; k < a->receptor.size(); ++k) receptor_of_[std::size_t(a->receptor[k])] = int(k);
   overset_coarse_.build(mesh_, *a);
   overset_colours_ = Colouring{};  // of the new pattern, at the first pressure solve
+  overset_p_ready_ = false;
   overset_coarse_.fill_geometric(mesh_, kOversetLinkFactor);
   psolver_->set_overset_operator(overset_coarse_.matrix());
   // Holes hold zero. Their rows are identity rows x_h = b_h of the momentum and pressure
@@ -163,7 +164,7 @@ std::vector<double> FlowSolver::receptor_offsets() const {
   return sum;
 }
 
-LinearSolveReport FlowSolver::solve_with_fringe_mass(const CsrMatrix& Ao, const CsrMatrix& S,
+LinearSolveReport FlowSolver::solve_with_fringe_mass(const CsrMatrix& Ao, const CsrMatrix* coarse,
                                                      const std::vector<double>& rhs, const std::vector<double>& phi_star,
                                                      const std::vector<double>& face_coef, double tolerance,
                                                      bool final_corr, StepReport& rep) {
@@ -199,7 +200,7 @@ LinearSolveReport FlowSolver::solve_with_fringe_mass(const CsrMatrix& Ao, const 
   x.assign(p_.begin(), p_.end());
   const std::vector<double> lambda0 = receptor_offsets();  // what the present pressure has
   x.insert(x.end(), lambda0.begin(), lambda0.end());
-  const LinearSolveReport lr = psolver_->solve_nonsymmetric(Ao, S, rhs, x, tolerance, &B, &overset_colours_);
+  const LinearSolveReport lr = psolver_->solve_nonsymmetric(Ao, coarse, rhs, x, tolerance, &B, &overset_colours_);
   std::copy(x.begin(), x.begin() + std::ptrdiff_t(n), p_.begin());
   if (final_corr) {
     rep.fringe_pressure_offset_m2ps2.assign(fringe_component_count_, 0.0);
@@ -801,16 +802,25 @@ void FlowSolver::piso_corrector(bool final_corr, bool has_fixed_p, StepReport& r
     const OversetAssembly& a = *overset_;
     for (std::size_t c = 0; c < n; ++c)
       if (a.type[c] != CellType::field) rhs[c] = receptor_of_[c] >= 0 ? 0.0 : p_[c];
-    overset_coarse_.fill(A.off, A.diag, kOversetLinkFactor);
+    // A later corrector of the step solves with the same matrix: its receptor rows, the
+    // stand-in's values and the coarse levels are kept (values compared, so this is exact).
+    const bool same_matrix = overset_p_ready_ && A.diag == overset_p_source_.diag && A.off == overset_p_source_.off;
     const CsrMatrix& S = overset_coarse_.matrix();
-    CsrMatrix& Ap = work_p_csr_;
-    if (Ap.n != int(n)) Ap = rows_.matrix();
-    Ap.diag = A.diag;
-    rows_.gather(A.off, A.off, Ap);
     CsrMatrix& Ao = work_overset_p_;
-    with_overset_rows(Ap, *overset_, Ao);
-    overset_coarse_.scale_receptor_rows(Ao);
+    if (!same_matrix) {
+      overset_coarse_.fill(A.off, A.diag, kOversetLinkFactor);
+      CsrMatrix& Ap = work_p_csr_;
+      if (Ap.n != int(n)) Ap = rows_.matrix();
+      Ap.diag = A.diag;
+      rows_.gather(A.off, A.off, Ap);
+      with_overset_rows(Ap, *overset_, Ao);
+      overset_coarse_.scale_receptor_rows(Ao);
+      overset_p_source_.diag = A.diag;
+      overset_p_source_.off = A.off;
+      overset_p_ready_ = true;
+    }
     if (overset_colours_.groups() <= 0) overset_colours_ = greedy_colouring_nonsymmetric(Ao);  // once per assembly
+    const CsrMatrix* coarse = same_matrix ? nullptr : &S;
     // The fringe mass correction in the final corrector only: in a non-final one the defect
     // row holds only to that solve's loose tolerance (1e-2), and the heaving cylinder's lift
     // then grew a step-to-step oscillation of ±0.04 within 1.5 s (docs/overset.md).
@@ -826,8 +836,8 @@ void FlowSolver::piso_corrector(bool final_corr, bool has_fixed_p, StepReport& r
             rhs[std::size_t(a.receptor[k])] = scale[k] * lambda0[j];
     }
     lr = mass_components_.empty() || !final_corr
-             ? psolver_->solve_nonsymmetric(Ao, S, rhs, p_, ptol, nullptr, &overset_colours_)
-             : solve_with_fringe_mass(Ao, S, rhs, phi_star, face_coef, ptol, final_corr, rep);
+             ? psolver_->solve_nonsymmetric(Ao, coarse, rhs, p_, ptol, nullptr, &overset_colours_)
+             : solve_with_fringe_mass(Ao, coarse, rhs, phi_star, face_coef, ptol, final_corr, rep);
   }
   rep.pressure_iterations += lr.iterations;
   rep.pressure_residual = lr.final_residual;

@@ -200,7 +200,8 @@ class FlowSolver {
   /// Per corrected component: the mean offset p_r − Σ w p_d of its receptors in the present
   /// pressure (λ of the last final corrector, as far as the new receptors allow).
   std::vector<double> receptor_offsets() const;
-  LinearSolveReport solve_with_fringe_mass(const CsrMatrix& Ao, const CsrMatrix& S, const std::vector<double>& rhs,
+  /// `coarse`: the stand-in with Ao's values, null where they are those of the last solve.
+  LinearSolveReport solve_with_fringe_mass(const CsrMatrix& Ao, const CsrMatrix* coarse, const std::vector<double>& rhs,
                                            const std::vector<double>& phi_star, const std::vector<double>& face_coef,
                                            double tolerance, bool final_corr, StepReport& rep);
   struct FringeFace {
@@ -220,6 +221,10 @@ class FlowSolver {
   OversetCoarseOperator overset_coarse_;  ///< the pressure multigrid's stand-in, per assembly
   Colouring overset_colours_;             ///< of the overset pressure matrix's pattern, per assembly
   CsrMatrix work_p_csr_, work_overset_p_;
+  /// The pressure matrix the overset rows of work_overset_p_ were built from: the next PISO
+  /// corrector of a step has the same (rAU is the momentum solve's), and keeps them.
+  FaceMatrix overset_p_source_;
+  bool overset_p_ready_ = false;
 };
 
 }  // namespace panto::hifi

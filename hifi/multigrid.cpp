@@ -48,40 +48,41 @@ int pairwise_matching(const CsrMatrix& A, std::vector<int>& agg) {
 }
 
 // Pattern of the Galerkin coarse matrix for aggregates `agg` (n_coarse of them) and the slot
-// of every fine off-diagonal entry in it. Rows list their columns in order of discovery,
-// which depends only on the fine pattern: the hierarchy is deterministic.
-CsrMatrix coarse_pattern(const CsrMatrix& A, const std::vector<int>& agg, int n_coarse, std::vector<int>& slot) {
-  std::vector<int> member_start(std::size_t(n_coarse) + 1, 0), members(std::size_t(A.n));
-  for (int i = 0; i < A.n; ++i) ++member_start[std::size_t(agg[std::size_t(i)]) + 1];
-  for (int I = 0; I < n_coarse; ++I) member_start[std::size_t(I) + 1] += member_start[std::size_t(I)];
-  {
-    std::vector<int> fill(member_start.begin(), member_start.end() - 1);
-    for (int i = 0; i < A.n; ++i) members[std::size_t(fill[std::size_t(agg[std::size_t(i)])]++)] = i;
-  }
-  CsrMatrix C;
+// of every fine off-diagonal entry in it, into C (its storage reused). Rows list their columns
+// in order of discovery, which depends only on the fine pattern: the hierarchy is
+// deterministic. `w` is scratch kept between calls.
+void coarse_pattern(const CsrMatrix& A, const std::vector<int>& agg, int n_coarse, std::vector<int>& slot,
+                    CsrMatrix& C, PatternScratch& w) {
+  w.member_start.assign(std::size_t(n_coarse) + 1, 0);
+  w.members.resize(std::size_t(A.n));
+  for (int i = 0; i < A.n; ++i) ++w.member_start[std::size_t(agg[std::size_t(i)]) + 1];
+  for (int I = 0; I < n_coarse; ++I) w.member_start[std::size_t(I) + 1] += w.member_start[std::size_t(I)];
+  w.fill.assign(w.member_start.begin(), w.member_start.end() - 1);
+  for (int i = 0; i < A.n; ++i) w.members[std::size_t(w.fill[std::size_t(agg[std::size_t(i)])]++)] = i;
   C.n = n_coarse;
   C.row_start.assign(std::size_t(n_coarse) + 1, 0);
   C.diag.assign(std::size_t(n_coarse), 0.0);
+  C.col.clear();
   slot.assign(A.col.size(), -1);
-  std::vector<int> mark(std::size_t(n_coarse), -1), pos(std::size_t(n_coarse), 0);
+  w.mark.assign(std::size_t(n_coarse), -1);
+  w.pos.assign(std::size_t(n_coarse), 0);
   for (int I = 0; I < n_coarse; ++I) {
-    for (int m = member_start[std::size_t(I)]; m < member_start[std::size_t(I) + 1]; ++m) {
-      const int i = members[std::size_t(m)];
+    for (int m = w.member_start[std::size_t(I)]; m < w.member_start[std::size_t(I) + 1]; ++m) {
+      const int i = w.members[std::size_t(m)];
       for (int k = A.row_start[std::size_t(i)]; k < A.row_start[std::size_t(i) + 1]; ++k) {
         const int J = agg[std::size_t(A.col[std::size_t(k)])];
         if (J == I) continue;
-        if (mark[std::size_t(J)] != I) {
-          mark[std::size_t(J)] = I;
-          pos[std::size_t(J)] = int(C.col.size());
+        if (w.mark[std::size_t(J)] != I) {
+          w.mark[std::size_t(J)] = I;
+          w.pos[std::size_t(J)] = int(C.col.size());
           C.col.push_back(J);
         }
-        slot[std::size_t(k)] = pos[std::size_t(J)];
+        slot[std::size_t(k)] = w.pos[std::size_t(J)];
       }
     }
     C.row_start[std::size_t(I) + 1] = int(C.col.size());
   }
   C.val.assign(C.col.size(), 0.0);
-  return C;
 }
 
 void galerkin_values(const CsrMatrix& A, const std::vector<int>& agg, const std::vector<int>& slot, CsrMatrix& C) {
@@ -108,8 +109,9 @@ void galerkin_values(const CsrMatrix& A, const std::vector<int>& agg, const std:
 // checkerboard. The members of each of the nc aggregates without those rows.
 void AggregationMultigrid::residual_rows(const Colouring& g, const std::vector<int>& member_start,
                                          const std::vector<int>& members, int nc, std::vector<int>& start,
-                                         std::vector<int>& rows) const {
-  std::vector<char> last(members.size(), 0);
+                                         std::vector<int>& rows) {
+  std::vector<char>& last = residual_scratch_;
+  last.assign(members.size(), 0);
   if (s_.pre_sweeps > 0 && g.groups() > 1)
     for (int q = g.group_start[std::size_t(g.groups() - 1)]; q < g.group_start[std::size_t(g.groups())]; ++q)
       last[std::size_t(g.rows[std::size_t(q)])] = 1;
@@ -123,28 +125,33 @@ void AggregationMultigrid::residual_rows(const Colouring& g, const std::vector<i
 }
 
 void AggregationMultigrid::setup(const CsrMatrix& A) {
-  levels_.clear();
-  levels_.push_back(Level{});
-  levels_.back().A = A;
-  while (levels_.back().A.n > s_.coarsest_cells && int(levels_.size()) < s_.max_levels) {
-    Level& fine = levels_.back();
+  // The levels of an earlier set-up are reused, storage and all: an overset run sets up a
+  // hierarchy per assembly, and fresh allocations cost it page faults and zeroing.
+  std::size_t nl = 1;
+  if (levels_.empty()) levels_.emplace_back();
+  levels_[0].A = A;
+  SetupScratch& w = scratch_;
+  while (levels_[nl - 1].A.n > s_.coarsest_cells && int(nl) < s_.max_levels) {
+    Level& fine = levels_[nl - 1];
     // two matching passes: the first on the fine matrix, the second on the matrix of pairs
-    std::vector<int> agg1, agg2, slot1;
-    const int n1 = pairwise_matching(fine.A, agg1);
-    CsrMatrix pairs = coarse_pattern(fine.A, agg1, n1, slot1);
-    galerkin_values(fine.A, agg1, slot1, pairs);
-    const int n2 = pairwise_matching(pairs, agg2);
-    fine.agg.resize(agg1.size());
-    for (std::size_t i = 0; i < agg1.size(); ++i) fine.agg[i] = agg2[std::size_t(agg1[i])];
+    const int n1 = pairwise_matching(fine.A, w.agg1);
+    coarse_pattern(fine.A, w.agg1, n1, w.slot1, w.pairs, w.pattern);
+    galerkin_values(fine.A, w.agg1, w.slot1, w.pairs);
+    const int n2 = pairwise_matching(w.pairs, w.agg2);
+    fine.agg.resize(w.agg1.size());
+    for (std::size_t i = 0; i < w.agg1.size(); ++i) fine.agg[i] = w.agg2[std::size_t(w.agg1[i])];
     if (n2 > 0.9 * fine.A.n) {  // coarsening stalled (no strong couplings left)
       fine.agg.clear();
       break;
     }
-    Level coarse;
-    coarse.A = coarse_pattern(fine.A, fine.agg, n2, fine.slot);
-    galerkin_values(fine.A, fine.agg, fine.slot, coarse.A);
-    levels_.push_back(std::move(coarse));
+    if (levels_.size() == nl) levels_.emplace_back();  // (may move the levels: no references kept)
+    Level& f = levels_[nl - 1];
+    Level& coarse = levels_[nl];
+    coarse_pattern(f.A, f.agg, n2, f.slot, coarse.A, w.pattern);
+    galerkin_values(f.A, f.agg, f.slot, coarse.A);
+    ++nl;
   }
+  levels_.resize(nl);
   levels_.back().agg.clear();
   for (std::size_t l = 0; l + 1 < levels_.size(); ++l) {
     Level& L = levels_[l];
@@ -153,8 +160,8 @@ void AggregationMultigrid::setup(const CsrMatrix& A) {
     for (int a : L.agg) ++L.member_start[std::size_t(a) + 1];
     for (int I = 0; I < nc; ++I) L.member_start[std::size_t(I) + 1] += L.member_start[std::size_t(I)];
     L.members.resize(L.agg.size());
-    std::vector<int> fill(L.member_start.begin(), L.member_start.end() - 1);
-    for (std::size_t i = 0; i < L.agg.size(); ++i) L.members[std::size_t(fill[std::size_t(L.agg[i])]++)] = int(i);
+    w.pattern.fill.assign(L.member_start.begin(), L.member_start.end() - 1);
+    for (std::size_t i = 0; i < L.agg.size(); ++i) L.members[std::size_t(w.pattern.fill[std::size_t(L.agg[i])]++)] = int(i);
   }
   for (auto& L : levels_) L.colours = greedy_colouring(L.A);
   for (std::size_t l = 0; l + 1 < levels_.size(); ++l) {
@@ -199,10 +206,10 @@ void AggregationMultigrid::factor_coarsest() {
                              std::to_string(C.n) + " unknowns): the pressure matrix needs a fixed value somewhere");
 }
 
-void AggregationMultigrid::set_fine_operator(const CsrMatrix* A, const Colouring* colours) {
+void AggregationMultigrid::set_fine_operator(const CsrMatrix* A, const Colouring* colours, bool refresh) {
   fine_override_ = A;
   fine_colours_ = A ? colours : nullptr;
-  if (fine_colours_) {
+  if (fine_colours_ && refresh) {
     fine_inv_diag_.resize(std::size_t(A->n));
     for (int i = 0; i < A->n; ++i) fine_inv_diag_[std::size_t(i)] = 1.0 / A->diag[std::size_t(i)];
     if (levels_.size() > 1)

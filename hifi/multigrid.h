@@ -44,6 +44,17 @@ struct MultigridSettings {
   bool k_cycle = false;              ///< Krylov-accelerated coarse levels (nonlinear: needs flexible CG)
 };
 
+/// Work storage of coarse_pattern (multigrid.cpp).
+struct PatternScratch {
+  std::vector<int> member_start, members, fill, mark, pos;
+};
+/// Work storage of AggregationMultigrid::setup, kept so that repeated set-ups allocate nothing.
+struct SetupScratch {
+  std::vector<int> agg1, agg2, slot1;
+  CsrMatrix pairs;
+  PatternScratch pattern;
+};
+
 class AggregationMultigrid {
  public:
   explicit AggregationMultigrid(MultigridSettings settings = {}) : s_(settings) {}
@@ -59,7 +70,9 @@ class AggregationMultigrid {
   /// a few rows (overset receptors), whose coarse levels still come from the symmetric one.
   /// The cycle is then not symmetric. With `colours` (greedy_colouring_nonsymmetric of A's
   /// pattern) the sweeps are multicolour, otherwise sequential lexicographic.
-  void set_fine_operator(const CsrMatrix* A, const Colouring* colours = nullptr);
+  /// `refresh` false: A and `colours` are those of the last call with refresh, unchanged, and
+  /// what the sweeps derive from them is kept.
+  void set_fine_operator(const CsrMatrix* A, const Colouring* colours = nullptr, bool refresh = true);
 
   int levels() const { return int(levels_.size()); }
   /// Unknowns on each level, finest first.
@@ -84,10 +97,12 @@ class AggregationMultigrid {
   void krylov_coarse_solve(std::size_t l);
   void factor_coarsest();
   void residual_rows(const Colouring& g, const std::vector<int>& member_start, const std::vector<int>& members, int nc,
-                     std::vector<int>& start, std::vector<int>& rows) const;
+                     std::vector<int>& start, std::vector<int>& rows);
 
   MultigridSettings s_;
   std::vector<Level> levels_;
+  SetupScratch scratch_;                  // set-up work, kept for the next set-up
+  std::vector<char> residual_scratch_;
   const CsrMatrix* fine_override_ = nullptr;
   const Colouring* fine_colours_ = nullptr;
   std::vector<double> fine_inv_diag_;

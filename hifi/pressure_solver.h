@@ -71,8 +71,10 @@ class PressureSolver {
   /// right-preconditioned with one multigrid cycle per iteration (the K-cycle where
   /// `k_cycle`: flexible GMRES takes a nonlinear preconditioner). The cycle smooths A itself
   /// on the finest level and takes its coarse levels from `coarse_source`, the stand-in of
-  /// set_overset_operator with this matrix's values. `colours` (greedy_colouring_nonsymmetric
-  /// of A) makes the finest sweeps multicolour; without, they are lexicographic.
+  /// set_overset_operator with this matrix's values; null: A, its stand-in and `colours` are
+  /// those of the last call (a later PISO corrector of the same step), and the coarse levels
+  /// and the smoother's set-up are kept. `colours` (greedy_colouring_nonsymmetric of A) makes
+  /// the finest sweeps multicolour; without, they are lexicographic.
   ///
   /// With a `border`, m extra unknowns λ join the system: A x + Σ_j λ_j b_j = b and
   /// c_kᵀ x = g_k (b_j, c_k sparse), a bordered matrix that flexible GMRES solves as it is,
@@ -85,7 +87,7 @@ class PressureSolver {
     std::vector<double> rhs;                                  ///< g_k
     std::vector<double> scale;                                ///< size of c_kᵀ A⁻¹ b_k, roughly
   };
-  LinearSolveReport solve_nonsymmetric(const CsrMatrix& A, const CsrMatrix& coarse_source, const std::vector<double>& b,
+  LinearSolveReport solve_nonsymmetric(const CsrMatrix& A, const CsrMatrix* coarse_source, const std::vector<double>& b,
                                        std::vector<double>& x, double relative_tolerance = 0,
                                        const Border* border = nullptr, const Colouring* colours = nullptr);
 
