@@ -719,6 +719,7 @@ Json run_hifi(Config& config, const fs::path& dir, bool quiet, const Json& param
                     {"fringe_cells", assembly.stats.n_fringe},
                     {"hole_cells", assembly.stats.n_hole},
                     {"assemblies", assemblies},
+                    {"pressure_hierarchy_setups", flow.overset_hierarchy_setups()},
                     {"assembly_ms_per_step", 1e3 * assembly_s / std::max(1L, assemblies)},
                     {"motion", c.motion}};
   motion_csv.flush();

@@ -44,6 +44,10 @@ struct CsrMatrix {
 
   /// y = A x
   void multiply(const double* x, double* y) const;
+  /// The same pattern (n, row_start, col).
+  bool same_pattern(const CsrMatrix& o) const { return n == o.n && row_start == o.row_start && col == o.col; }
+  /// The same pattern and values, bit for bit.
+  bool operator==(const CsrMatrix& o) const { return same_pattern(o) && val == o.val && diag == o.diag; }
 };
 
 /// Σ a_i b_i over n values, summed chunk by chunk in a fixed order.

@@ -68,10 +68,16 @@ void FlowSolver::set_overset(const OversetAssembly* a) {
   PANTO_CHECK(a->type.size() == n, "overset assembly of another mesh");
   for (std::size_t k = 0; k < a->receptor.size(); ++k) receptor_of_[std::size_t(a->receptor[k])] = int(k);
   overset_coarse_.build(mesh_, *a);
-  overset_colours_ = Colouring{};  // of the new pattern, at the first pressure solve
   overset_p_ready_ = false;
   overset_coarse_.fill_geometric(mesh_, kOversetLinkFactor);
-  psolver_->set_overset_operator(overset_coarse_.matrix());
+  // The pressure hierarchy is a function of the geometric stand-in alone, which a small
+  // motion mostly leaves as it was (no interpolation weights in it): set up again only where
+  // it changed, bit for bit, so that the result is that of a new set-up.
+  if (!(overset_coarse_.matrix() == hierarchy_source_)) {
+    psolver_->set_overset_operator(overset_coarse_.matrix());
+    hierarchy_source_ = overset_coarse_.matrix();
+    ++hierarchy_setups_;
+  }
   // Holes hold zero. Their rows are identity rows x_h = b_h of the momentum and pressure
   // systems, so a value kept there counts in the norm of the right-hand side that the
   // solvers' relative tolerances refer to: the frozen pressures of the holes outweighed the
@@ -819,7 +825,13 @@ void FlowSolver::piso_corrector(bool final_corr, bool has_fixed_p, StepReport& r
       overset_p_source_.off = A.off;
       overset_p_ready_ = true;
     }
-    if (overset_colours_.groups() <= 0) overset_colours_ = greedy_colouring_nonsymmetric(Ao);  // once per assembly
+    // the colouring depends on the pattern alone: again only where the assembly changed it
+    if (!same_matrix && !Ao.same_pattern(colour_source_)) {
+      overset_colours_ = greedy_colouring_nonsymmetric(Ao);
+      colour_source_.n = Ao.n;
+      colour_source_.row_start = Ao.row_start;
+      colour_source_.col = Ao.col;
+    }
     const CsrMatrix* coarse = same_matrix ? nullptr : &S;
     // The fringe mass correction in the final corrector only: in a non-final one the defect
     // row holds only to that solve's loose tolerance (1e-2), and the heaving cylinder's lift

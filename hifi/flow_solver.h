@@ -131,6 +131,9 @@ class FlowSolver {
   /// become φ_r − Σ w φ_d = 0, holes keep their values, and cells that turn from hole or
   /// receptor into field cells get their old time levels from the present one.
   void set_overset(const OversetAssembly* assembly);
+  /// How often set_overset set the pressure hierarchy up: an assembly whose geometric
+  /// stand-in is the last one's keeps it.
+  long overset_hierarchy_setups() const { return hierarchy_setups_; }
   /// Rigid translation of the grids: the grid velocity at every cell (empty: at rest). The
   /// momentum equation convects with the flux relative to the grid (ALE; volumes and face
   /// vectors do not change, so the geometric conservation law holds exactly), and walls move
@@ -219,7 +222,10 @@ class FlowSolver {
       work_rhs_, work_face_coef_, work_bface_coef_;
   FaceMatrix work_A_;
   OversetCoarseOperator overset_coarse_;  ///< the pressure multigrid's stand-in, per assembly
-  Colouring overset_colours_;             ///< of the overset pressure matrix's pattern, per assembly
+  Colouring overset_colours_;             ///< of the overset pressure matrix's pattern
+  CsrMatrix colour_source_;               ///< the pattern overset_colours_ was made for (no values)
+  CsrMatrix hierarchy_source_;            ///< the stand-in the pressure hierarchy was set up from
+  long hierarchy_setups_ = 0;
   CsrMatrix work_p_csr_, work_overset_p_;
   /// The pressure matrix the overset rows of work_overset_p_ were built from: the next PISO
   /// corrector of a step has the same (rAU is the momentum solve's), and keeps them.

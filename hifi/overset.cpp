@@ -854,6 +854,11 @@ void OversetCoarseOperator::build(const Mesh& mesh, const OversetAssembly& a) {
 }
 
 void OversetCoarseOperator::fill(const std::vector<double>& off, const std::vector<double>& diag, double link_factor) {
+  fill_values(off, diag, link_factor, false);
+}
+
+void OversetCoarseOperator::fill_values(const std::vector<double>& off, const std::vector<double>& diag,
+                                        double link_factor, bool equal_links) {
   PANTO_CHECK(a_ && off.size() == face_slot_owner_.size() && diag.size() == std::size_t(M_.n),
               "overset coarse operator: values of another mesh or assembly");
   const OversetAssembly& a = *a_;
@@ -875,13 +880,14 @@ void OversetCoarseOperator::fill(const std::vector<double>& off, const std::vect
     const double s_r = face_sum_[r] > 0 ? face_sum_[r] : 1.0;
     M_.diag[r] = s_r;
     receptor_scale_[k] = link_factor * s_r;
+    auto weight = [&](int s) { return equal_links ? 1.0 : std::abs(a.stencil_weight[std::size_t(s)]); };
     double wsum = 0;
     for (int s = a.stencil_offset[k]; s < a.stencil_offset[k + 1]; ++s)
-      if (link_slot_rd_[std::size_t(s)] >= 0) wsum += std::abs(a.stencil_weight[std::size_t(s)]);
+      if (link_slot_rd_[std::size_t(s)] >= 0) wsum += weight(s);
     if (wsum <= 0) continue;
     for (int s = a.stencil_offset[k]; s < a.stencil_offset[k + 1]; ++s) {
       if (link_slot_rd_[std::size_t(s)] < 0) continue;
-      const double l = link_factor * s_r * std::abs(a.stencil_weight[std::size_t(s)]) / wsum;
+      const double l = link_factor * s_r * weight(s) / wsum;
       M_.val[std::size_t(link_slot_rd_[std::size_t(s)])] -= l;
       M_.val[std::size_t(link_slot_dr_[std::size_t(s)])] -= l;
       M_.diag[r] += l;
@@ -908,7 +914,7 @@ void OversetCoarseOperator::fill_geometric(const Mesh& mesh, double link_factor)
     diag[std::size_t(mesh.owner[f])] -= 1.001 * off[f];
     diag[std::size_t(mesh.neighbour[f])] -= 1.001 * off[f];
   }
-  fill(off, diag, link_factor);
+  fill_values(off, diag, link_factor, /*equal_links=*/true);
 }
 
 }  // namespace panto::hifi

@@ -159,7 +159,11 @@ class OversetCoarseOperator {
   /// the diagonal is used for field rows only) and the link factor κ.
   void fill(const std::vector<double>& off, const std::vector<double>& diag, double link_factor);
   /// Values from the geometric face coefficients −|S|²/(S·d), the field diagonals made
-  /// slightly dominant: the matrix the aggregates are chosen from.
+  /// slightly dominant, and each receptor's links equal (κ s_r / its number of donors): the
+  /// matrix the aggregates are chosen from. Rigid motion leaves the coefficients as they are,
+  /// and without the interpolation weights the matrix changes only where a receptor's donors
+  /// or a cell's type do, so consecutive assemblies mostly give the same one (and the same
+  /// hierarchy: FlowSolver::set_overset).
   void fill_geometric(const Mesh& mesh, double link_factor);
   const CsrMatrix& matrix() const { return M_; }
   /// The scale of each receptor's row in the stand-in (per receptor, after `fill`): the true
@@ -170,6 +174,8 @@ class OversetCoarseOperator {
   void scale_receptor_rows(CsrMatrix& A) const;
 
  private:
+  void fill_values(const std::vector<double>& off, const std::vector<double>& diag, double link_factor,
+                   bool equal_links);
   CsrMatrix M_;
   const OversetAssembly* a_ = nullptr;
   std::vector<int> face_slot_owner_, face_slot_neighbour_;  ///< per internal face, −1: dropped

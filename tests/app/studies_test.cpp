@@ -300,7 +300,9 @@ TEST(Studies, VivCylinderChangShortForm) {
 // A coupled overset run continued from a checkpoint after the coupling started ends in
 // exactly the state of the uninterrupted run: the structure's motion, forces and Aitken ω are
 // checkpointed with the flow, the time series keep their earlier rows, and the summary's
-// response covers the whole run.
+// response covers the whole run. The uninterrupted run keeps its pressure hierarchy over most
+// assemblies while the continued one sets it up afresh at the restart: the identical end also
+// shows that a kept hierarchy is the one a new set-up would give.
 TEST(Studies, VivCylinderChangRestartContinuesBitIdentically) {
   const std::vector<std::string> o = coarse_chang({"solver.end_time_s=0.4", "solver.spin_up_s=0.1",
                                                    "motion.start_s=0.1", "output.checkpoint_every=40"});
@@ -328,6 +330,7 @@ TEST(Studies, VivCylinderChangRestartContinuesBitIdentically) {
   EXPECT_EQ(ja["response"]["coupling_iterations_per_step"].get<double>(),
             jb["response"]["coupling_iterations_per_step"].get<double>());
   EXPECT_EQ(ja["forces"]["body"]["cl_rms"].get<double>(), jb["forces"]["body"]["cl_rms"].get<double>());
+  EXPECT_LT(ja["overset"]["pressure_hierarchy_setups"].get<long>(), ja["overset"]["assemblies"].get<long>() / 2);
 }
 
 // The pcs pantograph keeps no checkpoint: a restart of a pantograph-coupled run is refused
