@@ -1,6 +1,7 @@
 // Speed of the flow step on one core: the Re-100 cylinder on one body-fitted O-grid (fixed)
 // against the same cylinder on a body O-grid over a Cartesian background, with the body
-// heaving (prescribed) and coupled to a spring (explicit and with sub-iterations); all about
+// heaving (prescribed) and coupled to a spring (explicit from rest and moving, and with
+// sub-iterations); all about
 // 33 000 cells, 100 steps from the impulsive start. Each benchmark runs the study's case
 // through `panto run` (app::run_hifi) into a scratch directory and reports, per cell and
 // step, the time loop's wall time (`timing.us_per_cell_step` of summary.json) and the whole
@@ -32,7 +33,7 @@ double cpu_seconds() {
 
 void run_case(benchmark::State& state, const std::string& study, const std::vector<std::string>& overrides) {
   const fs::path dir = fs::temp_directory_path() / ("panto_bench_hifi_" + std::to_string(state.range(0)));
-  double us_loop = 0, us_cpu = 0, iterations = 0, cells = 0;
+  double us_loop = 0, us_cpu = 0, iterations = 0, cells = 0, setups = 0;
   for (auto _ : state) {
     panto::Config config = panto::Config::from_file(fs::path(PANTO_SOURCE_DIR) / "studies" / study / "case.toml");
     for (const auto& o : overrides) config.apply_override(o);
@@ -48,12 +49,15 @@ void run_case(benchmark::State& state, const std::string& study, const std::vect
     us_loop = t["us_per_cell_step"].get<double>();
     us_cpu = 1e6 * cpu / (cells * t["steps"].get<double>());
     iterations = t["pressure_iterations_per_step"].get<double>();
+    if (j.contains("overset"))
+      setups = j["overset"]["pressure_hierarchy_setups"].get<double>() / j["overset"]["assemblies"].get<double>();
   }
   fs::remove_all(dir);
   state.counters["us_per_cell_step"] = us_loop;
   state.counters["cpu_us_per_cell_step"] = us_cpu;
   state.counters["pressure_iterations"] = iterations;
   state.counters["cells"] = cells;
+  state.counters["hierarchy_setups_per_assembly"] = setups;
 }
 
 const std::vector<std::string> kShort = {"solver.end_time_s=2", "solver.spin_up_s=1", "solver.threads=1",
@@ -85,6 +89,14 @@ void BM_OversetCoupledExplicit(benchmark::State& state) {
   o.push_back("coupling.max_iterations=1");
   run_case(state, "cylinder_re100_overset", o);
 }
+// The explicit coupling with the body started at 0.21 m/s (= 2π f A of the heaving case): it
+// moves about as far per step as the heaving body, and its pressure hierarchy is set up about
+// as often (the body started from rest barely moves in 100 steps and keeps it throughout).
+void BM_OversetCoupledExplicitMoving(benchmark::State& state) {
+  std::vector<std::string> o = with(kSpring);
+  o.insert(o.end(), {"coupling.max_iterations=1", "structure.initial_velocity_mps=[0.0, 0.2136]"});
+  run_case(state, "cylinder_re100_overset", o);
+}
 void BM_OversetCoupledSubIterations(benchmark::State& state) {
   std::vector<std::string> o = with(kSpring);
   o.insert(o.end(), {"coupling.max_iterations=6", "coupling.relative_tolerance=1e-4", "coupling.tolerance_m=1e-7"});
@@ -96,6 +108,7 @@ void BM_OversetCoupledSubIterations(benchmark::State& state) {
 BENCHMARK(BM_SingleGridFixed)->Arg(0)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 BENCHMARK(BM_OversetHeaving)->Arg(1)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 BENCHMARK(BM_OversetCoupledExplicit)->Arg(2)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+BENCHMARK(BM_OversetCoupledExplicitMoving)->Arg(4)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 BENCHMARK(BM_OversetCoupledSubIterations)->Arg(3)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 
 BENCHMARK_MAIN();
