@@ -278,7 +278,8 @@ std::vector<std::string> coarse_chang(std::vector<std::string> more) {
 TEST(Studies, VivCylinderChangShortForm) {
   const fs::path dir = out("viv_chang_short");
   const Json j = run_case_file(study("viv_cylinder_chang"), dir,
-                               {.overrides = coarse_chang({"solver.end_time_s=1.0", "solver.spin_up_s=0.6", "motion.start_s=0.5"}),
+                               {.overrides = coarse_chang({"solver.end_time_s=1.0", "solver.spin_up_s=0.6", "motion.start_s=0.5",
+                                                           "structure.initial_velocity_mps=[0.0, 0.0]"}),
                                 .quiet = true});
   ASSERT_EQ(j["status"], "ok");
   const CsvTable m = read_csv(dir / "timeseries" / "motion.csv");
