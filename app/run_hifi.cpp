@@ -169,10 +169,8 @@ RestartState read_checkpoint(const fs::path& path, hifi::FlowSolver& flow, hifi:
   if (sst) sst->load(in);
   RestartState r;
   r.step = long(step);
-  std::string* parts[] = {&r.structure, nullptr};
   std::string run;
-  parts[1] = &run;
-  for (std::string* part : parts) {
+  for (std::string* part : {&r.structure, &run}) {
     std::int64_t n = 0;
     if (!in.read(reinterpret_cast<char*>(&n), sizeof n)) break;  // an older file ends here
     if (n < 0 || n > (std::int64_t(1) << 32)) throw InputError("output.restart", "\"" + path.string() + "\"", "a checkpoint that is not damaged");
