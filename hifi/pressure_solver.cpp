@@ -13,8 +13,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
-#include <tuple>
-#include <utility>
 #include <mutex>
 #include <stdexcept>
 
@@ -181,7 +179,7 @@ inline double chunk_dot(const double* a, const double* b, int lo, int hi) {
   return (s0 + s1) + (s2 + s3);
 }
 
-// w ← w − Σ_{i<k} h_i v_i with h_i = w·v_i (classical Gram–Schmidt), adding the h_i to h;
+// w ← w − Σ_{i<k} h_i v_i with h_i = w·v_i (classical Gram–Schmidt), the h_i into h[0..k);
 // returns the new ‖w‖². Two passes over the rows, chunk by chunk: the first forms
 // every h_i while a chunk of w stays in cache, the second subtracts them and forms the new
 // ‖w‖². The per-chunk sums are added in chunk order, so the result does not depend
@@ -198,15 +196,14 @@ double project_out(const std::vector<std::vector<double>>& V, int k, std::vector
     const double* wc = w.data();
     for (int i = 0; i < k; ++i) p[i] = chunk_dot(wc, V[std::size_t(i)].data(), lo, hi);
   }, 1);
-  std::vector<double> hk(stride, 0.0);
+  std::fill(h, h + k, 0.0);
   for (int c = 0; c < nc; ++c)
-    for (std::size_t i = 0; i < stride; ++i) hk[i] += partial[std::size_t(c) * stride + i];
-  for (int i = 0; i < k; ++i) h[i] += hk[std::size_t(i)];
+    for (int i = 0; i < k; ++i) h[i] += partial[std::size_t(c) * stride + std::size_t(i)];
   parallel_for(0, nc, [&](int c) {
     const int lo = c * kRowChunk, hi = std::min(n, lo + kRowChunk);
     for (int i = 0; i < k; ++i) {
       const double* v = V[std::size_t(i)].data();
-      const double a = hk[std::size_t(i)];
+      const double a = h[i];
       for (int q = lo; q < hi; ++q) w[std::size_t(q)] -= a * v[q];
     }
     partial[std::size_t(c)] = chunk_dot(w.data(), w.data(), lo, hi);
@@ -240,7 +237,7 @@ void fgmres(const Op& A, const Prec& M, const std::vector<double>& b, std::vecto
     for (auto& v : *set) v.resize(n);  // kept between solves: no allocation per solve
   w.resize(n);
   Eigen::MatrixXd H = Eigen::MatrixXd::Zero(kRestart + 1, kRestart);
-  Eigen::VectorXd g(kRestart + 1), cs(kRestart), sn(kRestart), hcol(kRestart + 1);
+  Eigen::VectorXd g(kRestart + 1), cs(kRestart), sn(kRestart);
   int it = 0;
   double rnorm = 0;
   bool first = true;
@@ -259,9 +256,7 @@ void fgmres(const Op& A, const Prec& M, const std::vector<double>& b, std::vecto
     for (; j < kRestart && it < max_iterations; ++j, ++it) {
       M(V[std::size_t(j)].data(), Z[std::size_t(j)].data());
       A(Z[std::size_t(j)].data(), w.data());
-      hcol.setZero();
-      const double after = project_out(V, j + 1, w, hcol.data(), work.partial);
-      H.col(j).head(j + 1) = hcol.head(j + 1);
+      const double after = project_out(V, j + 1, w, &H(0, j), work.partial);  // H is column-major
       const double hn = std::sqrt(after);
       H(j + 1, j) = hn;
       if (hn > 0) {
