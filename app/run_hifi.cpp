@@ -480,7 +480,7 @@ Json run_hifi(Config& config, const fs::path& dir, bool quiet, const Json& param
 
   Outputs out;
   const long total = c.steps();
-  Progress progress("hifi " + c.name, double(total), quiet);
+  Progress progress("hifi " + c.name, double(total), quiet, double(step0));
   std::vector<double> t_hist, cd_hist, cl_hist, fx_hist, fy_hist;
   std::vector<std::vector<double>> patch_fx(walls.size()), patch_fy(walls.size());
   std::vector<double> p_sum;

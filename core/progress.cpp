@@ -2,15 +2,17 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
 
 namespace panto {
 
-Progress::Progress(std::string label, double total, bool quiet)
+Progress::Progress(std::string label, double total, bool quiet, double done_before)
     : label_(std::move(label)),
       total_(total),
+      done_before_(done_before),
       quiet_(quiet),
       tty_(isatty(STDOUT_FILENO) != 0),
       start_(std::chrono::steady_clock::now()),
@@ -43,9 +45,10 @@ void Progress::print(double done, bool final) {
   std::string line = label_ + " " + std::to_string(int(std::round(100 * frac))) + " %";
   if (final) {
     line += ", " + format_duration(elapsed);
-  } else if (frac > 0) {
+  } else if (done > done_before_) {
+    const double rate = (done - done_before_) / elapsed;
     line += ", elapsed " + format_duration(elapsed) + ", ETA " +
-            format_duration(elapsed * (1 - frac) / frac);
+            format_duration(std::max(0.0, total_ - done) / rate);
   }
   if (tty_) {
     std::cout << "\r\033[K" << line << (final ? "\n" : "") << std::flush;

@@ -10,7 +10,9 @@ namespace panto {
 class Progress {
  public:
   /// `label` prefixes each line; `total` is in the caller's unit (simulated seconds, steps).
-  Progress(std::string label, double total, bool quiet = false);
+  /// `done_before` is what an earlier run (a restart's checkpoint) already did: it counts
+  /// toward the percentage but not toward the rate the ETA is estimated from.
+  Progress(std::string label, double total, bool quiet = false, double done_before = 0);
   /// Reports that `done` of `total` is complete; cheap to call every step.
   void update(double done);
   /// Ends the line (terminal) and prints the elapsed time.
@@ -22,6 +24,7 @@ class Progress {
   void print(double done, bool final);
   std::string label_;
   double total_;
+  double done_before_;
   bool quiet_;
   bool tty_;
   std::chrono::steady_clock::time_point start_, last_print_;
