@@ -1,4 +1,4 @@
-// Binary state for checkpoints: raw doubles with a size prefix, read back exactly.
+// Binary state for checkpoints: raw doubles (and ints) with a size prefix, read back exactly.
 #pragma once
 
 #include <cstdint>
@@ -25,6 +25,10 @@ inline void write(std::ostream& o, const std::vector<Eigen::Vector2d>& v) {
     write(o, x.y());
   }
 }
+inline void write(std::ostream& o, const std::vector<int>& v) {
+  write(o, std::int64_t(v.size()));
+  o.write(reinterpret_cast<const char*>(v.data()), std::streamsize(v.size() * sizeof(int)));
+}
 inline void read(std::istream& i, double& v) {
   if (!i.read(reinterpret_cast<char*>(&v), sizeof v)) throw std::runtime_error("checkpoint truncated");
 }
@@ -39,6 +43,14 @@ inline void read(std::istream& i, std::vector<double>& v, std::size_t expected) 
                              std::to_string(expected) + ": it belongs to another grid");
   v.resize(expected);
   if (!i.read(reinterpret_cast<char*>(v.data()), std::streamsize(expected * sizeof(double))))
+    throw std::runtime_error("checkpoint truncated");
+}
+inline void read(std::istream& i, std::vector<int>& v, std::size_t expected) {
+  std::int64_t n = 0;
+  read(i, n);
+  if (std::size_t(n) != expected) throw std::runtime_error("checkpoint belongs to another grid");
+  v.resize(expected);
+  if (!i.read(reinterpret_cast<char*>(v.data()), std::streamsize(expected * sizeof(int))))
     throw std::runtime_error("checkpoint truncated");
 }
 inline void read(std::istream& i, std::vector<Eigen::Vector2d>& v, std::size_t expected) {

@@ -70,14 +70,6 @@ void FlowSolver::set_overset(const OversetAssembly* a) {
   overset_coarse_.build(mesh_, *a);
   overset_p_ready_ = false;
   overset_coarse_.fill_geometric(mesh_, kOversetLinkFactor);
-  // The pressure hierarchy is a function of the geometric stand-in alone, which a small
-  // motion mostly leaves as it was (no interpolation weights in it): set up again only where
-  // it changed, bit for bit, so that the result is that of a new set-up.
-  if (!(overset_coarse_.matrix() == hierarchy_source_)) {
-    psolver_->set_overset_operator(overset_coarse_.matrix());
-    hierarchy_source_ = overset_coarse_.matrix();
-    ++hierarchy_setups_;
-  }
   // Holes hold zero. Their rows are identity rows x_h = b_h of the momentum and pressure
   // systems, so a value kept there counts in the norm of the right-hand side that the
   // solvers' relative tolerances refer to: the frozen pressures of the holes outweighed the
@@ -116,6 +108,26 @@ void FlowSolver::set_overset(const OversetAssembly* a) {
   changed_type_ = 0;
   if (!prev_type_.empty())
     for (std::size_t c = 0; c < n; ++c) changed_type_ += a->type[c] != prev_type_[c];
+  // The pressure hierarchy is set up from the geometric stand-in (no interpolation weights in
+  // it), and set up again only when a cell changes type. An assembly that moved some
+  // receptors' donors but left every type as it was keeps the hierarchy: its coarse levels
+  // take the new stand-in's values on the old pattern (links to new donors dropped, the
+  // diagonals the new ones), and the finest level smooths the true matrix. Setting up at
+  // every changed stand-in had cost the heaving cylinder 6 % of its run time for 0.5 % fewer
+  // pressure iterations. Keeping the hierarchy through type changes too did not work: the
+  // holes' rows are aggregated apart, and iterations tripled within 100 steps. A guard sets up
+  // again once the old pattern lacks more than a tenth of the stand-in's receptor links.
+  const CsrMatrix& S = overset_coarse_.matrix();
+  stale_map_ready_ = false;
+  if (!(S == hierarchy_source_)) {
+    const bool renew = changed_type_ > 0 || prev_type_.size() != n || hierarchy_source_.n != int(n) ||
+                       (!S.same_pattern(hierarchy_source_) && map_stale(S) > std::max(8L, long(a->stencil_cell.size()) / 5));
+    if (renew) {
+      hierarchy_source_ = S;
+      hierarchy_built_ = false;
+      stale_map_ready_ = false;
+    }
+  }
   if (!prev_type_.empty()) {
     // Cells solved again after being holes or receptors: their history is the present value
     // (the BDF2 step becomes locally Euler-like once), and so is that of their faces.
@@ -140,6 +152,40 @@ void FlowSolver::set_overset(const OversetAssembly* a) {
     }
   }
   prev_type_ = a->type;
+}
+
+long FlowSolver::map_stale(const CsrMatrix& S) {
+  const CsrMatrix& H = hierarchy_source_;
+  stale_map_.assign(H.col.size(), -1);
+  stale_pos_.assign(std::size_t(S.n), -1);
+  long found = 0;
+  for (int r = 0; r < S.n; ++r) {
+    const auto r0 = std::size_t(r), r1 = r0 + 1;
+    for (int k = S.row_start[r0]; k < S.row_start[r1]; ++k) stale_pos_[std::size_t(S.col[std::size_t(k)])] = k;
+    for (int k = H.row_start[r0]; k < H.row_start[r1]; ++k) {
+      const int q = stale_pos_[std::size_t(H.col[std::size_t(k)])];
+      stale_map_[std::size_t(k)] = q;
+      found += q >= 0;
+    }
+    for (int k = S.row_start[r0]; k < S.row_start[r1]; ++k) stale_pos_[std::size_t(S.col[std::size_t(k)])] = -1;
+  }
+  stale_map_ready_ = true;
+  return long(S.col.size()) - found;
+}
+
+const CsrMatrix& FlowSolver::coarse_values(const CsrMatrix& S) {
+  if (!hierarchy_built_) {
+    psolver_->set_overset_operator(hierarchy_source_);
+    hierarchy_built_ = true;
+    ++hierarchy_setups_;
+  }
+  if (S.same_pattern(hierarchy_source_)) return S;
+  if (!stale_map_ready_) map_stale(S);
+  CsrMatrix& T = stale_values_;
+  if (!T.same_pattern(hierarchy_source_)) T = hierarchy_source_;
+  T.diag = S.diag;
+  for (std::size_t k = 0; k < T.val.size(); ++k) T.val[k] = stale_map_[k] >= 0 ? S.val[std::size_t(stale_map_[k])] : 0.0;
+  return T;
 }
 
 void FlowSolver::fringe_defect(const std::vector<double>& phi, std::vector<double>& defect,
@@ -530,9 +576,18 @@ void FlowSolver::save(std::ostream& o) const {
   for (std::size_t c = 0; c < types.size(); ++c) types[c] = double(int(prev_type_[c]));
   binary::write(o, std::int64_t(types.size()));
   if (!types.empty()) binary::write(o, types);
-  // (checkpoints before the bordered fringe mass correction held its response fields here;
-  // the count stays, now 0, and a reader skips what an older file has)
-  binary::write(o, std::int64_t(0));
+  // (checkpoints before the bordered fringe mass correction held a count of response fields
+  // here, which a reader skips; −1 now marks the stand-in the pressure hierarchy is set up
+  // from, which an overset run's later steps depend on: set_overset)
+  if (hierarchy_source_.n == 0) {
+    binary::write(o, std::int64_t(0));
+  } else {
+    binary::write(o, std::int64_t(-1));
+    binary::write(o, hierarchy_source_.row_start);
+    binary::write(o, hierarchy_source_.col);
+    binary::write(o, hierarchy_source_.val);
+    binary::write(o, hierarchy_source_.diag);
+  }
 }
 
 void FlowSolver::load(std::istream& i) {
@@ -569,8 +624,23 @@ void FlowSolver::load(std::istream& i) {
   }
   std::int64_t nq = 0;
   binary::read(i, nq);
-  std::vector<double> unused;
-  for (std::int64_t q = 0; q < nq; ++q) binary::read(i, unused, n);
+  if (nq == -1) {
+    CsrMatrix H;
+    H.n = int(n);
+    binary::read(i, H.row_start, n + 1);
+    binary::read(i, H.col, std::size_t(H.row_start.back()));
+    binary::read(i, H.val, H.col.size());
+    binary::read(i, H.diag, n);
+    if (!(H == hierarchy_source_)) {
+      hierarchy_source_ = std::move(H);
+      hierarchy_built_ = false;
+      stale_map_ready_ = false;
+      overset_p_ready_ = false;
+    }
+  } else {
+    std::vector<double> unused;
+    for (std::int64_t q = 0; q < nq; ++q) binary::read(i, unused, n);
+  }
 }
 
 StepReport FlowSolver::step() {
@@ -832,7 +902,7 @@ void FlowSolver::piso_corrector(bool final_corr, bool has_fixed_p, StepReport& r
       colour_source_.row_start = Ao.row_start;
       colour_source_.col = Ao.col;
     }
-    const CsrMatrix* coarse = same_matrix ? nullptr : &S;
+    const CsrMatrix* coarse = same_matrix ? nullptr : &coarse_values(S);
     // The fringe mass correction in the final corrector only: in a non-final one the defect
     // row holds only to that solve's loose tolerance (1e-2), and the heaving cylinder's lift
     // then grew a step-to-step oscillation of ±0.04 within 1.5 s (docs/overset.md).

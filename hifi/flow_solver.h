@@ -131,8 +131,8 @@ class FlowSolver {
   /// become φ_r − Σ w φ_d = 0, holes keep their values, and cells that turn from hole or
   /// receptor into field cells get their old time levels from the present one.
   void set_overset(const OversetAssembly* assembly);
-  /// How often set_overset set the pressure hierarchy up: an assembly whose geometric
-  /// stand-in is the last one's keeps it.
+  /// How often the pressure hierarchy was set up: again only after an assembly that changed
+  /// a cell's type, or that moved too many receptors' donors (set_overset).
   long overset_hierarchy_setups() const { return hierarchy_setups_; }
   /// Rigid translation of the grids: the grid velocity at every cell (empty: at rest). The
   /// momentum equation convects with the flux relative to the grid (ALE; volumes and face
@@ -224,8 +224,20 @@ class FlowSolver {
   OversetCoarseOperator overset_coarse_;  ///< the pressure multigrid's stand-in, per assembly
   Colouring overset_colours_;             ///< of the overset pressure matrix's pattern
   CsrMatrix colour_source_;               ///< the pattern overset_colours_ was made for (no values)
-  CsrMatrix hierarchy_source_;            ///< the stand-in the pressure hierarchy was set up from
+  // The overset pressure hierarchy: set up from the stand-in of an assembly, and kept through
+  // later assemblies that change no cell's type (set_overset).
+  CsrMatrix hierarchy_source_;            ///< the stand-in the pressure hierarchy is set up from
+  bool hierarchy_built_ = false;          ///< the pressure solver holds the hierarchy of hierarchy_source_
   long hierarchy_setups_ = 0;
+  std::vector<int> stale_map_;            ///< per entry of hierarchy_source_: that entry in the present stand-in, −1: none
+  bool stale_map_ready_ = false;
+  CsrMatrix stale_values_;                ///< the present stand-in's values on hierarchy_source_'s pattern
+  std::vector<int> stale_pos_;            // work of map_stale
+  /// Entries of the present stand-in that hierarchy_source_'s pattern lacks; fills stale_map_.
+  long map_stale(const CsrMatrix& S);
+  /// The values for the hierarchy's coarse levels: the present stand-in `S` (its values of
+  /// this matrix) on the pattern the hierarchy was set up from, which it sets up first if needed.
+  const CsrMatrix& coarse_values(const CsrMatrix& S);
   CsrMatrix work_p_csr_, work_overset_p_;
   /// The pressure matrix the overset rows of work_overset_p_ were built from: the next PISO
   /// corrector of a step has the same (rAU is the momentum solve's), and keeps them.

@@ -162,8 +162,7 @@ class OversetCoarseOperator {
   /// slightly dominant, and each receptor's links equal (κ s_r / its number of donors): the
   /// matrix the aggregates are chosen from. Rigid motion leaves the coefficients as they are,
   /// and without the interpolation weights the matrix changes only where a receptor's donors
-  /// or a cell's type do, so consecutive assemblies mostly give the same one (and the same
-  /// hierarchy: FlowSolver::set_overset).
+  /// or a cell's type do (FlowSolver::set_overset keeps the hierarchy while no type changes).
   void fill_geometric(const Mesh& mesh, double link_factor);
   const CsrMatrix& matrix() const { return M_; }
   /// The scale of each receptor's row in the stand-in (per receptor, after `fill`): the true

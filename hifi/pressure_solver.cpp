@@ -261,7 +261,8 @@ void fgmres(const Op& A, const Prec& M, const std::vector<double>& b, std::vecto
       H(j + 1, j) = hn;
       if (hn > 0) {
         auto& vn = V[std::size_t(j) + 1];
-        parallel_for(std::size_t(0), n, [&](std::size_t q) { vn[q] = w[q] / hn; });
+        const double inv_hn = 1.0 / hn;
+        parallel_for(std::size_t(0), n, [&](std::size_t q) { vn[q] = w[q] * inv_hn; });
       }
       for (int i = 0; i < j; ++i) {
         const double t = cs(i) * H(i, j) + sn(i) * H(i + 1, j);
@@ -282,12 +283,17 @@ void fgmres(const Op& A, const Prec& M, const std::vector<double>& b, std::vecto
       }
     }
     // x += Z y with H y = g on the j columns built
+    // (chunk by chunk, so that x passes through the cache once rather than j times)
     Eigen::VectorXd y = H.topLeftCorner(j, j).triangularView<Eigen::Upper>().solve(g.head(j));
-    for (int i = 0; i < j; ++i) {
-      const double yi = y(i);
-      const auto& zi = Z[std::size_t(i)];
-      parallel_for(std::size_t(0), n, [&](std::size_t q) { x[q] += yi * zi[q]; });
-    }
+    const int nrows = int(n), nc = (nrows + kRowChunk - 1) / kRowChunk;
+    parallel_for(0, nc, [&](int c) {
+      const int lo = c * kRowChunk, hi = std::min(nrows, lo + kRowChunk);
+      for (int i = 0; i < j; ++i) {
+        const double yi = y(i);
+        const double* zi = Z[std::size_t(i)].data();
+        for (int q = lo; q < hi; ++q) x[std::size_t(q)] += yi * zi[q];
+      }
+    }, 1);
   }
   rep.iterations = it;
   rep.final_residual = rnorm / bnorm;

@@ -61,9 +61,9 @@ class PressureSolver {
                           double relative_tolerance = 0);
 
   /// Sets up the hierarchy of the overset solve from the symmetric stand-in `coarse_pattern`
-  /// (OversetCoarseOperator, geometric values): once per overset assembly. Its aggregates
-  /// then depend on the mesh and the assembly alone, so a restarted run continues with the
-  /// preconditioner it had.
+  /// (OversetCoarseOperator, geometric values). Its aggregates depend on that matrix alone:
+  /// a restarted run that sets up from the stand-in its checkpoint holds continues with the
+  /// preconditioner it had (FlowSolver::save).
   void set_overset_operator(const CsrMatrix& coarse_pattern);
 
   /// Solves A x = b for the non-symmetric overset matrix A (receptor rows, scaled by

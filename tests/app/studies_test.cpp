@@ -301,37 +301,42 @@ TEST(Studies, VivCylinderChangShortForm) {
 // A coupled overset run continued from a checkpoint after the coupling started ends in
 // exactly the state of the uninterrupted run: the structure's motion, forces and Aitken ω are
 // checkpointed with the flow, the time series keep their earlier rows, and the summary's
-// response covers the whole run. The uninterrupted run keeps its pressure hierarchy over most
-// assemblies while the continued one sets it up afresh at the restart: the identical end also
-// shows that a kept hierarchy is the one a new set-up would give.
+// response covers the whole run. The pressure hierarchy is kept through assemblies that change
+// no cell's type, so a step's preconditioner depends on the stand-in of an earlier step: the
+// checkpoint carries it. Several restart points, so that some fall where it is kept.
 TEST(Studies, VivCylinderChangRestartContinuesBitIdentically) {
   const std::vector<std::string> o = coarse_chang({"solver.end_time_s=0.4", "solver.spin_up_s=0.1",
-                                                   "motion.start_s=0.1", "output.checkpoint_every=40"});
+                                                   "motion.start_s=0.1", "output.checkpoint_every=10",
+                                                   "output.keep_checkpoints=10"});
   const fs::path a = out("viv_restart_a");
   const Json ja = run_case_file(study("viv_cylinder_chang"), a, {.overrides = o, .quiet = true});
   ASSERT_EQ(ja["status"], "ok");
-  const fs::path b = out("viv_restart_b");
-  fs::create_directories(b / "checkpoint");
-  fs::copy_file(a / "checkpoint" / "state_00000040.bin", b / "checkpoint" / "state_00000040.bin");
-  fs::copy(a / "timeseries", b / "timeseries");  // with the rows past the checkpoint, which go
-  std::vector<std::string> ob = o;
-  ob.push_back("output.restart=\"latest\"");
-  const Json jb = run_case_file(study("viv_cylinder_chang"), b, {.overrides = ob, .quiet = true});
-  ASSERT_EQ(jb["status"], "ok");
+  EXPECT_LT(ja["overset"]["pressure_hierarchy_setups"].get<long>(), ja["overset"]["assemblies"].get<long>() / 2);
   auto bytes = [](const fs::path& p) {
     std::ifstream in(p, std::ios::binary);
     return std::string((std::istreambuf_iterator<char>(in)), {});
   };
   const std::string sa = bytes(a / "checkpoint" / "state_00000080.bin");
   ASSERT_FALSE(sa.empty());
-  EXPECT_TRUE(sa == bytes(b / "checkpoint" / "state_00000080.bin")) << "restarted state differs";
-  for (const char* f : {"motion.csv", "forces.csv", "overset.csv"})
-    EXPECT_TRUE(bytes(a / "timeseries" / f) == bytes(b / "timeseries" / f)) << f;
-  EXPECT_EQ(ja["response"]["amplitude_ratio"].get<double>(), jb["response"]["amplitude_ratio"].get<double>());
-  EXPECT_EQ(ja["response"]["coupling_iterations_per_step"].get<double>(),
-            jb["response"]["coupling_iterations_per_step"].get<double>());
-  EXPECT_EQ(ja["forces"]["body"]["cl_rms"].get<double>(), jb["forces"]["body"]["cl_rms"].get<double>());
-  EXPECT_LT(ja["overset"]["pressure_hierarchy_setups"].get<long>(), ja["overset"]["assemblies"].get<long>() / 2);
+  for (const char* from : {"00000030", "00000040", "00000050", "00000060"}) {
+    SCOPED_TRACE(std::string("restart from step ") + from);
+    const fs::path b = out(std::string("viv_restart_b") + from);
+    fs::create_directories(b / "checkpoint");
+    const std::string name = std::string("state_") + from + ".bin";
+    fs::copy_file(a / "checkpoint" / name, b / "checkpoint" / name);
+    fs::copy(a / "timeseries", b / "timeseries");  // with the rows past the checkpoint, which go
+    std::vector<std::string> ob = o;
+    ob.push_back("output.restart=\"latest\"");
+    const Json jb = run_case_file(study("viv_cylinder_chang"), b, {.overrides = ob, .quiet = true});
+    ASSERT_EQ(jb["status"], "ok");
+    EXPECT_TRUE(sa == bytes(b / "checkpoint" / "state_00000080.bin")) << "restarted state differs";
+    for (const char* f : {"motion.csv", "forces.csv", "overset.csv"})
+      EXPECT_TRUE(bytes(a / "timeseries" / f) == bytes(b / "timeseries" / f)) << f;
+    EXPECT_EQ(ja["response"]["amplitude_ratio"].get<double>(), jb["response"]["amplitude_ratio"].get<double>());
+    EXPECT_EQ(ja["response"]["coupling_iterations_per_step"].get<double>(),
+              jb["response"]["coupling_iterations_per_step"].get<double>());
+    EXPECT_EQ(ja["forces"]["body"]["cl_rms"].get<double>(), jb["forces"]["body"]["cl_rms"].get<double>());
+  }
 }
 
 // The pcs pantograph keeps no checkpoint: a restart of a pantograph-coupled run is refused
