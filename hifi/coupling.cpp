@@ -336,6 +336,8 @@ CouplingConfig CouplingConfig::from_config(ConfigSection s) {
   c.max_iterations = int(s.integer("max_iterations", c.max_iterations, 1, 1000));
   c.tolerance_m = s.number("tolerance_m", c.tolerance_m, Range::non_negative());
   c.relative_tolerance = s.number("relative_tolerance", c.relative_tolerance, Range::non_negative());
+  c.acceleration_tolerance_mps2 =
+      s.number("acceleration_tolerance_mps2", c.acceleration_tolerance_mps2, Range::non_negative());
   c.aitken = s.string("relaxation", "aitken", {"aitken", "constant"}) == "aitken";
   c.initial_omega = s.number("initial_omega", c.initial_omega, Range{0, 2, true, false});
   c.max_first_omega = s.number("max_first_omega", c.max_first_omega, Range{0, 2, true, false});
@@ -350,6 +352,8 @@ void CouplingConfig::validate() const {
   if (!(tolerance_m >= 0)) throw InputError("coupling.tolerance_m", format_value(tolerance_m), "must be >= 0");
   if (!(relative_tolerance >= 0))
     throw InputError("coupling.relative_tolerance", format_value(relative_tolerance), "must be >= 0");
+  if (!(acceleration_tolerance_mps2 >= 0))
+    throw InputError("coupling.acceleration_tolerance_mps2", format_value(acceleration_tolerance_mps2), "must be >= 0");
   if (!(initial_omega > 0 && initial_omega <= 2))
     throw InputError("coupling.initial_omega", format_value(initial_omega), "must be in (0, 2]");
   if (!(max_first_omega > 0)) throw InputError("coupling.max_first_omega", format_value(max_first_omega), "must be > 0");
@@ -407,6 +411,8 @@ CouplingStepSummary coupled_step(StructureModel& s, const FlowStep& flow, Aitken
   CouplingStepSummary out;
   aitken.begin_step();
   const Eigen::VectorXd x_n = interface_displacement_m(s.motion());
+  const double dt = s.step_s();
+  const double allowance = c.tolerance_m + c.acceleration_tolerance_mps2 * dt * dt / 4;
   Motions m = s.predict();
   Eigen::VectorXd x_next;
   for (int k = 0; k < c.max_iterations; ++k) {
@@ -418,7 +424,7 @@ CouplingStepSummary coupled_step(StructureModel& s, const FlowStep& flow, Aitken
     const double r = (x_tilde - x).norm();
     out.residual_m.push_back(r);
     out.increment_m = (x_tilde - x_n).norm();
-    if (r <= c.tolerance_m + c.relative_tolerance * out.increment_m) {
+    if (r <= allowance + c.relative_tolerance * out.increment_m) {
       out.converged = true;
       out.why = "tolerance";
       break;

@@ -237,8 +237,15 @@ class TableMotion final : public PrescribedMotion {
 /// Settings of the coupling sub-iterations of one step.
 struct CouplingConfig {
   int max_iterations = 20;      ///< flow solves per step; 1 = explicit (staggered) coupling
-  double tolerance_m = 1e-9;    ///< converged when ‖r‖₂ ≤ tolerance_m + relative_tolerance ‖x̃ − xⁿ‖₂
+  /// Converged when ‖r‖₂ ≤ tolerance_m + relative_tolerance ‖x̃ − xⁿ‖₂ + acceleration_tolerance_mps2 Δt²/4.
+  double tolerance_m = 1e-9;
   double relative_tolerance = 1e-6;
+  /// The displacement error r of a step becomes an acceleration error of about 4r/Δt² (the
+  /// average-acceleration rule) and, through the added mass, a force error m_a 4r/Δt²: a fixed
+  /// tolerance_m lets it grow as 1/Δt², as a step-to-step oscillation of the lift (the Chang
+  /// VIV in water: Cl rms 0.15, 0.41, 1.49 at Δt 0.000625, 0.0003125, 0.00015625 s, where the
+  /// flow's is about 0.09). This part bounds the acceleration error at any Δt.
+  double acceleration_tolerance_mps2 = 0;
   bool aitken = true;           ///< false: constant under-relaxation with initial_omega
   double initial_omega = 0.5;   ///< ω of the first sub-iteration of the first step
   /// Bound on |ω| of the first sub-iteration of later steps, which start from the previous

@@ -332,6 +332,61 @@ TEST(AitkenRelaxation, ExplicitCouplingErrsAtModerateAddedMassWhileAitkenMatches
               err_explicit, err_aitken, strong.mean_iterations);
 }
 
+// Runs 1 s of the forced added-mass problem (m_a/m 0.6, the Chang cylinder in water) at step
+// dt, with a scatter on the force, the sub-iterations under constant relaxation (ω 0.5: linear convergence, so each step
+// stops just inside its tolerance, as the flow's sub-iterations do). Returns the largest
+// acceleration error that a step's final residual r implies, 4 r / Δt², and the mean flow
+// solves per step.
+std::pair<double, double> implied_acceleration_error(double dt, CouplingConfig cc) {
+  const SpringMassDamperConfig c = chang2010(dt);
+  const double ma = 0.6 * c.mass_kg_per_m;
+  SpringMassDamper s(c);
+  cc.aitken = false;
+  cc.initial_omega = 0.5;
+  cc.max_iterations = 200;
+  AitkenRelaxation relax(cc);
+  double worst = 0;
+  long solves = 0;
+  const int steps = int(std::lround(1.0 / dt));
+  for (int n = 0; n < steps; ++n) {
+    const double t_next = s.time_s() + s.step_s();
+    // plus a step-to-step scatter of ±1 N/m (as a turbulent flow's), which no predictor foresees
+    const Eigen::Vector2d scatter(0.0, double((n * 7919) % 13 - 6) / 6);
+    const FlowStep flow = [&](const Motions& m, int) {
+      return SectionForces{-ma * m[0].acceleration_mps2 + external_force(t_next, false) + scatter};
+    };
+    const CouplingStepSummary r = coupled_step(s, flow, relax);
+    EXPECT_TRUE(r.converged);
+    solves += r.iterations;
+    worst = std::max(worst, 4 * r.final_residual_m() / (dt * dt));
+  }
+  return {worst, double(solves) / steps};
+}
+
+// A fixed displacement tolerance admits an acceleration error (and an added-mass force error)
+// that grows as 1/Δt²; coupling.acceleration_tolerance_mps2 holds it at any Δt.
+TEST(AitkenRelaxation, AccelerationToleranceHoldsTheForceErrorAsDtShrinks) {
+  CouplingConfig fixed;
+  fixed.relative_tolerance = 0;
+  fixed.tolerance_m = 0.01 * 0.002 * 0.002 / 4;  // 0.01 m/s² at Δt 0.002 s
+  CouplingConfig accel = fixed;
+  accel.tolerance_m = 0;
+  accel.acceleration_tolerance_mps2 = 0.01;
+  const auto [f_coarse, n_f_coarse] = implied_acceleration_error(0.002, fixed);
+  const auto [f_fine, n_f_fine] = implied_acceleration_error(0.0005, fixed);
+  const auto [a_coarse, n_a_coarse] = implied_acceleration_error(0.002, accel);
+  const auto [a_fine, n_a_fine] = implied_acceleration_error(0.0005, accel);
+  std::printf("largest 4r/Δt², m/s² (flow solves per step): tolerance_m %.2e (%.2f) at Δt 0.002 s, %.2e (%.2f) "
+              "at 0.0005 s; acceleration tolerance %.2e (%.2f), %.2e (%.2f)\n",
+              f_coarse, n_f_coarse, f_fine, n_f_fine, a_coarse, n_a_coarse, a_fine, n_a_fine);
+  EXPECT_LE(a_coarse, 0.01 * (1 + 1e-12));
+  EXPECT_LE(a_fine, 0.01 * (1 + 1e-12));
+  EXPECT_GT(f_fine, 0.01);  // the fixed tolerance lets it past 0.01 m/s² at the finer step
+  EXPECT_GT(n_a_fine, n_f_fine);
+  Config bad = Config::from_string("[coupling]\nacceleration_tolerance_mps2 = -1\n");
+  EXPECT_THROW(CouplingConfig::from_config(bad.root().section("coupling")), InputError);
+}
+
 TEST(AitkenRelaxation, PlainFixedPointStallsWhereAitkenConverges) {
   CouplingConfig plain = strong_coupling();
   plain.aitken = false;
