@@ -472,6 +472,7 @@ Json run_hifi(Config& config, const fs::path& dir, bool quiet, const Json& param
   std::unique_ptr<CsvWriter> pantograph_csv;
   std::vector<double> pc_force, pc_gap, pc_strip_lift, pc_head_lift, pc_strip_y;
   long pc_loss = 0;
+  std::string state_buffer;  // storage of the sub-iterations' snapshot, kept from step to step
   auto from_origin = [&](hifi::Motions m) {
     for (std::size_t i = 0; i < m.size() && i < pantograph_origin.size(); ++i)
       m[i].displacement_m -= pantograph_origin[i].displacement_m;
@@ -578,9 +579,11 @@ Json run_hifi(Config& config, const fs::path& dir, bool quiet, const Json& param
       // coupled: sub-iterations restart the flow step from the state at tⁿ
       // (the turbulence model's time levels too: stepping k and ω once per sub-iteration
       // without restoring them shifted their history every time and wrecked the run)
-      std::stringstream state;
+      // (the pressure hierarchy is not restored: it goes from trial to trial, and a
+      // checkpoint, written after the step, holds the one the next step starts with)
+      std::stringstream state(std::move(state_buffer));  // last step's storage, overwritten
       if (aitken->config().max_iterations > 1) {
-        flow.save(state);
+        flow.save(state, /*with_preconditioner=*/false);
         if (sst) sst->save(state);
       }
       const hifi::FlowStep fs_step = [&](const hifi::Motions& m, int k) {
@@ -594,6 +597,7 @@ Json run_hifi(Config& config, const fs::path& dir, bool quiet, const Json& param
         return flow_step(&mk, r);
       };
       const hifi::CouplingStepSummary cs = hifi::coupled_step(*structure, fs_step, *aitken);
+      state_buffer = std::move(state).str();
       coupling_iterations += cs.iterations;
       ++coupled_steps;
       const hifi::Motions m = from_origin(structure->motion());

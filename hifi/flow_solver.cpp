@@ -557,7 +557,7 @@ void FlowSolver::solve_momentum(const std::vector<double>& su, const std::vector
   sweeps += symmetric_gauss_seidel(Mo, 2, b, x, ctl);
 }
 
-void FlowSolver::save(std::ostream& o) const {
+void FlowSolver::save(std::ostream& o, bool with_preconditioner) const {
   binary::write(o, t_);
   binary::write(o, std::int64_t(steps_));
   for (const auto* v : {&u_, &v_, &p_, &u0_, &v0_, &u00_, &v00_, &phi_, &phi0_, &phi00_, &bphi_, &bphi0_, &bphi00_, &nu_t_})
@@ -583,7 +583,7 @@ void FlowSolver::save(std::ostream& o) const {
   // (checkpoints before the bordered fringe mass correction held a count of response fields
   // here, which a reader skips; −1 now marks the stand-in the pressure hierarchy is set up
   // from, which an overset run's later steps depend on: set_overset)
-  if (hierarchy_source_.n == 0) {
+  if (hierarchy_source_.n == 0 || !with_preconditioner) {
     binary::write(o, std::int64_t(0));
   } else {
     binary::write(o, std::int64_t(-1));

@@ -124,7 +124,10 @@ class FlowSolver {
   double dt_s() const { return s_.dt_s; }
   const Mesh& mesh() const { return mesh_; }
   /// Complete solver state (all time levels), for checkpoints; `load` continues bit-identically.
-  void save(std::ostream& out) const;
+  /// `with_preconditioner` false leaves out the stand-in the overset pressure hierarchy is set
+  /// up from (2–3 MB), and `load` then keeps the present one: the snapshot a coupling
+  /// sub-iteration restarts from, where the hierarchy is carried from trial to trial.
+  void save(std::ostream& out, bool with_preconditioner = true) const;
   void load(std::istream& in);
   /// Overset: the cell types and receptor stencils of the current assembly (null: none; the
   /// assembly must outlive its use). Receptor rows of the momentum and pressure equations
