@@ -549,8 +549,12 @@ void FlowSolver::solve_momentum(const std::vector<double>& su, const std::vector
     sweeps += symmetric_gauss_seidel(M_, 2, b, x, ctl);
     return;
   }
-  const CsrMatrix Mo = with_overset_rows(M_, *overset_);
-  std::vector<double> bu = su, bv = sv;
+  // the overset rows and right-hand sides in storage kept from step to step
+  CsrMatrix& Mo = work_overset_m_;
+  with_overset_rows(M_, *overset_, Mo);
+  std::vector<double>&bu = work_bu_, &bv = work_bv_;
+  bu.assign(su.begin(), su.end());
+  bv.assign(sv.begin(), sv.end());
   set_overset_rhs(*overset_, u_, bu);
   set_overset_rhs(*overset_, v_, bv);
   const double* b[2] = {bu.data(), bv.data()};

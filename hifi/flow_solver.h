@@ -242,6 +242,8 @@ class FlowSolver {
   /// this matrix) on the pattern the hierarchy was set up from, which it sets up first if needed.
   const CsrMatrix& coarse_values(const CsrMatrix& S);
   CsrMatrix work_p_csr_, work_overset_p_;
+  CsrMatrix work_overset_m_;                  // the momentum matrix with the overset rows
+  std::vector<double> work_bu_, work_bv_;     // and its right-hand sides
   /// The pressure matrix the overset rows of work_overset_p_ were built from: the next PISO
   /// corrector of a step has the same (rAU is the momentum solve's), and keeps them.
   FaceMatrix overset_p_source_;

@@ -173,8 +173,13 @@ void AggregationMultigrid::setup(const CsrMatrix& A) {
     w.pattern.fill.assign(L.member_start.begin(), L.member_start.end() - 1);
     for (std::size_t i = 0; i < L.agg.size(); ++i) L.members[std::size_t(w.pattern.fill[std::size_t(L.agg[i])]++)] = int(i);
   }
-  for (auto& L : levels_) L.colours = greedy_colouring(L.A);
-  for (std::size_t l = 0; l + 1 < levels_.size(); ++l) {
+  // The finest level's colouring waits for its first cycle without a fine operator of its own
+  // (ensure_fine_colouring): an overset hierarchy, set up again as cells change type, smooths
+  // the true matrix there with that matrix's colours and never needs it (three quarters of the
+  // colouring's work).
+  fine_colours_ready_ = false;
+  for (std::size_t l = 1; l < levels_.size(); ++l) levels_[l].colours = greedy_colouring(levels_[l].A);
+  for (std::size_t l = 1; l + 1 < levels_.size(); ++l) {
     Level& L = levels_[l];
     residual_rows(L.colours, L.member_start, L.members, levels_[l + 1].A.n, L.residual_start, L.residual_members);
   }
@@ -228,6 +233,14 @@ void AggregationMultigrid::set_fine_operator(const CsrMatrix* A, const Colouring
   }
 }
 
+void AggregationMultigrid::ensure_fine_colouring() {
+  if (fine_colours_ready_ || levels_.size() < 2) return;
+  Level& L = levels_[0];
+  L.colours = greedy_colouring(L.A);
+  residual_rows(L.colours, L.member_start, L.members, levels_[1].A.n, L.residual_start, L.residual_members);
+  fine_colours_ready_ = true;
+}
+
 std::vector<int> AggregationMultigrid::level_sizes() const {
   std::vector<int> s;
   for (const auto& L : levels_) s.push_back(L.A.n);
@@ -252,6 +265,7 @@ void AggregationMultigrid::cycle(std::size_t l) {
   }
   std::fill(L.x.begin(), L.x.end(), 0.0);
   const CsrMatrix* Af = l == 0 ? fine_override_ : nullptr;
+  if (l == 0 && !Af) ensure_fine_colouring();
   auto lexicographic = [&](bool backward) {
     for (int t = 0; t < n; ++t) {
       const int i = backward ? n - 1 - t : t;

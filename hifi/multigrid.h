@@ -107,6 +107,7 @@ class AggregationMultigrid {
   void cycle(std::size_t l);
   void krylov_coarse_solve(std::size_t l);
   void factor_coarsest();
+  void ensure_fine_colouring();  ///< the finest level's colours and residual rows, on first need
   void residual_rows(const Colouring& g, const std::vector<int>& member_start, const std::vector<int>& members, int nc,
                      std::vector<int>& start, std::vector<int>& rows);
 
@@ -114,6 +115,7 @@ class AggregationMultigrid {
   std::vector<Level> levels_;
   SetupScratch scratch_;                  // set-up work, kept for the next set-up
   std::vector<char> residual_scratch_;
+  bool fine_colours_ready_ = false;
   const CsrMatrix* fine_override_ = nullptr;
   const Colouring* fine_colours_ = nullptr;
   std::vector<double> fine_inv_diag_;

@@ -775,33 +775,37 @@ void OversetCoarseOperator::build(const Mesh& mesh, const OversetAssembly& a) {
   a_ = &a;
   owner_ = mesh.owner;
   neighbour_ = mesh.neighbour;
-  std::vector<int> receptor_of(std::size_t(n), -1);
+  // (the work vectors and M_ keep their storage from one assembly to the next)
+  std::vector<int>& receptor_of = work_receptor_of_;
+  receptor_of.assign(std::size_t(n), -1);
   for (std::size_t k = 0; k < a.receptor.size(); ++k) receptor_of[std::size_t(a.receptor[k])] = int(k);
   // Rows that take part: field cells and receptors. Holes and orphans are identity rows.
   auto solved = [&](int c) { return a.type[std::size_t(c)] == CellType::field || receptor_of[std::size_t(c)] >= 0; };
   // Columns per row: face neighbours and stencil links, then each (short) row sorted and
   // cleared of duplicates (a link can be listed from both of its ends).
-  M_ = CsrMatrix{};
   M_.n = n;
-  std::vector<int> count(std::size_t(n) + 1, 0);
+  std::vector<int>& start = work_start_;
+  start.assign(std::size_t(n) + 1, 0);
   for (int f = 0; f < mesh.n_faces(); ++f) {
     const int P = mesh.owner[std::size_t(f)], N = mesh.neighbour[std::size_t(f)];
     if (!solved(P) || !solved(N)) continue;
-    ++count[std::size_t(P)];
-    ++count[std::size_t(N)];
+    ++start[std::size_t(P) + 1];
+    ++start[std::size_t(N) + 1];
   }
   for (std::size_t k = 0; k < a.receptor.size(); ++k) {
     const int r = a.receptor[k];
     for (int s = a.stencil_offset[k]; s < a.stencil_offset[k + 1]; ++s) {
       const int d = a.stencil_cell[std::size_t(s)];
       if (d == r || !solved(d)) continue;
-      ++count[std::size_t(r)];
-      ++count[std::size_t(d)];
+      ++start[std::size_t(r) + 1];
+      ++start[std::size_t(d) + 1];
     }
   }
-  std::vector<int> start(std::size_t(n) + 1, 0);
-  for (int i = 0; i < n; ++i) start[std::size_t(i) + 1] = start[std::size_t(i)] + count[std::size_t(i)];
-  std::vector<int> cols(std::size_t(start.back())), fill(start.begin(), start.end() - 1);
+  for (int i = 0; i < n; ++i) start[std::size_t(i) + 1] += start[std::size_t(i)];
+  std::vector<int>& cols = work_cols_;
+  std::vector<int>& fill = work_fill_;
+  cols.resize(std::size_t(start.back()));
+  fill.assign(start.begin(), start.end() - 1);
   for (int f = 0; f < mesh.n_faces(); ++f) {
     const int P = mesh.owner[std::size_t(f)], N = mesh.neighbour[std::size_t(f)];
     if (!solved(P) || !solved(N)) continue;
@@ -818,6 +822,7 @@ void OversetCoarseOperator::build(const Mesh& mesh, const OversetAssembly& a) {
     }
   }
   M_.row_start.assign(std::size_t(n) + 1, 0);
+  M_.col.clear();
   M_.col.reserve(cols.size());
   for (int i = 0; i < n; ++i) {
     const auto b = cols.begin() + start[std::size_t(i)], e = cols.begin() + start[std::size_t(i) + 1];

@@ -181,6 +181,7 @@ class OversetCoarseOperator {
   std::vector<int> link_slot_rd_, link_slot_dr_;            ///< per stencil entry
   std::vector<int> owner_, neighbour_;
   std::vector<double> face_sum_;                            ///< per cell, work
+  std::vector<int> work_receptor_of_, work_start_, work_cols_, work_fill_;  // work of `build`
   std::vector<double> receptor_scale_;
 };
 

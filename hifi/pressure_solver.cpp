@@ -51,9 +51,9 @@ void ensure_hypre_initialised() {
 
 namespace {
 struct FgmresWork {
-  std::vector<std::vector<double>> V, Z;  // the Krylov basis and its preconditioned images
+  Eigen::MatrixXd V, Z;          // the Krylov basis and its preconditioned images, one column each
   std::vector<double> w;
-  std::vector<double> partial;            // per-chunk sums of the fused Gram–Schmidt passes
+  std::vector<double> partial;   // per-chunk sums of the fused Gram–Schmidt passes
 };
 
 }  // namespace
@@ -183,31 +183,28 @@ inline double chunk_dot(const double* a, const double* b, int lo, int hi) {
 // w ← w − Σ_{i<k} h_i v_i with h_i = w·v_i (classical Gram–Schmidt), the h_i into h[0..k);
 // returns the new ‖w‖². Two passes over the rows, chunk by chunk: the first forms
 // every h_i while a chunk of w stays in cache, the second subtracts them and forms the new
-// ‖w‖². The per-chunk sums are added in chunk order, so the result does not depend
-// on the thread count (as deterministic_dot).
-double project_out(const std::vector<std::vector<double>>& V, int k, std::vector<double>& w, double* h,
-                   std::vector<double>& partial) {
+// ‖w‖². Each pass is one block product of the chunk's rows of the basis (Eigen's vectorised
+// matrix–vector kernels: w is read once per chunk, not once per basis vector). The per-chunk
+// sums are added in chunk order, so the result does not depend on the thread count (as
+// deterministic_dot).
+double project_out(const Eigen::MatrixXd& V, int k, std::vector<double>& w, double* h, std::vector<double>& partial) {
   const int n = int(w.size());
   const int nc = (n + kRowChunk - 1) / kRowChunk;
-  const auto stride = std::size_t(k);
+  const auto stride = std::size_t(k) + 1;
   partial.assign(std::size_t(nc) * stride, 0.0);
   parallel_for(0, nc, [&](int c) {
-    const int lo = c * kRowChunk, hi = std::min(n, lo + kRowChunk);
-    double* p = partial.data() + std::size_t(c) * stride;
-    const double* wc = w.data();
-    for (int i = 0; i < k; ++i) p[i] = chunk_dot(wc, V[std::size_t(i)].data(), lo, hi);
+    const int lo = c * kRowChunk, len = std::min(n, lo + kRowChunk) - lo;
+    Eigen::Map<Eigen::VectorXd>(partial.data() + std::size_t(c) * stride, k).noalias() =
+        V.block(lo, 0, len, k).transpose() * Eigen::Map<const Eigen::VectorXd>(w.data() + lo, len);
   }, 1);
-  std::fill(h, h + k, 0.0);
-  for (int c = 0; c < nc; ++c)
-    for (int i = 0; i < k; ++i) h[i] += partial[std::size_t(c) * stride + std::size_t(i)];
+  Eigen::Map<Eigen::VectorXd> hv(h, k);
+  hv.setZero();
+  for (int c = 0; c < nc; ++c) hv += Eigen::Map<const Eigen::VectorXd>(partial.data() + std::size_t(c) * stride, k);
   parallel_for(0, nc, [&](int c) {
-    const int lo = c * kRowChunk, hi = std::min(n, lo + kRowChunk);
-    for (int i = 0; i < k; ++i) {
-      const double* v = V[std::size_t(i)].data();
-      const double a = h[i];
-      for (int q = lo; q < hi; ++q) w[std::size_t(q)] -= a * v[q];
-    }
-    partial[std::size_t(c)] = chunk_dot(w.data(), w.data(), lo, hi);
+    const int lo = c * kRowChunk, len = std::min(n, lo + kRowChunk) - lo;
+    Eigen::Map<Eigen::VectorXd> wc(w.data() + lo, len);
+    wc.noalias() -= V.block(lo, 0, len, k) * hv;
+    partial[std::size_t(c)] = chunk_dot(w.data(), w.data(), lo, lo + len);
   }, 1);
   double after = 0;
   for (int c = 0; c < nc; ++c) after += partial[std::size_t(c)];
@@ -232,10 +229,13 @@ void fgmres(const Op& A, const Prec& M, const std::vector<double>& b, std::vecto
   auto& V = work.V;
   auto& Z = work.Z;
   auto& w = work.w;
-  V.resize(kRestart + 1);
-  Z.resize(kRestart);
-  for (auto* set : {&V, &Z})
-    for (auto& v : *set) v.resize(n);  // kept between solves: no allocation per solve
+  // kept between solves, the rows of the longest system so far (the bordered final corrector
+  // has a few more than the others): no allocation per solve; each column's first n rows hold
+  // the vector
+  if (V.rows() < Eigen::Index(n)) {
+    V.resize(Eigen::Index(n), kRestart + 1);
+    Z.resize(Eigen::Index(n), kRestart);
+  }
   w.resize(n);
   Eigen::MatrixXd H = Eigen::MatrixXd::Zero(kRestart + 1, kRestart);
   Eigen::VectorXd g(kRestart + 1), cs(kRestart), sn(kRestart);
@@ -244,24 +244,25 @@ void fgmres(const Op& A, const Prec& M, const std::vector<double>& b, std::vecto
   bool first = true;
   for (;;) {
     A(x.data(), w.data());
-    parallel_for(std::size_t(0), n, [&](std::size_t i) { V[0][i] = b[i] - w[i]; });
-    rnorm = std::sqrt(dot(V[0], V[0]));
+    double* v0 = V.col(0).data();
+    parallel_for(std::size_t(0), n, [&](std::size_t i) { v0[i] = b[i] - w[i]; });
+    rnorm = std::sqrt(deterministic_dot(v0, v0, int(n)));
     if (first) rep.initial_residual = rnorm / bnorm;
     first = false;
     if (!(rnorm > tol * bnorm) || it >= max_iterations) break;
     const double inv = 1.0 / rnorm;
-    parallel_for(std::size_t(0), n, [&](std::size_t i) { V[0][i] *= inv; });
+    parallel_for(std::size_t(0), n, [&](std::size_t i) { v0[i] *= inv; });
     g.setZero();
     g(0) = rnorm;
     int j = 0;
     for (; j < kRestart && it < max_iterations; ++j, ++it) {
-      M(V[std::size_t(j)].data(), Z[std::size_t(j)].data());
-      A(Z[std::size_t(j)].data(), w.data());
+      M(V.col(j).data(), Z.col(j).data());
+      A(Z.col(j).data(), w.data());
       const double after = project_out(V, j + 1, w, &H(0, j), work.partial);  // H is column-major
       const double hn = std::sqrt(after);
       H(j + 1, j) = hn;
       if (hn > 0) {
-        auto& vn = V[std::size_t(j) + 1];
+        double* vn = V.col(j + 1).data();
         const double inv_hn = 1.0 / hn;
         parallel_for(std::size_t(0), n, [&](std::size_t q) { vn[q] = w[q] * inv_hn; });
       }
@@ -283,17 +284,12 @@ void fgmres(const Op& A, const Prec& M, const std::vector<double>& b, std::vecto
         break;
       }
     }
-    // x += Z y with H y = g on the j columns built
-    // (chunk by chunk, so that x passes through the cache once rather than j times)
-    Eigen::VectorXd y = H.topLeftCorner(j, j).triangularView<Eigen::Upper>().solve(g.head(j));
+    // x += Z y with H y = g on the j columns built, chunk by chunk (one block product each)
+    const Eigen::VectorXd y = H.topLeftCorner(j, j).triangularView<Eigen::Upper>().solve(g.head(j));
     const int nrows = int(n), nc = (nrows + kRowChunk - 1) / kRowChunk;
     parallel_for(0, nc, [&](int c) {
-      const int lo = c * kRowChunk, hi = std::min(nrows, lo + kRowChunk);
-      for (int i = 0; i < j; ++i) {
-        const double yi = y(i);
-        const double* zi = Z[std::size_t(i)].data();
-        for (int q = lo; q < hi; ++q) x[std::size_t(q)] += yi * zi[q];
-      }
+      const int lo = c * kRowChunk, len = std::min(nrows, lo + kRowChunk) - lo;
+      Eigen::Map<Eigen::VectorXd>(x.data() + lo, len).noalias() += Z.block(lo, 0, len, j) * y;
     }, 1);
   }
   rep.iterations = it;
