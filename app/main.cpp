@@ -62,7 +62,8 @@ CFD cases (kind = "hifi"; the studies/*/case.toml files are worked examples):
   [solver]      time_step_s, end_time_s, spin_up_s, correctors, outer_correctors,
                 explicit_terms = "extrapolated" | "lagged", convection, max_courant,
                 pressure_aggregation = "compact" (single grids' default) | "strongest"
-                (overset grids' default; docs/PERFORMANCE.md)
+                (overset grids' default), pressure_matching = "dominant" (default) |
+                "greedy" (the multigrid's pairs; docs/PERFORMANCE.md)
   [output]      fields_every, checkpoint_every, restart = "latest" | path
 
 Example (the Table 1 pantograph at 250 km/h):

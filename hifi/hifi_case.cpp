@@ -249,6 +249,11 @@ HifiCase HifiCase::from_config(ConfigSection root, const Config& config) {
   const char* aggregation = c.grid_type == "overset" ? "strongest" : "compact";
   c.flow.pressure.compact_aggregates =
       s.string("pressure_aggregation", aggregation, {"compact", "strongest"}) == "compact";
+  // Locally dominant pairs: regular coarse levels on stretched tensor-product grids, 7 % fewer
+  // pressure iterations on the single O-grid, 4 % on the overset grids (docs/PERFORMANCE.md);
+  // "greedy" is the earlier matching in index order.
+  c.flow.pressure.dominant_matching =
+      s.string("pressure_matching", "dominant", {"dominant", "greedy"}) == "dominant";
   if (c.grid_type == "overset" && c.flow.pressure.preconditioner == PressurePreconditioner::kHypreBoomerAmg)
     s.fail("pressure_preconditioner", "overset grids need \"multigrid\" (the receptor rows are smoothed inside it)");
   c.flow.fringe_mass_correction = s.boolean("fringe_mass_correction", true);

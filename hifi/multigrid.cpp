@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <limits>
 #include <string>
 
 namespace panto::hifi {
@@ -48,6 +49,82 @@ int pairwise_matching(const CsrMatrix& A, std::vector<int>& agg, const std::vect
     if (best >= 0) agg[std::size_t(best)] = n_agg;
     ++n_agg;
   }
+  return n_agg;
+}
+
+// One pass of locally dominant matching (Preis 1999; Manne & Bisseling 2008): each free cell
+// proposes to its strongest eligible free neighbour (strength and eligibility as in
+// pairwise_matching: at least a quarter of the row's strongest coupling), two cells that
+// propose to each other are paired, and a cell whose choice was taken proposes again. The
+// strengths are compared in steps of 1/64 in log2 (1.1 %), ties by the smaller index, so that
+// the order of the couplings is strict and repeats wherever the grid does: on a tensor-product
+// grid every row pairs from the same strongest coupling outwards, where the greedy pass in
+// index order set each row's phase by wherever it reached the row's first free cell and laid
+// the 4 × 1 strips of the next pass like bricks (six coarse neighbours instead of four).
+// Returns the number of aggregates; cells left without a partner stay alone.
+int dominant_matching(const CsrMatrix& A, std::vector<int>& agg, MatchingScratch& w,
+                      const std::vector<double>* weight = nullptr) {
+  const auto strength = [&](int k) {
+    return weight ? -A.val[std::size_t(k)] * (*weight)[std::size_t(k)] : -A.val[std::size_t(k)];
+  };
+  constexpr long kNone = std::numeric_limits<long>::min();
+  const auto step = [](double a) { return a > 0 ? long(std::floor(std::log2(a) * 64.0)) : kNone; };
+  agg.assign(std::size_t(A.n), -1);
+  w.cand.assign(std::size_t(A.n), -1);
+  w.floor.assign(std::size_t(A.n), kNone);
+  w.entry.resize(A.col.size());
+  for (std::size_t k = 0; k < A.col.size(); ++k) w.entry[k] = step(strength(int(k)));
+  int n_agg = 0;
+  int uncoupled = -1;  // the one aggregate of all rows without couplings
+  for (int i = 0; i < A.n; ++i) {
+    double strongest = 0;
+    for (int k = A.row_start[std::size_t(i)]; k < A.row_start[std::size_t(i) + 1]; ++k)
+      strongest = std::max(strongest, strength(k));
+    if (strongest == 0) {
+      if (uncoupled < 0) uncoupled = n_agg++;
+      agg[std::size_t(i)] = uncoupled;
+    } else {
+      w.floor[std::size_t(i)] = step(0.25 * strongest);
+    }
+  }
+  const auto proposal = [&](int i) {  // the strongest eligible free neighbour of i, −1: none
+    int best = -1;
+    long best_step = kNone;
+    for (int k = A.row_start[std::size_t(i)]; k < A.row_start[std::size_t(i) + 1]; ++k) {
+      const int j = A.col[std::size_t(k)];
+      const long q = w.entry[std::size_t(k)];
+      if (j == i || agg[std::size_t(j)] >= 0 || q <= w.floor[std::size_t(i)]) continue;
+      if (best < 0 || q > best_step || (q == best_step && j < best)) {
+        best_step = q;
+        best = j;
+      }
+    }
+    return best;
+  };
+  w.queue.clear();
+  const auto pair_up = [&](int i, int j) {
+    agg[std::size_t(i)] = agg[std::size_t(j)] = n_agg++;
+    w.queue.push_back(i);
+    w.queue.push_back(j);
+  };
+  for (int i = 0; i < A.n; ++i)
+    if (agg[std::size_t(i)] < 0) w.cand[std::size_t(i)] = proposal(i);
+  for (int i = 0; i < A.n; ++i) {
+    const int j = w.cand[std::size_t(i)];
+    if (agg[std::size_t(i)] < 0 && j >= 0 && agg[std::size_t(j)] < 0 && w.cand[std::size_t(j)] == i) pair_up(i, j);
+  }
+  for (std::size_t q = 0; q < w.queue.size(); ++q) {  // the neighbours of the cells just paired
+    const int v = w.queue[q];
+    for (int k = A.row_start[std::size_t(v)]; k < A.row_start[std::size_t(v) + 1]; ++k) {
+      const int u = A.col[std::size_t(k)];
+      if (u == v || agg[std::size_t(u)] >= 0 || w.cand[std::size_t(u)] != v) continue;
+      const int t = proposal(u);
+      w.cand[std::size_t(u)] = t;
+      if (t >= 0 && w.cand[std::size_t(t)] == u) pair_up(u, t);
+    }
+  }
+  for (int i = 0; i < A.n; ++i)
+    if (agg[std::size_t(i)] < 0) agg[std::size_t(i)] = n_agg++;
   return n_agg;
 }
 
@@ -138,7 +215,8 @@ void AggregationMultigrid::setup(const CsrMatrix& A) {
   while (levels_[nl - 1].A.n > s_.coarsest_cells && int(nl) < s_.max_levels) {
     Level& fine = levels_[nl - 1];
     // two matching passes: the first on the fine matrix, the second on the matrix of pairs
-    const int n1 = pairwise_matching(fine.A, w.agg1);
+    const bool ldm = s_.dominant_matching;
+    const int n1 = ldm ? dominant_matching(fine.A, w.agg1, w.matching) : pairwise_matching(fine.A, w.agg1);
     coarse_pattern(fine.A, w.agg1, n1, w.slot1, w.pairs, w.pattern);
     galerkin_values(fine.A, w.agg1, w.slot1, w.pairs);
     if (s_.compact_aggregates) {
@@ -147,7 +225,8 @@ void AggregationMultigrid::setup(const CsrMatrix& A) {
         if (w.slot1[k] >= 0) w.pair_weight[std::size_t(w.slot1[k])] += 1.0;
       for (double& q : w.pair_weight) q *= q;
     }
-    const int n2 = pairwise_matching(w.pairs, w.agg2, s_.compact_aggregates ? &w.pair_weight : nullptr);
+    const std::vector<double>* weight = s_.compact_aggregates ? &w.pair_weight : nullptr;
+    const int n2 = ldm ? dominant_matching(w.pairs, w.agg2, w.matching, weight) : pairwise_matching(w.pairs, w.agg2, weight);
     fine.agg.resize(w.agg1.size());
     for (std::size_t i = 0; i < w.agg1.size(); ++i) fine.agg[i] = w.agg2[std::size_t(w.agg1[i])];
     if (n2 > 0.9 * fine.A.n) {  // coarsening stalled (no strong couplings left)
@@ -239,6 +318,12 @@ void AggregationMultigrid::ensure_fine_colouring() {
   L.colours = greedy_colouring(L.A);
   residual_rows(L.colours, L.member_start, L.members, levels_[1].A.n, L.residual_start, L.residual_members);
   fine_colours_ready_ = true;
+}
+
+std::vector<double> AggregationMultigrid::level_entries_per_row() const {
+  std::vector<double> e;
+  for (const auto& L : levels_) e.push_back(L.A.n > 0 ? double(L.A.col.size()) / L.A.n : 0.0);
+  return e;
 }
 
 std::vector<int> AggregationMultigrid::level_sizes() const {

@@ -3,8 +3,9 @@
 //
 // Method (unsmoothed aggregation, the family of OpenFOAM's GAMG and Notay's AGMG):
 //  - Coarsening: per level, two passes of pairwise matching (each cell paired with its most
-//    strongly coupled free neighbour, largest −a_ij), so aggregates hold about four cells and
-//    follow the strong direction of stretched boundary-layer cells. With compact_aggregates
+//    strongly coupled free neighbour, largest −a_ij; by default only where that coupling is
+//    also the neighbour's strongest: locally dominant pairs), so aggregates hold about four
+//    cells and follow the strong direction of stretched boundary-layer cells. With compact_aggregates
 //    the second pass weighs each coupling by the square of the number of fine couplings it
 //    sums, so that only clearly stretched cells (aspect ratio above about 2.8) make strips.
 //    Aggregates depend only on the matrix given to `setup`; they are kept for every later
@@ -52,15 +53,28 @@ struct MultigridSettings {
   /// wherever the aspect ratio exceeds √2, and on stretched grids most aggregates were strips
   /// (tests/hifi/multigrid_test.cpp, `CompactAggregatesConvergeFasterOnStretchedGrids`).
   bool compact_aggregates = false;
+  /// Each matching pass pairs cells by locally dominant couplings (both cells' strongest
+  /// eligible free neighbour is the other), not greedily in index order. On stretched
+  /// tensor-product grids the greedy order set every row's pairs off by the row's own phase,
+  /// and the next pass laid its strips like bricks: coarse matrices of 5.4–5.8 entries per row
+  /// on the overset benchmark's background, against 4.0–4.5 with dominant pairs, which also
+  /// take fewer iterations (tests/hifi/multigrid_test.cpp, `DominantMatching*`).
+  bool dominant_matching = true;
 };
 
 /// Work storage of coarse_pattern (multigrid.cpp).
 struct PatternScratch {
   std::vector<int> member_start, members, fill, mark, pos;
 };
+/// Work storage of the locally dominant matching (multigrid.cpp).
+struct MatchingScratch {
+  std::vector<int> cand, queue;
+  std::vector<long> floor, entry;  ///< per row its eligibility threshold, per entry its strength, in steps
+};
 /// Work storage of AggregationMultigrid::setup, kept so that repeated set-ups allocate nothing.
 struct SetupScratch {
   std::vector<int> agg1, agg2, slot1;
+  MatchingScratch matching;
   std::vector<double> pair_weight;  ///< compact_aggregates: per pair-matrix entry, (fine couplings in it)²
   CsrMatrix pairs;
   PatternScratch pattern;
@@ -88,6 +102,9 @@ class AggregationMultigrid {
   int levels() const { return int(levels_.size()); }
   /// Unknowns on each level, finest first.
   std::vector<int> level_sizes() const;
+  /// Off-diagonal entries per row on each level, finest first: the coarse levels' cost per
+  /// unknown (4 on a regular five-point coarse grid).
+  std::vector<double> level_entries_per_row() const;
   bool ready() const { return !levels_.empty(); }
   bool nonlinear() const { return s_.k_cycle; }
 

@@ -56,6 +56,14 @@ struct FgmresWork {
   std::vector<double> partial;   // per-chunk sums of the fused Gram–Schmidt passes
 };
 
+MultigridSettings multigrid_settings(const PressureSolverSettings& s) {
+  MultigridSettings m;
+  m.k_cycle = s.k_cycle;
+  m.compact_aggregates = s.compact_aggregates;
+  m.dominant_matching = s.dominant_matching;
+  return m;
+}
+
 }  // namespace
 
 struct PressureSolver::Impl {
@@ -83,8 +91,7 @@ struct PressureSolver::Impl {
   std::vector<double> r, z, p, q, r_old;
 
   Impl(const Mesh& m, PressureSolverSettings st)
-      : mesh(m), s(st), mg(MultigridSettings{.k_cycle = st.k_cycle, .compact_aggregates = st.compact_aggregates}),
-        mg_overset(MultigridSettings{.k_cycle = st.k_cycle, .compact_aggregates = st.compact_aggregates}) {
+      : mesh(m), s(st), mg(multigrid_settings(st)), mg_overset(multigrid_settings(st)) {
     const int n = m.n_cells;
     pattern = RowPattern::of(m);
     csr = pattern.matrix();

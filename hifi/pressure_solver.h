@@ -51,6 +51,8 @@ struct PressureSolverSettings {
   /// (`solver.pressure_aggregation`: "compact" on single grids, "strongest" on overset grids;
   /// HifiCase::from_config).
   bool compact_aggregates = false;
+  /// Multigrid only: MultigridSettings::dominant_matching (`solver.pressure_matching`).
+  bool dominant_matching = true;
 };
 
 class PressureSolver {

@@ -86,8 +86,9 @@ TEST(Multigrid, IterationsGrowSlowlyWithTheGrid) {
 }
 
 TEST(Multigrid, StretchedOGridConvergesLikeAUniformGrid) {
-  // Boundary-layer cells of aspect ratio ~ 500 and a far field 40 sizes across: measured 37
-  // iterations to 1e-8 with the V-cycle, 21 with the K-cycle.
+  // Boundary-layer cells of aspect ratio ~ 500 and a far field 40 sizes across: measured 40
+  // iterations to 1e-8 with the V-cycle, 21 with the K-cycle (37 and 21 with the greedy
+  // matching).
   const OGrid g = o_grid(Polygon::square(1.0, {0, 0}), 128, 96, 1e-3, 20.0);
   const Mesh m = assemble_mesh({g.block});
   PressureSolverSettings vs;
@@ -103,8 +104,9 @@ TEST(Multigrid, StretchedOGridConvergesLikeAUniformGrid) {
 TEST(Multigrid, StretchedCartesianBackgroundConverges) {
   // The background of the overset benchmark (studies/cylinder_re100_overset): 200 × 140 cells
   // over 75 × 50 m, clustered to 0.07 m about x = y = 0, so that bands of cells of aspect
-  // ratio up to ~ 25 cross the domain. Measured 22 iterations to 1e-8 from a random
-  // right-hand side against 12 on a uniform grid of the same cells, and 21 on the O-grid of
+  // ratio up to ~ 25 cross the domain. Measured 20 iterations to 1e-8 from a random
+  // right-hand side (22 with the greedy matching) against 12 on a uniform grid of the same
+  // cells, and 21 on the O-grid of
   // aspect ratio 500 above: the stretched Cartesian bands are where the aggregation is weakest,
   // and why the overset pressure solve takes more iterations than the single grid's
   // (docs/PERFORMANCE.md, "Where the rest goes"). The bound guards against regressions; an
@@ -119,11 +121,13 @@ TEST(Multigrid, StretchedCartesianBackgroundConverges) {
 }
 
 TEST(Multigrid, CompactAggregatesConvergeFasterOnStretchedGrids) {
-  // The same grids with compact_aggregates: measured 19 iterations on the background (22
-  // without), 19 on the O-grid of aspect ratio 500 (21), 12 on the uniform grid (12).
+  // The same grids with compact_aggregates, both with the greedy matching: measured 19
+  // iterations on the background (22 without), 19 on the O-grid of aspect ratio 500 (21), 12
+  // on the uniform grid (12).
   PressureSolverSettings compact, strongest;
   compact.compact_aggregates = true;
   strongest.compact_aggregates = false;
+  compact.dominant_matching = strongest.dominant_matching = false;
   const Mesh bg = assemble_mesh({cartesian_block(-25, 50, -25, 25, 200, 140, AxisSpacing::clustered(0.0, 0.07),
                                                  AxisSpacing::clustered(0.0, 0.07))});
   const Mesh og = assemble_mesh({o_grid(Polygon::square(1.0, {0, 0}), 128, 96, 1e-3, 20.0).block});
@@ -136,6 +140,41 @@ TEST(Multigrid, CompactAggregatesConvergeFasterOnStretchedGrids) {
   EXPECT_LE(bg1, bg0 - 2);
   EXPECT_LE(og1, og0 - 1);
   EXPECT_LE(uni1, uni0);
+}
+
+TEST(Multigrid, DominantMatchingMakesRegularCoarseLevels) {
+  // The overset benchmark's stretched background: the greedy matching in index order starts
+  // each row's pairs where it first finds a free cell, so the 4 × 1 strips of the second pass
+  // lie like bricks (measured 5.41, 5.73, 5.84 off-diagonal entries per row on levels 1–3);
+  // locally dominant pairs start every row from the same strongest coupling (4.04, 4.23,
+  // 4.53) and take 20 CG iterations to 1e-8 against 22. On the uniform grid both make
+  // 2 × 2 aggregates (3.95, 3.90, 3.86) and take 12.
+  const Mesh bg = assemble_mesh({cartesian_block(-25, 50, -25, 25, 200, 140, AxisSpacing::clustered(0.0, 0.07),
+                                                 AxisSpacing::clustered(0.0, 0.07))});
+  const CsrMatrix A = to_csr(bg, testing::dirichlet_laplacian(bg));
+  MultigridSettings greedy, dominant;
+  greedy.dominant_matching = false;
+  dominant.dominant_matching = true;
+  AggregationMultigrid mg_greedy(greedy), mg_dominant(dominant);
+  mg_greedy.setup(A);
+  mg_dominant.setup(A);
+  const auto eg = mg_greedy.level_entries_per_row(), ed = mg_dominant.level_entries_per_row();
+  ASSERT_GE(eg.size(), 4u);
+  ASSERT_GE(ed.size(), 4u);
+  std::printf("entries per row, levels 1-3: greedy %.2f %.2f %.2f, dominant %.2f %.2f %.2f\n", eg[1], eg[2], eg[3],
+              ed[1], ed[2], ed[3]);
+  for (int l = 1; l <= 3; ++l) {
+    EXPECT_LE(ed[std::size_t(l)], 4.7) << "level " << l;
+    EXPECT_LT(ed[std::size_t(l)], eg[std::size_t(l)] - 0.8) << "level " << l;
+  }
+  // coarsening as fast: about four cells per aggregate and level
+  EXPECT_LE(mg_dominant.level_sizes()[1], 0.26 * A.n);
+  PressureSolverSettings sg, sd;
+  sg.dominant_matching = false;
+  sd.dominant_matching = true;
+  const int it_g = cg_iterations(bg, sg), it_d = cg_iterations(bg, sd);
+  std::printf("CG iterations to 1e-8: greedy %d, dominant %d\n", it_g, it_d);
+  EXPECT_LE(it_d, it_g - 1);
 }
 
 TEST(Multigrid, ResultsDoNotDependOnTheThreadCount) {
