@@ -733,29 +733,40 @@ void with_overset_rows(const CsrMatrix& M, const OversetAssembly& a, CsrMatrix& 
   thread_local std::vector<int> receptor_of;
   receptor_of.assign(std::size_t(M.n), -1);
   for (std::size_t k = 0; k < a.receptor.size(); ++k) receptor_of[std::size_t(a.receptor[k])] = int(k);
+  // the rows' lengths first, then the entries written in place (R's storage is reused)
   R.n = M.n;
-  R.row_start.assign(std::size_t(M.n) + 1, 0);
-  R.diag.assign(std::size_t(M.n), 1.0);
-  R.col.clear();  // keeps its capacity: no allocation when R is reused
-  R.val.clear();
-  R.col.reserve(M.col.size());
-  R.val.reserve(M.val.size());
+  R.row_start.resize(std::size_t(M.n) + 1);
+  R.row_start[0] = 0;
   for (int i = 0; i < M.n; ++i) {
     const auto c = std::size_t(i);
+    int len = 0;
+    if (a.type[c] == CellType::field)
+      len = M.row_start[c + 1] - M.row_start[c];
+    else if (receptor_of[c] >= 0)
+      len = a.stencil_offset[std::size_t(receptor_of[c]) + 1] - a.stencil_offset[std::size_t(receptor_of[c])];
+    R.row_start[c + 1] = R.row_start[c] + len;
+  }
+  R.diag.resize(std::size_t(M.n));
+  R.col.resize(std::size_t(R.row_start.back()));
+  R.val.resize(std::size_t(R.row_start.back()));
+  for (int i = 0; i < M.n; ++i) {
+    const auto c = std::size_t(i);
+    auto out = std::size_t(R.row_start[c]);
     if (a.type[c] == CellType::field) {
       R.diag[c] = M.diag[c];
-      for (int k = M.row_start[c]; k < M.row_start[c + 1]; ++k) {
-        R.col.push_back(M.col[std::size_t(k)]);
-        R.val.push_back(M.val[std::size_t(k)]);
-      }
-    } else if (receptor_of[c] >= 0) {
-      const auto r = std::size_t(receptor_of[c]);
-      for (int s = a.stencil_offset[r]; s < a.stencil_offset[r + 1]; ++s) {
-        R.col.push_back(a.stencil_cell[std::size_t(s)]);
-        R.val.push_back(-a.stencil_weight[std::size_t(s)]);
+      const auto lo = std::size_t(M.row_start[c]), hi = std::size_t(M.row_start[c + 1]);
+      std::copy(M.col.begin() + std::ptrdiff_t(lo), M.col.begin() + std::ptrdiff_t(hi), R.col.begin() + std::ptrdiff_t(out));
+      std::copy(M.val.begin() + std::ptrdiff_t(lo), M.val.begin() + std::ptrdiff_t(hi), R.val.begin() + std::ptrdiff_t(out));
+    } else {
+      R.diag[c] = 1.0;
+      if (receptor_of[c] >= 0) {
+        const auto r = std::size_t(receptor_of[c]);
+        for (int s = a.stencil_offset[r]; s < a.stencil_offset[r + 1]; ++s, ++out) {
+          R.col[out] = a.stencil_cell[std::size_t(s)];
+          R.val[out] = -a.stencil_weight[std::size_t(s)];
+        }
       }
     }
-    R.row_start[c + 1] = int(R.col.size());
   }
 }
 
@@ -773,8 +784,6 @@ void OversetCoarseOperator::build(const Mesh& mesh, const OversetAssembly& a) {
   const int n = mesh.n_cells;
   PANTO_CHECK(a.type.size() == std::size_t(n), "overset assembly of another mesh");
   a_ = &a;
-  owner_ = mesh.owner;
-  neighbour_ = mesh.neighbour;
   // (the work vectors and M_ keep their storage from one assembly to the next)
   std::vector<int>& receptor_of = work_receptor_of_;
   receptor_of.assign(std::size_t(n), -1);
@@ -868,21 +877,24 @@ void OversetCoarseOperator::fill_values(const std::vector<double>& off, const st
               "overset coarse operator: values of another mesh or assembly");
   const OversetAssembly& a = *a_;
   std::fill(M_.val.begin(), M_.val.end(), 0.0);
-  face_sum_.assign(std::size_t(M_.n), 0.0);
   for (std::size_t f = 0; f < off.size(); ++f) {
     const int so = face_slot_owner_[f];
     if (so < 0) continue;
     M_.val[std::size_t(so)] += off[f];
     M_.val[std::size_t(face_slot_neighbour_[f])] += off[f];
-    face_sum_[std::size_t(owner_[f])] += std::abs(off[f]);
-    face_sum_[std::size_t(neighbour_[f])] += std::abs(off[f]);
   }
   for (std::size_t c = 0; c < diag.size(); ++c) M_.diag[c] = a.type[c] == CellType::field ? diag[c] : 1.0;
+  // the receptors' kept face couplings: their rows hold nothing else yet (each entry one face)
+  face_sum_.assign(a.receptor.size(), 0.0);
+  for (std::size_t k = 0; k < a.receptor.size(); ++k) {
+    const auto r = std::size_t(a.receptor[k]);
+    for (int e = M_.row_start[r]; e < M_.row_start[r + 1]; ++e) face_sum_[k] += std::abs(M_.val[std::size_t(e)]);
+  }
   receptor_scale_.assign(a.receptor.size(), 1.0);
   for (std::size_t k = 0; k < a.receptor.size(); ++k) {
     const auto r = std::size_t(a.receptor[k]);
     // a receptor whose neighbours are all holes or orphans keeps a unit scale
-    const double s_r = face_sum_[r] > 0 ? face_sum_[r] : 1.0;
+    const double s_r = face_sum_[k] > 0 ? face_sum_[k] : 1.0;
     M_.diag[r] = s_r;
     receptor_scale_[k] = link_factor * s_r;
     auto weight = [&](int s) { return equal_links ? 1.0 : std::abs(a.stencil_weight[std::size_t(s)]); };
@@ -913,7 +925,9 @@ void OversetCoarseOperator::scale_receptor_rows(CsrMatrix& A) const {
 }
 
 void OversetCoarseOperator::fill_geometric(const Mesh& mesh, double link_factor) {
-  std::vector<double> off(std::size_t(mesh.n_faces())), diag(std::size_t(mesh.n_cells), 0.0);
+  std::vector<double>&off = work_off_, &diag = work_diag_;
+  off.resize(std::size_t(mesh.n_faces()));
+  diag.assign(std::size_t(mesh.n_cells), 0.0);
   for (std::size_t f = 0; f < off.size(); ++f) {
     off[f] = -mesh.Sf[f].squaredNorm() / mesh.Sf[f].dot(mesh.d[f]);
     diag[std::size_t(mesh.owner[f])] -= 1.001 * off[f];

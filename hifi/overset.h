@@ -179,8 +179,8 @@ class OversetCoarseOperator {
   const OversetAssembly* a_ = nullptr;
   std::vector<int> face_slot_owner_, face_slot_neighbour_;  ///< per internal face, −1: dropped
   std::vector<int> link_slot_rd_, link_slot_dr_;            ///< per stencil entry
-  std::vector<int> owner_, neighbour_;
-  std::vector<double> face_sum_;                            ///< per cell, work
+  std::vector<double> face_sum_;                            ///< per receptor, work
+  std::vector<double> work_off_, work_diag_;                // work of fill_geometric
   std::vector<int> work_receptor_of_, work_start_, work_cols_, work_fill_;  // work of `build`
   std::vector<double> receptor_scale_;
 };
