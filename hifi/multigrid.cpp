@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <string>
 
@@ -56,7 +58,8 @@ int pairwise_matching(const CsrMatrix& A, std::vector<int>& agg, const std::vect
 // proposes to its strongest eligible free neighbour (strength and eligibility as in
 // pairwise_matching: at least a quarter of the row's strongest coupling), two cells that
 // propose to each other are paired, and a cell whose choice was taken proposes again. The
-// strengths are compared in steps of 1/64 in log2 (1.1 %), ties by the smaller index, so that
+// strengths are compared in steps of 0.8–1.6 % (the leading bits of the floating-point
+// number), ties by the smaller index, so that
 // the order of the couplings is strict and repeats wherever the grid does: on a tensor-product
 // grid every row pairs from the same strongest coupling outwards, where the greedy pass in
 // index order set each row's phase by wherever it reached the row's first free cell and laid
@@ -68,7 +71,12 @@ int dominant_matching(const CsrMatrix& A, std::vector<int>& agg, MatchingScratch
     return weight ? -A.val[std::size_t(k)] * (*weight)[std::size_t(k)] : -A.val[std::size_t(k)];
   };
   constexpr long kNone = std::numeric_limits<long>::min();
-  const auto step = [](double a) { return a > 0 ? long(std::floor(std::log2(a) * 64.0)) : kNone; };
+  // the exponent and the leading six bits of the mantissa: monotone in a, steps of 1/64 of a binade
+  const auto step = [](double a) {
+    std::uint64_t bits = 0;
+    std::memcpy(&bits, &a, sizeof bits);
+    return a > 0 ? long(bits >> 46) : kNone;
+  };
   agg.assign(std::size_t(A.n), -1);
   w.cand.assign(std::size_t(A.n), -1);
   w.floor.assign(std::size_t(A.n), kNone);

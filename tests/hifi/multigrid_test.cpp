@@ -86,7 +86,7 @@ TEST(Multigrid, IterationsGrowSlowlyWithTheGrid) {
 }
 
 TEST(Multigrid, StretchedOGridConvergesLikeAUniformGrid) {
-  // Boundary-layer cells of aspect ratio ~ 500 and a far field 40 sizes across: measured 40
+  // Boundary-layer cells of aspect ratio ~ 500 and a far field 40 sizes across: measured 42
   // iterations to 1e-8 with the V-cycle, 21 with the K-cycle (37 and 21 with the greedy
   // matching).
   const OGrid g = o_grid(Polygon::square(1.0, {0, 0}), 128, 96, 1e-3, 20.0);
