@@ -67,40 +67,42 @@ int pairwise_matching(const CsrMatrix& A, std::vector<int>& agg, const std::vect
 // Returns the number of aggregates; cells left without a partner stay alone.
 int dominant_matching(const CsrMatrix& A, std::vector<int>& agg, MatchingScratch& w,
                       const std::vector<double>* weight = nullptr) {
-  const auto strength = [&](int k) {
-    return weight ? -A.val[std::size_t(k)] * (*weight)[std::size_t(k)] : -A.val[std::size_t(k)];
-  };
-  constexpr long kNone = std::numeric_limits<long>::min();
-  // the exponent and the leading six bits of the mantissa: monotone in a, steps of 1/64 of a binade
+  constexpr int kNone = std::numeric_limits<int>::min();
+  // the exponent and the leading six bits of the mantissa: monotone in a, steps of 1/64 of a
+  // binade; a quarter of a is exactly 128 steps lower
   const auto step = [](double a) {
     std::uint64_t bits = 0;
     std::memcpy(&bits, &a, sizeof bits);
-    return a > 0 ? long(bits >> 46) : kNone;
+    return a > 0 ? int(bits >> 46) : kNone;
   };
   agg.assign(std::size_t(A.n), -1);
   w.cand.assign(std::size_t(A.n), -1);
-  w.floor.assign(std::size_t(A.n), kNone);
+  w.floor.resize(std::size_t(A.n));
   w.entry.resize(A.col.size());
-  for (std::size_t k = 0; k < A.col.size(); ++k) w.entry[k] = step(strength(int(k)));
   int n_agg = 0;
   int uncoupled = -1;  // the one aggregate of all rows without couplings
   for (int i = 0; i < A.n; ++i) {
-    double strongest = 0;
-    for (int k = A.row_start[std::size_t(i)]; k < A.row_start[std::size_t(i) + 1]; ++k)
-      strongest = std::max(strongest, strength(k));
-    if (strongest == 0) {
+    int strongest = kNone;
+    for (int k = A.row_start[std::size_t(i)]; k < A.row_start[std::size_t(i) + 1]; ++k) {
+      const double a = weight ? -A.val[std::size_t(k)] * (*weight)[std::size_t(k)] : -A.val[std::size_t(k)];
+      const int q = step(a);
+      w.entry[std::size_t(k)] = q;
+      strongest = std::max(strongest, q);
+    }
+    if (strongest == kNone) {
       if (uncoupled < 0) uncoupled = n_agg++;
       agg[std::size_t(i)] = uncoupled;
+      w.floor[std::size_t(i)] = kNone;
     } else {
-      w.floor[std::size_t(i)] = step(0.25 * strongest);
+      w.floor[std::size_t(i)] = strongest - 128;
     }
   }
   const auto proposal = [&](int i) {  // the strongest eligible free neighbour of i, −1: none
     int best = -1;
-    long best_step = kNone;
+    int best_step = kNone;
     for (int k = A.row_start[std::size_t(i)]; k < A.row_start[std::size_t(i) + 1]; ++k) {
       const int j = A.col[std::size_t(k)];
-      const long q = w.entry[std::size_t(k)];
+      const int q = w.entry[std::size_t(k)];
       if (j == i || agg[std::size_t(j)] >= 0 || q <= w.floor[std::size_t(i)]) continue;
       if (best < 0 || q > best_step || (q == best_step && j < best)) {
         best_step = q;

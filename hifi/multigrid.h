@@ -69,7 +69,7 @@ struct PatternScratch {
 /// Work storage of the locally dominant matching (multigrid.cpp).
 struct MatchingScratch {
   std::vector<int> cand, queue;
-  std::vector<long> floor, entry;  ///< per row its eligibility threshold, per entry its strength, in steps
+  std::vector<int> floor, entry;  ///< per row its eligibility threshold, per entry its strength, in steps
 };
 /// Work storage of AggregationMultigrid::setup, kept so that repeated set-ups allocate nothing.
 struct SetupScratch {
