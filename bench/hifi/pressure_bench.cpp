@@ -4,7 +4,8 @@
 //   0: the overset benchmark's background alone, 200 × 140 over 75 × 50 m clustered to 0.07 m
 //   1: the single grid of the benchmark, the Re-100 cylinder's O-grid 256 × 129
 //   2: a uniform 200 × 140 grid
-// and the second argument 0 = "strongest", 1 = "compact". A solve takes tens of milliseconds,
+// the second argument 0 = "strongest", 1 = "compact", and the third the matching
+// (`solver.pressure_matching`) 0 = "greedy", 1 = "dominant". A solve takes tens of milliseconds,
 // so Google Benchmark repeats it enough to time it on this noisy machine, where whole runs
 // scatter by ±10 %. Run with
 //   build/bench/hifi/bench_pressure --benchmark_repetitions=5 --benchmark_out=bench_pressure.json --benchmark_out_format=json
@@ -36,6 +37,7 @@ void BM_PressureSolve(benchmark::State& state) {
   const FaceMatrix A = testing::dirichlet_laplacian(m);
   PressureSolverSettings s;
   s.compact_aggregates = state.range(1) == 1;
+  s.dominant_matching = state.range(2) == 1;
   PressureSolver solver(m, s);
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-1, 1);
@@ -51,7 +53,7 @@ void BM_PressureSolve(benchmark::State& state) {
   state.counters["iterations"] = iterations;
   state.counters["cells"] = m.n_cells;
 }
-BENCHMARK(BM_PressureSolve)->ArgsProduct({{0, 1, 2}, {0, 1}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PressureSolve)->ArgsProduct({{0, 1, 2}, {0, 1}, {0, 1}})->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
