@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 #include <cstdint>
 #include <cstring>
 #include <limits>
+#include <stdexcept>
 #include <string>
 
 namespace panto::hifi {
@@ -59,12 +59,12 @@ int pairwise_matching(const CsrMatrix& A, std::vector<int>& agg, const std::vect
 // pairwise_matching: at least a quarter of the row's strongest coupling), two cells that
 // propose to each other are paired, and a cell whose choice was taken proposes again. The
 // strengths are compared in steps of 0.8–1.6 % (the leading bits of the floating-point
-// number), ties by the smaller index, so that
-// the order of the couplings is strict and repeats wherever the grid does: on a tensor-product
-// grid every row pairs from the same strongest coupling outwards, where the greedy pass in
-// index order set each row's phase by wherever it reached the row's first free cell and laid
-// the 4 × 1 strips of the next pass like bricks (six coarse neighbours instead of four).
-// Returns the number of aggregates; cells left without a partner stay alone.
+// number), ties by the smaller index, so that the order of the couplings is strict and
+// repeats wherever the grid does: on a tensor-product grid every row pairs from the same
+// strongest coupling outwards, where the greedy pass in index order set each row's phase by
+// wherever it reached the row's first free cell and laid the 4 × 1 strips of the next pass
+// like bricks (six coarse neighbours instead of four). Returns the number of aggregates;
+// cells left without a partner stay alone.
 int dominant_matching(const CsrMatrix& A, std::vector<int>& agg, MatchingScratch& w,
                       const std::vector<double>* weight = nullptr) {
   constexpr int kNone = std::numeric_limits<int>::min();

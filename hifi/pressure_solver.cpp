@@ -197,7 +197,7 @@ inline double chunk_dot(const double* a, const double* b, int lo, int hi) {
 double project_out(const Eigen::MatrixXd& V, int k, std::vector<double>& w, double* h, std::vector<double>& partial) {
   const int n = int(w.size());
   const int nc = (n + kRowChunk - 1) / kRowChunk;
-  const auto stride = std::size_t(k) + 1;
+  const auto stride = std::size_t(k);
   partial.assign(std::size_t(nc) * stride, 0.0);
   parallel_for(0, nc, [&](int c) {
     const int lo = c * kRowChunk, len = std::min(n, lo + kRowChunk) - lo;
