@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -10,6 +11,8 @@
 #include "hifi/face_matrix_solve.h"
 #include "hifi/grid_gen.h"
 #include "hifi/mesh.h"
+#include "hifi/overset.h"
+#include "hifi/polygon.h"
 #include "hifi/pressure_solver.h"
 #include "test_grids.h"
 
@@ -175,6 +178,62 @@ TEST(Multigrid, DominantMatchingMakesRegularCoarseLevels) {
   const int it_g = cg_iterations(bg, sg), it_d = cg_iterations(bg, sd);
   std::printf("CG iterations to 1e-8: greedy %d, dominant %d\n", it_g, it_d);
   EXPECT_LE(it_d, it_g - 1);
+}
+
+TEST(Multigrid, OversetCompositeConvergesLikeItsGrids) {
+  // The overset benchmark's grids (studies/cylinder_re100_overset: an O-grid 128 × 40 to
+  // r = 1.5 D over the stretched 200 × 140 background), the Dirichlet Laplacian of each, from
+  // zero to 1e-8 for a random right-hand side, with the flow solver's overset system: receptor
+  // rows implicit and scaled, coarse levels from the geometric stand-in (κ 0.5), FGMRES.
+  // Measured 21 iterations against the background's 20 and the body grid's 19 alone (CG; with
+  // the greedy matching 22 against 22 and 19). The same with Dirichlet values on the outlet
+  // alone, with face coefficients weighted by a flow step's V / a_P, or with random values in
+  // the receptor rows: 21–23. So the composite system as such is not what makes the flow runs'
+  // overset pressure solve take more iterations than the single grid's (docs/PERFORMANCE.md,
+  // "Where the rest goes"); this is the quick place to try what does.
+  constexpr double kLinkFactor = 0.5;  // FlowSolver's kOversetLinkFactor
+  const StructuredBlock bg_block = cartesian_block(-25, 50, -25, 25, 200, 140, AxisSpacing::clustered(0.0, 0.07),
+                                                   AxisSpacing::clustered(0.0, 0.07));
+  const Polygon circle = Polygon::circle(0.5, {0, 0}, 256);
+  OGridOptions opt;
+  opt.name = "body";
+  opt.wall_patch = "body";
+  opt.farfield_patch = "overset";
+  const StructuredBlock body_block = o_grid(circle, 128, 40, 0.005, 1.5, opt).block;
+  const CompositeMesh cm = composite_mesh({{bg_block}, {body_block}});
+  const Mesh& m = cm.mesh;
+  const OversetAssembler assembler(m, cm.block_component, {{"background", 0}, {"body", 1}});
+  const OversetAssembly a = assembler.assemble(m, {{}, {circle}});
+  ASSERT_TRUE(a.orphans.empty());
+
+  const FaceMatrix F = testing::dirichlet_laplacian(m);
+  CsrMatrix Ap = to_csr(m, F), Ao;
+  with_overset_rows(Ap, a, Ao);
+  OversetCoarseOperator S;
+  S.build(m, a);
+  S.fill_geometric(m, kLinkFactor);
+  PressureSolverSettings ps;
+  ps.compact_aggregates = false;  // the overset grids' default
+  PressureSolver solver(m, ps);
+  solver.set_overset_operator(S.matrix());
+  S.fill(F.off, F.diag, kLinkFactor);
+  S.scale_receptor_rows(Ao);
+  const Colouring colours = greedy_colouring_nonsymmetric(Ao);
+  std::vector<double> b = random_vector(m.n_cells, 7), x(std::size_t(m.n_cells), 0.0);
+  for (int c = 0; c < m.n_cells; ++c)
+    if (a.type[std::size_t(c)] != CellType::field) b[std::size_t(c)] = 0;
+  const LinearSolveReport r = solver.solve_nonsymmetric(Ao, &S.matrix(), b, x, 1e-8, nullptr, &colours);
+  EXPECT_TRUE(r.converged);
+
+  const int it_bg = cg_iterations(assemble_mesh({bg_block}), ps);
+  OGridOptions alone = opt;
+  alone.farfield_patch = "farfield";
+  const int it_body = cg_iterations(assemble_mesh({o_grid(circle, 128, 40, 0.005, 1.5, alone).block}), ps);
+  std::printf("overset composite: %d FGMRES iterations; the background alone %d, the body grid alone %d (CG)\n",
+              r.iterations, it_bg, it_body);
+  EXPECT_LE(r.iterations, std::max(it_bg, it_body) + 3);
+  EXPECT_LE(it_bg, 25);
+  EXPECT_LE(it_body, 25);
 }
 
 TEST(Multigrid, ResultsDoNotDependOnTheThreadCount) {
