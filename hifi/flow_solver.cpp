@@ -12,16 +12,6 @@
 
 namespace panto::hifi {
 
-namespace {
-// κ of OversetCoarseOperator: each receptor tied to its donors half as strongly as to its own
-// grid, and its true row scaled by κ s_r. With flexible GMRES and the K-cycle (pressure
-// iterations per step on the Re-100 cylinder, 100 steps): κ 1: 20.12 heaving, 20.87 moving
-// spring, 19.12 spring from rest; 0.5: 19.18, 19.91, 18.35; 0.35: 19.29, 19.93, 18.36;
-// moving spring at 0.25: 20.0, 0.1: 21.6, 0.02: 30.0. The Chang VIV (SST, Re 9.7e4,
-// Δt 0.000625 s, 800 steps): 20.88 at κ 1, 20.57 at 0.5. (κ 1 had been chosen under
-// BiCGStab, before the K-cycle.)
-constexpr double kOversetLinkFactor = 0.5;
-}  // namespace
 
 using Vec = Eigen::Vector2d;
 

@@ -244,8 +244,8 @@ HifiCase HifiCase::from_config(ConfigSection root, const Config& config) {
   c.flow.pressure.k_cycle = s.string("pressure_multigrid_cycle", "k", {"k", "v"}) == "k";
   // Compact aggregates take 10 % fewer pressure iterations and 3.5 % less time per step on the
   // single O-grid; on the overset grids 6 % fewer iterations but 5–8 % more time per step (the
-  // cycle costs more per iteration there), so those keep the strongest-coupling matching
-  // (docs/PERFORMANCE.md).
+  // cycle costs more per iteration there; with the dominant pairs below still 8 % more), so
+  // those keep the strongest-coupling matching (docs/PERFORMANCE.md).
   const char* aggregation = c.grid_type == "overset" ? "strongest" : "compact";
   c.flow.pressure.compact_aggregates =
       s.string("pressure_aggregation", aggregation, {"compact", "strongest"}) == "compact";

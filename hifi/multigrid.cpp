@@ -236,7 +236,8 @@ void AggregationMultigrid::setup(const CsrMatrix& A) {
       for (double& q : w.pair_weight) q *= q;
     }
     const std::vector<double>* weight = s_.compact_aggregates ? &w.pair_weight : nullptr;
-    const int n2 = ldm ? dominant_matching(w.pairs, w.agg2, w.matching, weight) : pairwise_matching(w.pairs, w.agg2, weight);
+    const int n2 = ldm ? dominant_matching(w.pairs, w.agg2, w.matching, weight)
+                       : pairwise_matching(w.pairs, w.agg2, weight);
     fine.agg.resize(w.agg1.size());
     for (std::size_t i = 0; i < w.agg1.size(); ++i) fine.agg[i] = w.agg2[std::size_t(w.agg1[i])];
     if (n2 > 0.9 * fine.A.n) {  // coarsening stalled (no strong couplings left)

@@ -26,8 +26,7 @@ using namespace panto::hifi;
 
 Mesh grid(int which) {
   if (which == 0)
-    return assemble_mesh({cartesian_block(-25, 50, -25, 25, 200, 140, AxisSpacing::clustered(0.0, 0.07),
-                                          AxisSpacing::clustered(0.0, 0.07))});
+    return assemble_mesh({testing::overset_benchmark_background()});
   if (which == 1) return assemble_mesh({o_grid(Polygon::circle(0.5, {0, 0}, 512), 256, 129, 0.005, 25.0).block});
   return assemble_mesh({cartesian_block(-25, 50, -25, 25, 200, 140)});
 }

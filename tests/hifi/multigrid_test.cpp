@@ -114,8 +114,7 @@ TEST(Multigrid, StretchedCartesianBackgroundConverges) {
   // and why the overset pressure solve takes more iterations than the single grid's
   // (docs/PERFORMANCE.md, "Where the rest goes"). The bound guards against regressions; an
   // aggregation that brings this case towards the uniform grid's count is the next gain.
-  const Mesh bg = assemble_mesh({cartesian_block(-25, 50, -25, 25, 200, 140, AxisSpacing::clustered(0.0, 0.07),
-                                                 AxisSpacing::clustered(0.0, 0.07))});
+  const Mesh bg = assemble_mesh({testing::overset_benchmark_background()});
   const Mesh uni = assemble_mesh({testing::uniform_block(-25, 50, -25, 25, 200, 140, {"w", "e", "s", "n"})});
   const int it_bg = cg_iterations(bg, {}), it_uni = cg_iterations(uni, {});
   std::printf("stretched background 200 x 140: %d iterations, uniform 200 x 140: %d\n", it_bg, it_uni);
@@ -131,8 +130,7 @@ TEST(Multigrid, CompactAggregatesConvergeFasterOnStretchedGrids) {
   compact.compact_aggregates = true;
   strongest.compact_aggregates = false;
   compact.dominant_matching = strongest.dominant_matching = false;
-  const Mesh bg = assemble_mesh({cartesian_block(-25, 50, -25, 25, 200, 140, AxisSpacing::clustered(0.0, 0.07),
-                                                 AxisSpacing::clustered(0.0, 0.07))});
+  const Mesh bg = assemble_mesh({testing::overset_benchmark_background()});
   const Mesh og = assemble_mesh({o_grid(Polygon::square(1.0, {0, 0}), 128, 96, 1e-3, 20.0).block});
   const Mesh uni = assemble_mesh({testing::uniform_block(-25, 50, -25, 25, 200, 140, {"w", "e", "s", "n"})});
   const int bg0 = cg_iterations(bg, strongest), bg1 = cg_iterations(bg, compact);
@@ -152,8 +150,7 @@ TEST(Multigrid, DominantMatchingMakesRegularCoarseLevels) {
   // locally dominant pairs start every row from the same strongest coupling (4.04, 4.23,
   // 4.53) and take 20 CG iterations to 1e-8 against 22. On the uniform grid both make
   // 2 × 2 aggregates (3.95, 3.90, 3.86) and take 12.
-  const Mesh bg = assemble_mesh({cartesian_block(-25, 50, -25, 25, 200, 140, AxisSpacing::clustered(0.0, 0.07),
-                                                 AxisSpacing::clustered(0.0, 0.07))});
+  const Mesh bg = assemble_mesh({testing::overset_benchmark_background()});
   const CsrMatrix A = to_csr(bg, testing::dirichlet_laplacian(bg));
   MultigridSettings greedy, dominant;
   greedy.dominant_matching = false;
@@ -191,9 +188,7 @@ TEST(Multigrid, OversetCompositeConvergesLikeItsGrids) {
   // the receptor rows: 21–23. So the composite system as such is not what makes the flow runs'
   // overset pressure solve take more iterations than the single grid's (docs/PERFORMANCE.md,
   // "Where the rest goes"); this is the quick place to try what does.
-  constexpr double kLinkFactor = 0.5;  // FlowSolver's kOversetLinkFactor
-  const StructuredBlock bg_block = cartesian_block(-25, 50, -25, 25, 200, 140, AxisSpacing::clustered(0.0, 0.07),
-                                                   AxisSpacing::clustered(0.0, 0.07));
+  const StructuredBlock bg_block = testing::overset_benchmark_background();
   const Polygon circle = Polygon::circle(0.5, {0, 0}, 256);
   OGridOptions opt;
   opt.name = "body";
@@ -211,12 +206,12 @@ TEST(Multigrid, OversetCompositeConvergesLikeItsGrids) {
   with_overset_rows(Ap, a, Ao);
   OversetCoarseOperator S;
   S.build(m, a);
-  S.fill_geometric(m, kLinkFactor);
+  S.fill_geometric(m, kOversetLinkFactor);
   PressureSolverSettings ps;
   ps.compact_aggregates = false;  // the overset grids' default
   PressureSolver solver(m, ps);
   solver.set_overset_operator(S.matrix());
-  S.fill(F.off, F.diag, kLinkFactor);
+  S.fill(F.off, F.diag, kOversetLinkFactor);
   S.scale_receptor_rows(Ao);
   const Colouring colours = greedy_colouring_nonsymmetric(Ao);
   std::vector<double> b = random_vector(m.n_cells, 7), x(std::size_t(m.n_cells), 0.0);

@@ -1,6 +1,7 @@
 // Small grids built inline for the hifi tests (the grid generators have their own tests).
 #pragma once
 
+#include "hifi/grid_gen.h"
 #include "hifi/mesh.h"
 #include "hifi/pressure_solver.h"
 #include "hifi/structured_block.h"
@@ -19,6 +20,13 @@ inline StructuredBlock uniform_block(double x0, double x1, double y0, double y1,
   for (int j = 0; j <= nj; ++j)
     for (int i = 0; i <= ni; ++i) b.node(i, j) = {x0 + (x1 - x0) * i / ni, y0 + (y1 - y0) * j / nj};
   return b;
+}
+
+/// The background of the overset benchmark (studies/cylinder_re100_overset): 200 × 140 cells
+/// over 75 × 50 m, clustered to 0.07 m about x = y = 0 (cell aspect ratios up to ~ 25).
+inline StructuredBlock overset_benchmark_background() {
+  return cartesian_block(-25, 50, -25, 25, 200, 140, AxisSpacing::clustered(0.0, 0.07),
+                         AxisSpacing::clustered(0.0, 0.07));
 }
 
 /// The two-point Laplacian −∇² of a mesh (per unit area integrated over cells) with φ = 0 on
