@@ -108,6 +108,10 @@ Colouring greedy_colouring(const CsrMatrix& A) {
     }
     colour[std::size_t(i)] = c;
   }
+  return colouring_groups(std::move(colour), n_colours);
+}
+
+Colouring colouring_groups(std::vector<int> colour, int n_colours) {
   // Order the groups: the largest first (a sweep from zero skips its products) and the
   // second largest last (its rows have no residual after a forward sweep, which the
   // restriction skips); the small groups that receptor rows add in between.
@@ -124,9 +128,10 @@ Colouring greedy_colouring(const CsrMatrix& A) {
   g.group_start.assign(std::size_t(n_colours) + 1, 0);
   for (int c : colour) ++g.group_start[std::size_t(c) + 1];
   for (int c = 0; c < n_colours; ++c) g.group_start[std::size_t(c) + 1] += g.group_start[std::size_t(c)];
-  g.rows.resize(std::size_t(A.n));
+  const int n = int(colour.size());
+  g.rows.resize(std::size_t(n));
   std::vector<int> fill(g.group_start.begin(), g.group_start.end() - 1);
-  for (int i = 0; i < A.n; ++i) g.rows[std::size_t(fill[std::size_t(colour[std::size_t(i)])]++)] = i;
+  for (int i = 0; i < n; ++i) g.rows[std::size_t(fill[std::size_t(colour[std::size_t(i)])]++)] = i;
   return g;
 }
 

@@ -80,6 +80,9 @@ struct Colouring {
 /// Greedy colouring in row order: each row takes the lowest colour none of its coupled rows
 /// has. A structured quadrilateral block gets the two colours of a checkerboard.
 Colouring greedy_colouring(const CsrMatrix& A);
+/// The groups of the rows of each colour (colour[i] in [0, n_colours)), ordered as
+/// greedy_colouring orders them.
+Colouring colouring_groups(std::vector<int> colour, int n_colours);
 /// The same for a matrix whose pattern is not symmetric (overset receptor rows): colours of
 /// the pattern of A + Aᵀ, so that no row of a group reads another row of it.
 Colouring greedy_colouring_nonsymmetric(const CsrMatrix& A);

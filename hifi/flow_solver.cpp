@@ -895,7 +895,14 @@ void FlowSolver::piso_corrector(bool final_corr, bool has_fixed_p, StepReport& r
     }
     // the colouring depends on the pattern alone: again only where the assembly changed it
     if (!same_matrix && !Ao.same_pattern(colour_source_)) {
-      overset_colours_ = greedy_colouring_nonsymmetric(Ao);
+      if (mesh_colour_.empty()) {  // the mesh's face graph, once: its topology does not move
+        const Colouring g = greedy_colouring(rows_.matrix());
+        mesh_colour_.resize(n);
+        for (int q = 0; q < g.groups(); ++q)
+          for (int t = g.group_start[std::size_t(q)]; t < g.group_start[std::size_t(q) + 1]; ++t)
+            mesh_colour_[std::size_t(g.rows[std::size_t(t)])] = q;
+      }
+      overset_colours_ = overset_colouring(Ao, a, rows_, mesh_colour_);
       colour_source_.n = Ao.n;
       colour_source_.row_start = Ao.row_start;
       colour_source_.col = Ao.col;

@@ -227,6 +227,7 @@ class FlowSolver {
   OversetCoarseOperator overset_coarse_;  ///< the pressure multigrid's stand-in, per assembly
   Colouring overset_colours_;             ///< of the overset pressure matrix's pattern
   CsrMatrix colour_source_;               ///< the pattern overset_colours_ was made for (no values)
+  std::vector<int> mesh_colour_;          ///< per cell, a colouring of the mesh's face graph (overset_colouring)
   // The overset pressure hierarchy: set up from the stand-in of an assembly, and kept through
   // later assemblies that change no cell's type (set_overset).
   CsrMatrix hierarchy_source_;            ///< the stand-in the pressure hierarchy is set up from

@@ -276,11 +276,11 @@ void AggregationMultigrid::setup(const CsrMatrix& A) {
   for (auto& L : levels_) {
     L.inv_diag.resize(std::size_t(L.A.n));
     for (int i = 0; i < L.A.n; ++i) L.inv_diag[std::size_t(i)] = 1.0 / L.A.diag[std::size_t(i)];
-    L.x.assign(std::size_t(L.A.n), 0.0);
-    L.b.assign(std::size_t(L.A.n), 0.0);
-    L.r.assign(std::size_t(L.A.n), 0.0);
+    // work vectors: every cycle writes them before it reads them
+    L.x.resize(std::size_t(L.A.n));
+    L.b.resize(std::size_t(L.A.n));
     if (s_.k_cycle)
-      for (auto* v : {&L.kb, &L.v1, &L.v2, &L.w1, &L.w2}) v->assign(std::size_t(L.A.n), 0.0);
+      for (auto* v : {&L.kb, &L.v1, &L.v2, &L.w1, &L.w2}) v->resize(std::size_t(L.A.n));
   }
   factor_coarsest();
 }

@@ -116,7 +116,7 @@ class AggregationMultigrid {
     std::vector<int> member_start, members;  ///< the cells of each aggregate of the next level
     /// the same without the rows of the last colour, whose residual a forward sweep leaves zero
     std::vector<int> residual_start, residual_members;
-    std::vector<double> x, b, r;
+    std::vector<double> x, b;
     std::vector<double> kb, v1, v2, w1, w2;  // K-cycle work
     Colouring colours;
     std::vector<double> inv_diag;

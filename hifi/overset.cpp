@@ -780,91 +780,169 @@ void set_overset_rhs(const OversetAssembly& a, const std::vector<double>& x, std
 
 namespace panto::hifi {
 
+Colouring overset_colouring(const CsrMatrix& A, const OversetAssembly& a, const RowPattern& mesh_rows,
+                            const std::vector<int>& mesh_colour) {
+  const int n = A.n;
+  PANTO_CHECK(mesh_colour.size() == std::size_t(n) && mesh_rows.row_start.size() == std::size_t(n) + 1,
+              "overset colouring: a colouring of another mesh");
+  std::vector<int> colour = mesh_colour;
+  int n_colours = 0;
+  for (int c : colour) n_colours = std::max(n_colours, c + 1);
+  // the receptors each receptor is a donor of (receptor rows read only their donors)
+  std::vector<int> receptor_of(std::size_t(n), -1);
+  for (std::size_t k = 0; k < a.receptor.size(); ++k) receptor_of[std::size_t(a.receptor[k])] = int(k);
+  std::vector<int> reader_start(a.receptor.size() + 1, 0), readers;
+  for (std::size_t k = 0; k < a.receptor.size(); ++k) {
+    const auto r = std::size_t(a.receptor[k]);
+    for (int e = A.row_start[r]; e < A.row_start[r + 1]; ++e) {
+      const int q = receptor_of[std::size_t(A.col[std::size_t(e)])];
+      if (q >= 0) ++reader_start[std::size_t(q) + 1];
+    }
+  }
+  for (std::size_t k = 0; k < a.receptor.size(); ++k) reader_start[k + 1] += reader_start[k];
+  readers.resize(std::size_t(reader_start.back()));
+  std::vector<int> fill(reader_start.begin(), reader_start.end() - 1);
+  for (std::size_t k = 0; k < a.receptor.size(); ++k) {
+    const auto r = std::size_t(a.receptor[k]);
+    for (int e = A.row_start[r]; e < A.row_start[r + 1]; ++e) {
+      const int q = receptor_of[std::size_t(A.col[std::size_t(e)])];
+      if (q >= 0) readers[std::size_t(fill[std::size_t(q)]++)] = int(r);
+    }
+  }
+  std::vector<int> used;  // used[c] == r: colour c taken by a row r may not share it with
+  for (std::size_t k = 0; k < a.receptor.size(); ++k) {
+    const int r = a.receptor[k];
+    const auto mark = [&](int j) {
+      const auto c = std::size_t(colour[std::size_t(j)]);
+      if (c >= used.size()) used.resize(c + 1, -1);
+      used[c] = r;
+    };
+    for (int e = A.row_start[std::size_t(r)]; e < A.row_start[std::size_t(r) + 1]; ++e) mark(A.col[std::size_t(e)]);
+    for (int q = reader_start[k]; q < reader_start[k + 1]; ++q) mark(readers[std::size_t(q)]);
+    const auto own = std::size_t(colour[std::size_t(r)]);
+    if (own >= used.size() || used[own] != r) continue;  // no conflict: the mesh's colour stays
+    for (int e = mesh_rows.row_start[std::size_t(r)]; e < mesh_rows.row_start[std::size_t(r) + 1]; ++e)
+      mark(mesh_rows.col[std::size_t(e)]);
+    int c = 0;
+    while (std::size_t(c) < used.size() && used[std::size_t(c)] == r) ++c;
+    colour[std::size_t(r)] = c;
+    n_colours = std::max(n_colours, c + 1);
+  }
+  return colouring_groups(std::move(colour), n_colours);
+}
+
 void OversetCoarseOperator::build(const Mesh& mesh, const OversetAssembly& a) {
   const int n = mesh.n_cells;
   PANTO_CHECK(a.type.size() == std::size_t(n), "overset assembly of another mesh");
   a_ = &a;
+  // The mesh's rows, each sorted by column, once per topology (rigid motion keeps it).
+  if (int(mesh_rows_.row_start.size()) != n + 1 || mesh_rows_.face.size() != 2 * std::size_t(mesh.n_faces())) {
+    mesh_rows_ = RowPattern::of(mesh);
+    std::vector<int> order;
+    RowPattern& p = mesh_rows_;
+    for (int i = 0; i < n; ++i) {
+      const int b = p.row_start[std::size_t(i)], e = p.row_start[std::size_t(i) + 1];
+      order.resize(std::size_t(e - b));
+      for (int k = b; k < e; ++k) order[std::size_t(k - b)] = k;
+      std::sort(order.begin(), order.end(), [&](int x, int y) { return p.col[std::size_t(x)] < p.col[std::size_t(y)]; });
+      std::vector<int> c(order.size()), f(order.size());
+      std::vector<char> o(order.size());
+      for (std::size_t q = 0; q < order.size(); ++q) {
+        c[q] = p.col[std::size_t(order[q])];
+        f[q] = p.face[std::size_t(order[q])];
+        o[q] = p.owner_side[std::size_t(order[q])];
+      }
+      std::copy(c.begin(), c.end(), p.col.begin() + b);
+      std::copy(f.begin(), f.end(), p.face.begin() + b);
+      std::copy(o.begin(), o.end(), p.owner_side.begin() + b);
+    }
+  }
   // (the work vectors and M_ keep their storage from one assembly to the next)
-  std::vector<int>& receptor_of = work_receptor_of_;
-  receptor_of.assign(std::size_t(n), -1);
-  for (std::size_t k = 0; k < a.receptor.size(); ++k) receptor_of[std::size_t(a.receptor[k])] = int(k);
-  // Rows that take part: field cells and receptors. Holes and orphans are identity rows.
-  auto solved = [&](int c) { return a.type[std::size_t(c)] == CellType::field || receptor_of[std::size_t(c)] >= 0; };
-  // Columns per row: face neighbours and stencil links, then each (short) row sorted and
-  // cleared of duplicates (a link can be listed from both of its ends).
-  M_.n = n;
-  std::vector<int>& start = work_start_;
-  start.assign(std::size_t(n) + 1, 0);
-  for (int f = 0; f < mesh.n_faces(); ++f) {
-    const int P = mesh.owner[std::size_t(f)], N = mesh.neighbour[std::size_t(f)];
-    if (!solved(P) || !solved(N)) continue;
-    ++start[std::size_t(P) + 1];
-    ++start[std::size_t(N) + 1];
-  }
-  for (std::size_t k = 0; k < a.receptor.size(); ++k) {
-    const int r = a.receptor[k];
-    for (int s = a.stencil_offset[k]; s < a.stencil_offset[k + 1]; ++s) {
-      const int d = a.stencil_cell[std::size_t(s)];
-      if (d == r || !solved(d)) continue;
-      ++start[std::size_t(r) + 1];
-      ++start[std::size_t(d) + 1];
-    }
-  }
-  for (int i = 0; i < n; ++i) start[std::size_t(i) + 1] += start[std::size_t(i)];
-  std::vector<int>& cols = work_cols_;
+  std::vector<char>& solved = work_solved_;
+  solved.resize(std::size_t(n));
+  for (int c = 0; c < n; ++c) solved[std::size_t(c)] = a.type[std::size_t(c)] == CellType::field;
+  for (int r : a.receptor) solved[std::size_t(r)] = 1;
+  // Rows that take part: field cells and receptors; holes and orphans are identity rows. Each
+  // row holds its solved face neighbours and its stencil links (receptor to donor, donor to
+  // receptor), in column order: the mesh's sorted row merged with the row's links, sorted
+  // (a few rows, a few entries each); a link listed from both of its ends is one entry.
+  std::vector<int>& link_start = work_start_;
+  std::vector<int>& links = work_cols_;  // per row's link: column, then 2 s + (0: r→d, 1: d→r)
   std::vector<int>& fill = work_fill_;
-  cols.resize(std::size_t(start.back()));
-  fill.assign(start.begin(), start.end() - 1);
-  for (int f = 0; f < mesh.n_faces(); ++f) {
-    const int P = mesh.owner[std::size_t(f)], N = mesh.neighbour[std::size_t(f)];
-    if (!solved(P) || !solved(N)) continue;
-    cols[std::size_t(fill[std::size_t(P)]++)] = N;
-    cols[std::size_t(fill[std::size_t(N)]++)] = P;
-  }
+  link_start.assign(std::size_t(n) + 1, 0);
   for (std::size_t k = 0; k < a.receptor.size(); ++k) {
     const int r = a.receptor[k];
     for (int s = a.stencil_offset[k]; s < a.stencil_offset[k + 1]; ++s) {
       const int d = a.stencil_cell[std::size_t(s)];
-      if (d == r || !solved(d)) continue;
-      cols[std::size_t(fill[std::size_t(r)]++)] = d;
-      cols[std::size_t(fill[std::size_t(d)]++)] = r;
+      if (d == r || !solved[std::size_t(d)]) continue;
+      ++link_start[std::size_t(r) + 1];
+      ++link_start[std::size_t(d) + 1];
     }
   }
-  M_.row_start.assign(std::size_t(n) + 1, 0);
-  M_.col.clear();
-  M_.col.reserve(cols.size());
-  for (int i = 0; i < n; ++i) {
-    const auto b = cols.begin() + start[std::size_t(i)], e = cols.begin() + start[std::size_t(i) + 1];
-    std::sort(b, e);
-    M_.col.insert(M_.col.end(), b, std::unique(b, e));
-    M_.row_start[std::size_t(i) + 1] = int(M_.col.size());
+  for (int i = 0; i < n; ++i) link_start[std::size_t(i) + 1] += link_start[std::size_t(i)];
+  links.resize(2 * std::size_t(link_start.back()));
+  fill.assign(link_start.begin(), link_start.end() - 1);
+  for (std::size_t k = 0; k < a.receptor.size(); ++k) {
+    const int r = a.receptor[k];
+    for (int s = a.stencil_offset[k]; s < a.stencil_offset[k + 1]; ++s) {
+      const int d = a.stencil_cell[std::size_t(s)];
+      if (d == r || !solved[std::size_t(d)]) continue;
+      const int qr = fill[std::size_t(r)]++, qd = fill[std::size_t(d)]++;
+      links[2 * std::size_t(qr)] = d;
+      links[2 * std::size_t(qr) + 1] = 2 * s;
+      links[2 * std::size_t(qd)] = r;
+      links[2 * std::size_t(qd) + 1] = 2 * s + 1;
+    }
   }
-  M_.val.assign(M_.col.size(), 0.0);
-  M_.diag.assign(std::size_t(n), 1.0);
-  auto slot = [&](int i, int j) {
-    const auto b = M_.col.begin() + M_.row_start[std::size_t(i)], e = M_.col.begin() + M_.row_start[std::size_t(i) + 1];
-    const auto it = std::lower_bound(b, e, j);
-    return it != e && *it == j ? int(it - M_.col.begin()) : -1;
-  };
-  face_slot_owner_.assign(std::size_t(mesh.n_faces()), -1);
-  face_slot_neighbour_.assign(std::size_t(mesh.n_faces()), -1);
-  for (int f = 0; f < mesh.n_faces(); ++f) {
-    const int P = mesh.owner[std::size_t(f)], N = mesh.neighbour[std::size_t(f)];
-    if (!solved(P) || !solved(N)) continue;
-    face_slot_owner_[std::size_t(f)] = slot(P, N);
-    face_slot_neighbour_[std::size_t(f)] = slot(N, P);
-  }
+  face_slot_owner_.resize(std::size_t(mesh.n_faces()));
+  face_slot_neighbour_.resize(std::size_t(mesh.n_faces()));
   link_slot_rd_.assign(a.stencil_cell.size(), -1);
   link_slot_dr_.assign(a.stencil_cell.size(), -1);
-  for (std::size_t k = 0; k < a.receptor.size(); ++k) {
-    const int r = a.receptor[k];
-    for (int s = a.stencil_offset[k]; s < a.stencil_offset[k + 1]; ++s) {
-      const int d = a.stencil_cell[std::size_t(s)];
-      if (d == r || !solved(d)) continue;
-      link_slot_rd_[std::size_t(s)] = slot(r, d);
-      link_slot_dr_[std::size_t(s)] = slot(d, r);
+  M_.n = n;
+  M_.row_start.resize(std::size_t(n) + 1);
+  M_.row_start[0] = 0;
+  M_.col.resize(mesh_rows_.col.size() + std::size_t(link_start.back()));
+  const RowPattern& p = mesh_rows_;
+  int out = 0;
+  for (int i = 0; i < n; ++i) {
+    const int mb = p.row_start[std::size_t(i)], me = p.row_start[std::size_t(i) + 1];
+    if (!solved[std::size_t(i)]) {
+      for (int k = mb; k < me; ++k)
+        (p.owner_side[std::size_t(k)] ? face_slot_owner_ : face_slot_neighbour_)[std::size_t(p.face[std::size_t(k)])] = -1;
+      M_.row_start[std::size_t(i) + 1] = out;
+      continue;
     }
+    // the row's links in column order (insertion sort: a handful)
+    const int lb = link_start[std::size_t(i)], le = link_start[std::size_t(i) + 1];
+    for (int q = lb + 1; q < le; ++q)
+      for (int t = q; t > lb && links[2 * std::size_t(t)] < links[2 * std::size_t(t - 1)]; --t) {
+        std::swap(links[2 * std::size_t(t)], links[2 * std::size_t(t - 1)]);
+        std::swap(links[2 * std::size_t(t) + 1], links[2 * std::size_t(t - 1) + 1]);
+      }
+    int k = mb, q = lb;
+    while (k < me || q < le) {
+      while (k < me && !solved[std::size_t(p.col[std::size_t(k)])]) {
+        (p.owner_side[std::size_t(k)] ? face_slot_owner_ : face_slot_neighbour_)[std::size_t(p.face[std::size_t(k)])] = -1;
+        ++k;
+      }
+      const int cf = k < me ? p.col[std::size_t(k)] : std::numeric_limits<int>::max();
+      const int cl = q < le ? links[2 * std::size_t(q)] : std::numeric_limits<int>::max();
+      const int c = std::min(cf, cl);
+      if (c == std::numeric_limits<int>::max()) break;
+      const int pos = out++;
+      M_.col[std::size_t(pos)] = c;
+      for (; k < me && p.col[std::size_t(k)] == c; ++k)
+        (p.owner_side[std::size_t(k)] ? face_slot_owner_ : face_slot_neighbour_)[std::size_t(p.face[std::size_t(k)])] = pos;
+      for (; q < le && links[2 * std::size_t(q)] == c; ++q) {
+        const int code = links[2 * std::size_t(q) + 1];
+        (code & 1 ? link_slot_dr_ : link_slot_rd_)[std::size_t(code >> 1)] = pos;
+      }
+    }
+    M_.row_start[std::size_t(i) + 1] = out;
   }
+  M_.col.resize(std::size_t(out));
+  M_.val.assign(M_.col.size(), 0.0);
+  M_.diag.assign(std::size_t(n), 1.0);
 }
 
 void OversetCoarseOperator::fill(const std::vector<double>& off, const std::vector<double>& diag, double link_factor) {

@@ -57,6 +57,7 @@
 #include <Eigen/SparseCore>
 
 #include "hifi/csr_matrix.h"
+#include "hifi/face_matrix_solve.h"
 #include "hifi/mesh.h"
 #include "hifi/polygon.h"
 
@@ -138,6 +139,18 @@ void with_overset_rows(const CsrMatrix& M, const OversetAssembly& a, CsrMatrix& 
 /// The right-hand side of those rows: 0 for receptors, the present value x_h for holes.
 void set_overset_rhs(const OversetAssembly& a, const std::vector<double>& x, std::vector<double>& b);
 
+/// Multicolour groups for Gauss–Seidel sweeps of an overset matrix A (with_overset_rows of a
+/// matrix with the mesh's pattern, `mesh_rows`): no row of a group reads another row of it.
+/// `mesh_colour`, a colouring of the mesh's face graph (greedy_colouring of mesh_rows, per
+/// cell), already separates every coupling but a receptor's to its donors, whatever the cell
+/// types: receptors whose row reads a donor of their colour, or whose colour a receptor that
+/// has them as donor shares, take the lowest colour none of their donors, face neighbours and
+/// such receptors has. The result is the greedy colouring's where no receptor conflicts, and
+/// costs a pass over the receptors' stencils where greedy_colouring_nonsymmetric of A had
+/// built A + Aᵀ (a tenth of the time per step of a moving body, whose donors change each step).
+Colouring overset_colouring(const CsrMatrix& A, const OversetAssembly& a, const RowPattern& mesh_rows,
+                            const std::vector<int>& mesh_colour);
+
 // κ of OversetCoarseOperator: each receptor tied to its donors half as strongly as to its own
 // grid, and its true row scaled by κ s_r. With flexible GMRES and the K-cycle (pressure
 // iterations per step on the Re-100 cylinder, 100 steps): κ 1: 20.12 heaving, 20.87 moving
@@ -190,7 +203,9 @@ class OversetCoarseOperator {
   std::vector<int> link_slot_rd_, link_slot_dr_;            ///< per stencil entry
   std::vector<double> face_sum_;                            ///< per receptor, work
   std::vector<double> work_off_, work_diag_;                // work of fill_geometric
-  std::vector<int> work_receptor_of_, work_start_, work_cols_, work_fill_;  // work of `build`
+  std::vector<int> work_start_, work_cols_, work_fill_;  // work of `build`
+  std::vector<char> work_solved_;
+  RowPattern mesh_rows_;  ///< the mesh's rows sorted by column (build; the topology's, kept)
   std::vector<double> receptor_scale_;
 };
 

@@ -341,5 +341,49 @@ TEST(Overset, ReassemblyOfAThirtyThousandCellCompositeIsFast) {
   EXPECT_LT(total_s / steps, 0.1);
 }
 
+TEST(Overset, ColouringOfAMovingBodySeparatesEveryCoupling) {
+  // overset_colouring repairs the mesh's colouring where a receptor reads a donor of its
+  // colour; greedy_colouring_nonsymmetric colours A + Aᵀ afresh. Both must leave no row of a
+  // group reading another row of it, for every pose of a body that moves and turns.
+  Scene s(60, 1.5, 0.25, 0.75, 96, 12);
+  const OversetAssembler assembler(s.mesh, s.reference.block_component, kTwoComponents);
+  const RowPattern rows = RowPattern::of(s.mesh);
+  const Colouring mesh_groups = greedy_colouring(rows.matrix());
+  std::vector<int> mesh_colour(std::size_t(s.mesh.n_cells), -1);
+  for (int g = 0; g < mesh_groups.groups(); ++g)
+    for (int q = mesh_groups.group_start[std::size_t(g)]; q < mesh_groups.group_start[std::size_t(g) + 1]; ++q)
+      mesh_colour[std::size_t(mesh_groups.rows[std::size_t(q)])] = g;
+  OversetAssembly a = assembler.assemble(s.mesh, s.walls());
+  int repaired = 0;
+  for (int step = 0; step <= 12; ++step) {
+    s.move(pose(0.011 * step, 0.04 * std::sin(0.5 * step), 0.03 * step));
+    a = assembler.assemble(s.mesh, s.walls(), &a);
+    ASSERT_TRUE(a.orphans.empty());
+    const FaceMatrix F = testing::dirichlet_laplacian(s.mesh);
+    CsrMatrix M = rows.matrix(), A;
+    M.diag = F.diag;
+    rows.gather(F.off, F.off, M);
+    with_overset_rows(M, a, A);
+    const Colouring g = overset_colouring(A, a, rows, mesh_colour);
+    const Colouring greedy = greedy_colouring_nonsymmetric(A);
+    std::vector<int> colour(std::size_t(A.n), -1);
+    for (int c = 0; c < g.groups(); ++c)
+      for (int q = g.group_start[std::size_t(c)]; q < g.group_start[std::size_t(c) + 1]; ++q) {
+        ASSERT_EQ(colour[std::size_t(g.rows[std::size_t(q)])], -1) << "row in two groups";
+        colour[std::size_t(g.rows[std::size_t(q)])] = c;
+      }
+    int conflicts = 0;
+    for (int i = 0; i < A.n; ++i) {
+      ASSERT_GE(colour[std::size_t(i)], 0) << "row " << i << " in no group";
+      for (int k = A.row_start[std::size_t(i)]; k < A.row_start[std::size_t(i) + 1]; ++k)
+        conflicts += A.col[std::size_t(k)] != i && colour[std::size_t(A.col[std::size_t(k)])] == colour[std::size_t(i)];
+    }
+    EXPECT_EQ(conflicts, 0) << "step " << step;
+    EXPECT_LE(g.groups(), greedy.groups() + 2) << "step " << step;
+    repaired += g.groups() > mesh_groups.groups();  // receptors that took colours of their own
+  }
+  EXPECT_GT(repaired, 0);  // the repair was exercised
+}
+
 }  // namespace
 }  // namespace panto::hifi
