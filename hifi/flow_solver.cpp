@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <stdexcept>
 #include <type_traits>
 
@@ -117,7 +116,20 @@ void FlowSolver::set_overset(const OversetAssembly* a) {
   if (!(S == hierarchy_source_)) {
     const bool renew = changed_type_ > 0 || prev_type_.size() != n || hierarchy_source_.n != int(n) ||
                        (!S.same_pattern(hierarchy_source_) && map_stale(S) > std::max(8L, long(a->stencil_cell.size()) / 5));
+    if (renew && !restart_aggregates_.empty()) {
+      // a restarted run: first the hierarchy the checkpoint's step had, which this one's keeps
+      // aggregates from as the uninterrupted run's did
+      psolver_->set_overset_operator(hierarchy_source_, restart_aggregates_);
+      restart_aggregates_.clear();
+      hierarchy_built_ = true;
+    }
     if (renew) {
+      // The new set-up keeps the aggregates of the hierarchy it replaces (about half the time of
+      // a set-up with its matching: AggregationMultigrid::setup_keeping_aggregates), except
+      // every kFullSetupEvery-th, which matches afresh. Kept for good, the aggregates drifted
+      // from what a matching makes: the heaving cylinder over 600 steps took 17.09 pressure
+      // iterations per step against 16.75 with every set-up matched, and 16.78 with every 16th.
+      hierarchy_keep_aggregates_ = hierarchy_source_.n == int(n) && patched_setups_ + 1 < kFullSetupEvery;
       hierarchy_source_ = S;
       hierarchy_built_ = false;
     }
@@ -169,7 +181,14 @@ long FlowSolver::map_stale(const CsrMatrix& S) {
 
 const CsrMatrix& FlowSolver::coarse_values(const CsrMatrix& S) {
   if (!hierarchy_built_) {
-    psolver_->set_overset_operator(hierarchy_source_);
+    if (!restart_aggregates_.empty()) {
+      psolver_->set_overset_operator(hierarchy_source_, restart_aggregates_);
+      restart_aggregates_.clear();
+    } else {
+      psolver_->set_overset_operator(hierarchy_source_, hierarchy_keep_aggregates_);
+      patched_setups_ = hierarchy_keep_aggregates_ ? patched_setups_ + 1 : 0;
+    }
+    hierarchy_keep_aggregates_ = false;
     hierarchy_built_ = true;
     ++hierarchy_setups_;
   }
@@ -575,16 +594,22 @@ void FlowSolver::save(std::ostream& o, bool with_preconditioner) const {
   binary::write(o, std::int64_t(types.size()));
   if (!types.empty()) binary::write(o, types);
   // (checkpoints before the bordered fringe mass correction held a count of response fields
-  // here, which a reader skips; −1 now marks the stand-in the pressure hierarchy is set up
-  // from, which an overset run's later steps depend on: set_overset)
+  // here, which a reader skips; −1 marked the stand-in the pressure hierarchy is set up from,
+  // which an overset run's later steps depend on: set_overset; −3 marks it with the
+  // hierarchy's aggregates, which set-ups that keep them carry from one to the next, and the
+  // count of those since the last matching)
   if (hierarchy_source_.n == 0 || !with_preconditioner) {
     binary::write(o, std::int64_t(0));
   } else {
-    binary::write(o, std::int64_t(-1));
+    binary::write(o, std::int64_t(-3));
     binary::write(o, hierarchy_source_.row_start);
     binary::write(o, hierarchy_source_.col);
     binary::write(o, hierarchy_source_.val);
     binary::write(o, hierarchy_source_.diag);
+    binary::write(o, std::int64_t(patched_setups_));
+    const std::vector<std::vector<int>> agg = hierarchy_built_ ? psolver_->overset_aggregates() : restart_aggregates_;
+    binary::write(o, std::int64_t(agg.size()));
+    for (const auto& a : agg) binary::write(o, a);
   }
 }
 
@@ -622,19 +647,34 @@ void FlowSolver::load(std::istream& i) {
   }
   std::int64_t nq = 0;
   binary::read(i, nq);
-  if (nq == -1) {
+  if (nq == -1 || nq == -3) {
     CsrMatrix H;
     H.n = int(n);
     binary::read(i, H.row_start, n + 1);
     binary::read(i, H.col, std::size_t(H.row_start.back()));
     binary::read(i, H.val, H.col.size());
     binary::read(i, H.diag, n);
-    if (!(H == hierarchy_source_)) {
-      hierarchy_source_ = std::move(H);
-      hierarchy_built_ = false;
-      stale_map_ready_ = false;
-      overset_p_ready_ = false;
+    std::vector<std::vector<int>> agg;
+    if (nq == -3) {
+      std::int64_t patched = 0, levels = 0;
+      binary::read(i, patched);
+      binary::read(i, levels);
+      patched_setups_ = long(patched);
+      std::size_t rows = n;
+      for (std::int64_t l = 0; l < levels; ++l) {
+        agg.emplace_back();
+        binary::read(i, agg.back(), rows);
+        rows = agg.back().empty() ? 0 : std::size_t(*std::max_element(agg.back().begin(), agg.back().end()) + 1);
+      }
     }
+    // the hierarchy of the checkpoint's step: from its aggregates (bit for bit what the run
+    // had), or, from an older checkpoint, matched afresh from the stand-in
+    hierarchy_source_ = std::move(H);
+    restart_aggregates_ = std::move(agg);
+    hierarchy_built_ = false;
+    hierarchy_keep_aggregates_ = false;
+    stale_map_ready_ = false;
+    overset_p_ready_ = false;
   } else {
     std::vector<double> unused;
     for (std::int64_t q = 0; q < nq; ++q) binary::read(i, unused, n);

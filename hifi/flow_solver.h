@@ -233,6 +233,10 @@ class FlowSolver {
   CsrMatrix hierarchy_source_;            ///< the stand-in the pressure hierarchy is set up from
   bool hierarchy_built_ = false;          ///< the pressure solver holds the hierarchy of hierarchy_source_
   long hierarchy_setups_ = 0;
+  static constexpr long kFullSetupEvery = 16;  ///< set_overset: one set-up in this many matches afresh
+  bool hierarchy_keep_aggregates_ = false;     ///< the next set-up keeps the last one's aggregates
+  long patched_setups_ = 0;                    ///< set-ups that kept aggregates since the last full one
+  std::vector<std::vector<int>> restart_aggregates_;  ///< load: the aggregates the next set-up uses
   std::vector<int> stale_map_;            ///< per entry of hierarchy_source_: that entry in the present stand-in, −1: none
   bool stale_map_ready_ = false;
   CsrMatrix stale_values_;                ///< the present stand-in's values on hierarchy_source_'s pattern

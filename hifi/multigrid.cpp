@@ -253,6 +253,120 @@ void AggregationMultigrid::setup(const CsrMatrix& A) {
   }
   levels_.resize(nl);
   levels_.back().agg.clear();
+  finish_setup();
+}
+
+void AggregationMultigrid::setup_keeping_aggregates(const CsrMatrix& A) {
+  if (levels_.size() < 2 || levels_[0].A.n != A.n) {
+    setup(A);
+    return;
+  }
+  SetupScratch& w = scratch_;
+  constexpr int kHole = -2, kPending = -1;
+  const auto uncoupled = [](const CsrMatrix& M, std::vector<char>& flag) {
+    flag.assign(std::size_t(M.n), 1);
+    for (int i = 0; i < M.n; ++i)
+      for (int k = M.row_start[std::size_t(i)]; k < M.row_start[std::size_t(i) + 1]; ++k)
+        if (M.val[std::size_t(k)] != 0) {
+          flag[std::size_t(i)] = 0;
+          break;
+        }
+  };
+  // old_free: per old row of the present level, whether it had no couplings; carry: per row of
+  // the present level, its old row (−1: a row the old hierarchy did not have)
+  std::vector<char>& old_free = w.old_free;
+  std::vector<char>& now_free = w.now_free;
+  std::vector<int>& carry = w.carry;
+  std::vector<int>& next_carry = w.next_carry;
+  std::vector<int>& agg = w.agg1;
+  std::vector<int>& remap = w.agg2;
+  uncoupled(levels_[0].A, old_free);
+  levels_[0].A = A;
+  carry.resize(std::size_t(A.n));
+  for (int i = 0; i < A.n; ++i) carry[std::size_t(i)] = i;
+  for (std::size_t l = 0; l + 1 < levels_.size(); ++l) {
+    Level& f = levels_[l];
+    const CsrMatrix& F = f.A;  // this level's new matrix
+    const int n_old_coarse = levels_[l + 1].A.n;
+    uncoupled(F, now_free);
+    agg.assign(std::size_t(F.n), kPending);
+    for (int i = 0; i < F.n; ++i) {
+      const int o = carry[std::size_t(i)];
+      if (now_free[std::size_t(i)])
+        agg[std::size_t(i)] = kHole;
+      else if (o >= 0 && !old_free[std::size_t(o)])
+        agg[std::size_t(i)] = f.agg[std::size_t(o)];
+    }
+    // rows that gained couplings join the aggregate of their strongest kept neighbour, or
+    // make one of their own
+    int fresh = n_old_coarse;
+    for (int i = 0; i < F.n; ++i) {
+      if (agg[std::size_t(i)] != kPending) continue;
+      int best = -1;
+      double best_a = 0;
+      for (int k = F.row_start[std::size_t(i)]; k < F.row_start[std::size_t(i) + 1]; ++k) {
+        const int j = F.col[std::size_t(k)];
+        if (agg[std::size_t(j)] < 0 || -F.val[std::size_t(k)] <= best_a) continue;
+        best_a = -F.val[std::size_t(k)];
+        best = j;
+      }
+      agg[std::size_t(i)] = best >= 0 ? agg[std::size_t(best)] : fresh++;
+    }
+    const int hole = fresh++;
+    for (int& a : agg)
+      if (a == kHole) a = hole;
+    // aggregates numbered afresh in their old order, the new ones after; emptied ones dropped
+    remap.assign(std::size_t(fresh), -1);
+    for (int a : agg) remap[std::size_t(a)] = 0;
+    int nc = 0;
+    next_carry.clear();
+    for (int a = 0; a < fresh; ++a)
+      if (remap[std::size_t(a)] == 0) {
+        remap[std::size_t(a)] = nc++;
+        next_carry.push_back(a < n_old_coarse ? a : -1);
+      }
+    for (int& a : agg) a = remap[std::size_t(a)];
+    std::swap(f.agg, agg);
+    Level& c = levels_[l + 1];
+    uncoupled(c.A, old_free);  // the old coarse rows, before their matrix is replaced
+    coarse_pattern(F, f.agg, nc, f.slot, w.pairs, w.pattern);
+    galerkin_values(F, f.agg, f.slot, w.pairs);
+    std::swap(c.A, w.pairs);
+    std::swap(carry, next_carry);
+  }
+  levels_.back().agg.clear();
+  finish_setup();
+}
+
+std::vector<std::vector<int>> AggregationMultigrid::aggregates() const {
+  std::vector<std::vector<int>> a;
+  for (std::size_t l = 0; l + 1 < levels_.size(); ++l) a.push_back(levels_[l].agg);
+  return a;
+}
+
+void AggregationMultigrid::setup_with_aggregates(const CsrMatrix& A, const std::vector<std::vector<int>>& aggregates) {
+  SetupScratch& w = scratch_;
+  levels_.resize(aggregates.size() + 1);
+  levels_[0].A = A;
+  for (std::size_t l = 0; l < aggregates.size(); ++l) {
+    Level& f = levels_[l];
+    const std::vector<int>& agg = aggregates[l];
+    int nc = 0;
+    for (int a : agg) nc = std::max(nc, a + 1);
+    if (agg.size() != std::size_t(f.A.n) || *std::min_element(agg.begin(), agg.end()) < 0)
+      throw std::invalid_argument("AggregationMultigrid::setup_with_aggregates: level " + std::to_string(l) + " has " +
+                                  std::to_string(f.A.n) + " rows and " + std::to_string(agg.size()) + " aggregate indices");
+    f.agg = agg;
+    coarse_pattern(f.A, f.agg, nc, f.slot, w.pairs, w.pattern);
+    galerkin_values(f.A, f.agg, f.slot, w.pairs);
+    std::swap(levels_[l + 1].A, w.pairs);
+  }
+  levels_.back().agg.clear();
+  finish_setup();
+}
+
+void AggregationMultigrid::finish_setup() {
+  SetupScratch& w = scratch_;
   for (std::size_t l = 0; l + 1 < levels_.size(); ++l) {
     Level& L = levels_[l];
     const int nc = levels_[l + 1].A.n;

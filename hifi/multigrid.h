@@ -74,6 +74,8 @@ struct MatchingScratch {
 /// Work storage of AggregationMultigrid::setup, kept so that repeated set-ups allocate nothing.
 struct SetupScratch {
   std::vector<int> agg1, agg2, slot1;
+  std::vector<int> carry, next_carry;   ///< setup_keeping_aggregates: per row its old row
+  std::vector<char> old_free, now_free;  ///< setup_keeping_aggregates: rows without couplings
   MatchingScratch matching;
   std::vector<double> pair_weight;  ///< compact_aggregates: per pair-matrix entry, (fine couplings in it)²
   CsrMatrix pairs;
@@ -86,6 +88,20 @@ class AggregationMultigrid {
 
   /// Builds the aggregates from A (pattern and values) and the coarse matrices.
   void setup(const CsrMatrix& A);
+  /// Set-up for a matrix that differs from the last set-up's in the couplings of a few rows (an
+  /// overset stand-in after some cells changed type): each level keeps its aggregates; rows
+  /// that lost all couplings join the level's aggregate of uncoupled rows, rows that gained
+  /// some join the aggregate of their most strongly coupled neighbour (or make one of their
+  /// own), and the coarse matrices, colourings and the coarsest factor are made anew. No
+  /// matching: about half the time of `setup`. Without an earlier set-up of A's size, `setup`.
+  void setup_keeping_aggregates(const CsrMatrix& A);
+  /// The aggregates of each level but the coarsest (cell → cell of the next level): with the
+  /// set-up matrix, all a hierarchy is made of.
+  std::vector<std::vector<int>> aggregates() const;
+  /// The hierarchy of A with the given aggregates (aggregates() of an earlier hierarchy of A):
+  /// the same levels, bit for bit, without a matching (a restarted run's preconditioner).
+  /// Throws std::invalid_argument if they do not fit A.
+  void setup_with_aggregates(const CsrMatrix& A, const std::vector<std::vector<int>>& aggregates);
   /// New values with the sparsity of the `setup` matrix: recomputes the coarse matrices only.
   void update_values(const CsrMatrix& A);
   /// z = M⁻¹ r: one V-cycle from a zero guess.
@@ -121,6 +137,7 @@ class AggregationMultigrid {
     Colouring colours;
     std::vector<double> inv_diag;
   };
+  void finish_setup();  ///< members, colourings, residual rows, diagonals and work of the levels built
   void cycle(std::size_t l);
   void krylov_coarse_solve(std::size_t l);
   void factor_coarsest();

@@ -377,7 +377,18 @@ LinearSolveReport PressureSolver::solve(const FaceMatrix& A, const std::vector<d
   return rep;
 }
 
-void PressureSolver::set_overset_operator(const CsrMatrix& coarse_pattern) { impl_->mg_overset.setup(coarse_pattern); }
+void PressureSolver::set_overset_operator(const CsrMatrix& coarse_pattern, bool keep_aggregates) {
+  if (keep_aggregates)
+    impl_->mg_overset.setup_keeping_aggregates(coarse_pattern);
+  else
+    impl_->mg_overset.setup(coarse_pattern);
+}
+
+std::vector<std::vector<int>> PressureSolver::overset_aggregates() const { return impl_->mg_overset.aggregates(); }
+
+void PressureSolver::set_overset_operator(const CsrMatrix& coarse_pattern, const std::vector<std::vector<int>>& aggregates) {
+  impl_->mg_overset.setup_with_aggregates(coarse_pattern, aggregates);
+}
 
 LinearSolveReport PressureSolver::solve_nonsymmetric(const CsrMatrix& A, const CsrMatrix* coarse_source,
                                                      const std::vector<double>& b, std::vector<double>& x,

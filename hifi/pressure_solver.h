@@ -70,7 +70,13 @@ class PressureSolver {
   /// (OversetCoarseOperator, geometric values). Its aggregates depend on that matrix alone:
   /// a restarted run that sets up from the stand-in its checkpoint holds continues with the
   /// preconditioner it had (FlowSolver::save).
-  void set_overset_operator(const CsrMatrix& coarse_pattern);
+  /// `keep_aggregates`: AggregationMultigrid::setup_keeping_aggregates of the hierarchy set up
+  /// last (a stand-in after cells changed type); otherwise a set-up with its own matching.
+  void set_overset_operator(const CsrMatrix& coarse_pattern, bool keep_aggregates = false);
+  /// The overset hierarchy's aggregates, and a hierarchy of the stand-in made with given ones
+  /// (a restarted run: AggregationMultigrid::setup_with_aggregates).
+  std::vector<std::vector<int>> overset_aggregates() const;
+  void set_overset_operator(const CsrMatrix& coarse_pattern, const std::vector<std::vector<int>>& aggregates);
 
   /// Solves A x = b for the non-symmetric overset matrix A (receptor rows, scaled by
   /// OversetCoarseOperator::scale_receptor_rows), by restarted flexible GMRES (Saad 1993)

@@ -231,6 +231,78 @@ TEST(Multigrid, OversetCompositeConvergesLikeItsGrids) {
   EXPECT_LE(it_body, 25);
 }
 
+TEST(Multigrid, KeptAggregatesFollowAMovingBody) {
+  // The overset benchmark's grids with the body moved 0.02 m a step (five background cells
+  // in 20 steps, cells changing type at most steps): a hierarchy set up keeping the last
+  // one's aggregates (setup_keeping_aggregates, chained over all steps) against one matched
+  // afresh each step, on the Dirichlet Laplacian to 1e-8: measured 455 FGMRES iterations in
+  // the 21 steps against 441 (3 % more, kept 20 set-ups running: the flow solver matches afresh
+  // every 16th), at most 2 more in a step. A hierarchy made from the kept aggregates (what a
+  // restarted run does) is the same bit for bit.
+  const StructuredBlock bg_block = testing::overset_benchmark_background();
+  const Polygon circle = Polygon::circle(0.5, {0, 0}, 256);
+  OGridOptions opt;
+  opt.name = "body";
+  opt.wall_patch = "body";
+  opt.farfield_patch = "overset";
+  const CompositeMesh cm = composite_mesh({{bg_block}, {o_grid(circle, 128, 40, 0.005, 1.5, opt).block}});
+  Mesh m = cm.mesh;
+  const OversetAssembler assembler(m, cm.block_component, {{"background", 0}, {"body", 1}});
+  PressureSolverSettings ps;
+  ps.compact_aggregates = false;
+  PressureSolver kept(m, ps), fresh(m, ps);
+  OversetAssembly a = assembler.assemble(m, {{}, {circle}});
+  OversetCoarseOperator S;
+  int changed_steps = 0, worst = -100, sum_kept = 0, sum_fresh = 0;
+  for (int step = 0; step <= 20; ++step) {
+    Eigen::Isometry2d X = Eigen::Isometry2d::Identity();
+    X.translation() = Eigen::Vector2d(0.0, 0.02 * step);
+    move_component(cm.mesh, cm.block_component, 1, X, m);
+    const OversetAssembly next = assembler.assemble(m, {{}, {transformed(circle, X)}}, &a);
+    ASSERT_TRUE(next.orphans.empty());
+    changed_steps += next.type != a.type;
+    a = next;
+    S.build(m, a);
+    S.fill_geometric(m, kOversetLinkFactor);
+    kept.set_overset_operator(S.matrix(), /*keep_aggregates=*/step > 0);
+    fresh.set_overset_operator(S.matrix());
+    const FaceMatrix F = testing::dirichlet_laplacian(m);
+    CsrMatrix Ap = to_csr(m, F), Ao;
+    with_overset_rows(Ap, a, Ao);
+    S.fill(F.off, F.diag, kOversetLinkFactor);
+    S.scale_receptor_rows(Ao);
+    const Colouring colours = greedy_colouring_nonsymmetric(Ao);
+    std::vector<double> b = random_vector(m.n_cells, 7);
+    for (int c = 0; c < m.n_cells; ++c)
+      if (a.type[std::size_t(c)] != CellType::field) b[std::size_t(c)] = 0;
+    std::vector<double> xk(b.size(), 0.0), xf(b.size(), 0.0);
+    const LinearSolveReport rk = kept.solve_nonsymmetric(Ao, &S.matrix(), b, xk, 1e-8, nullptr, &colours);
+    const LinearSolveReport rf = fresh.solve_nonsymmetric(Ao, &S.matrix(), b, xf, 1e-8, nullptr, &colours);
+    EXPECT_TRUE(rk.converged && rf.converged) << "step " << step;
+    worst = std::max(worst, rk.iterations - rf.iterations);
+    sum_kept += rk.iterations;
+    sum_fresh += rf.iterations;
+  }
+  std::printf("kept aggregates over 21 steps (%d with type changes): %d FGMRES iterations against %d matched, "
+              "at most %d more in a step\n", changed_steps, sum_kept, sum_fresh, worst);
+  EXPECT_GE(changed_steps, 10);
+  EXPECT_LE(worst, 2);
+
+  // the kept hierarchy again from its aggregates: the same preconditioner, bit for bit
+  MultigridSettings ms;
+  AggregationMultigrid chained(ms), restored(ms);
+  chained.setup(S.matrix());
+  chained.setup_keeping_aggregates(S.matrix());
+  restored.setup_with_aggregates(S.matrix(), chained.aggregates());
+  EXPECT_EQ(restored.level_sizes(), chained.level_sizes());
+  const auto r = random_vector(S.matrix().n, 3);
+  std::vector<double> z1(r.size()), z2(r.size());
+  chained.apply(r.data(), z1.data());
+  restored.apply(r.data(), z2.data());
+  EXPECT_TRUE(z1 == z2);
+  EXPECT_THROW(restored.setup_with_aggregates(S.matrix(), {std::vector<int>(5, 0)}), std::invalid_argument);
+}
+
 TEST(Multigrid, ResultsDoNotDependOnTheThreadCount) {
   const OGrid g = o_grid(Polygon::square(1.0, {0, 0}), 96, 64, 1e-3, 20.0);
   const Mesh m = assemble_mesh({g.block});
