@@ -521,13 +521,35 @@ OversetAssembly OversetAssembler::assemble(const Mesh& mesh, const std::vector<s
     return bucket_find(k, p);
   };
 
-  // 1. Hole cutting by the walls of the other components.
+  // 1. Hole cutting by the walls of the other components. Points nearer the vertices' mean
+  // than the nearest edge are inside (the disc about it crosses no edge), those farther than
+  // the farthest vertex outside; the winding test decides the rest (a thin ring for a
+  // circle's polygon: its cost had been a third of a moving body's reassembly).
   for (int k = 0; k < nc; ++k)
     for (const auto& poly : walls_W[std::size_t(k)]) {
       Eigen::AlignedBox2d box;
-      for (const auto& x : poly.points) box.extend(x);
-      for (std::size_t c = 0; c < n; ++c)
-        if (cell_component_[c] != k && box.contains(mesh.C[c]) && poly.contains(mesh.C[c])) type[c] = CellType::hole;
+      Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+      for (const auto& x : poly.points) {
+        box.extend(x);
+        centre += x;
+      }
+      centre /= double(std::max<std::size_t>(poly.points.size(), 1));
+      double r_out2 = 0, r_in2 = 0;
+      if (poly.contains(centre)) {
+        r_in2 = std::numeric_limits<double>::infinity();
+        for (int e = 0; e < poly.size(); ++e) {
+          const Eigen::Vector2d a = poly.point(e), ab = poly.point(e + 1) - a;
+          const double t = ab.squaredNorm() > 0 ? std::clamp((centre - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
+          r_in2 = std::min(r_in2, (a + t * ab - centre).squaredNorm());
+        }
+      }
+      for (const auto& x : poly.points) r_out2 = std::max(r_out2, (x - centre).squaredNorm());
+      for (std::size_t c = 0; c < n; ++c) {
+        if (cell_component_[c] == k || !box.contains(mesh.C[c])) continue;
+        const double d2 = (mesh.C[c] - centre).squaredNorm();
+        if (d2 > r_out2) continue;
+        if (d2 < r_in2 || poly.contains(mesh.C[c])) type[c] = CellType::hole;
+      }
     }
 
   // 2. Overlap minimisation, the receiving components in descending priority so that the
