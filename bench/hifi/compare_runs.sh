@@ -9,7 +9,10 @@
 # N repetitions; CASES from: sg (the single O-grid 256 × 129, fixed), rest (overset, spring,
 # from rest), mov (the same started at 0.21 m/s), hv (overset, heaving), sub (spring from rest
 # with sub-iterations); default "sg mov". Prints per case and binary the median, the minimum
-# and every run, in µs per cell-step. Run from the repository root, nothing else running.
+# and every run, in µs per cell-step, and, with sg among the cases, each case's time over the
+# single grid's of the same repetition and binary (median of those ratios: a drift of the
+# machine's speed between repetitions, which moves the medians of the times by 10-30 %,
+# cancels in it). Run from the repository root, nothing else running.
 set -euo pipefail
 if [ $# -lt 3 ]; then
   sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//'
@@ -43,15 +46,22 @@ run_case() {  # binary case -> prints us_per_cell_step
 for i in $(seq "$N"); do
   for c in $CASES; do
     if [ $((i % 2)) = 1 ]; then order=("$A" "$B"); else order=("$B" "$A"); fi
-    for bin in "${order[@]}"; do echo "$c $bin $(run_case "$bin" "$c")"; done
+    for bin in "${order[@]}"; do echo "$c $bin $i $(run_case "$bin" "$c")"; done
   done
 done | python3 -c "
 import collections, statistics, sys
 runs = collections.defaultdict(list)
+rep = {}
 for line in sys.stdin:
-    case, binary, t = line.split()
+    case, binary, i, t = line.split()
     runs[(case, binary)].append(float(t))
+    rep[(case, binary, i)] = float(t)
 for (case, binary), t in sorted(runs.items()):
     print(f'{case} {binary}: median {statistics.median(t):.3f} min {min(t):.3f} us per cell-step;',
           ' '.join(f'{x:.3f}' for x in t))
+for (case, binary), t in sorted(runs.items()):
+    if case == 'sg': continue
+    r = [v / rep[('sg', b, i)] for (c, b, i), v in rep.items() if c == case and b == binary and ('sg', b, i) in rep]
+    if r:
+        print(f'{case} {binary}: x single grid, median {statistics.median(r):.3f} (per repetition', ' '.join(f'{x:.2f}' for x in r) + ')')
 "
