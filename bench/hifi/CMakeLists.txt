@@ -8,3 +8,8 @@ target_compile_definitions(bench_hifi PRIVATE PANTO_SOURCE_DIR="${PROJECT_SOURCE
 add_executable(bench_pressure pressure_bench.cpp)
 target_link_libraries(bench_pressure PRIVATE panto::hifi benchmark::benchmark)
 target_include_directories(bench_pressure PRIVATE ${PROJECT_SOURCE_DIR}/tests/hifi)
+
+# The overset parts of a moving body's step (assembly, stand-in, colouring, hierarchy set-up)
+add_executable(bench_overset_step overset_step_bench.cpp)
+target_link_libraries(bench_overset_step PRIVATE panto::hifi benchmark::benchmark)
+target_include_directories(bench_overset_step PRIVATE ${PROJECT_SOURCE_DIR}/tests/hifi)

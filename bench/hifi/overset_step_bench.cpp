@@ -1,0 +1,153 @@
+// The overset parts of a moving body's step, one at a time, on the grids of the overset
+// benchmark (studies/cylinder_re100_overset: the body's O-grid 128 × 40 over the stretched
+// 200 × 140 background, 33 120 cells), the body moving 0.0043 m a step (the moving spring
+// case's 0.21 m/s at Δt 0.02 s): each iteration is one step of a sequence of 40, so the donor
+// walks, type changes and hierarchy reuse are those of a moving body.
+//   BM_Reassembly            moving the body grid and the overset assembly (hole cutting, donors)
+//   BM_StandInBuild          OversetCoarseOperator::build + fill_geometric (the stand-in's pattern)
+//   BM_Colouring/0           overset_colouring (the mesh's colours repaired at receptors)
+//   BM_Colouring/1           greedy_colouring_nonsymmetric (A + Aᵀ coloured afresh)
+//   BM_HierarchySetup/0      AggregationMultigrid::setup of the stand-in (matching)
+//   BM_HierarchySetup/1      setup_keeping_aggregates, chained from step to step
+// Run with
+//   build/bench/hifi/bench_overset_step --benchmark_repetitions=5 --benchmark_out=bench_overset_step.json --benchmark_out_format=json
+#include <memory>
+#include <vector>
+
+#include <benchmark/benchmark.h>
+
+#include "hifi/face_matrix_solve.h"
+#include "hifi/grid_gen.h"
+#include "hifi/mesh.h"
+#include "hifi/multigrid.h"
+#include "hifi/overset.h"
+#include "hifi/polygon.h"
+#include "test_grids.h"  // tests/hifi: the benchmark's background and the Dirichlet Laplacian
+
+namespace {
+
+using namespace panto::hifi;
+
+constexpr int kSteps = 40;
+constexpr double kStepM = 0.0043;
+
+// The composite, its assembler and, per step of the sequence, the body's pose, assembly,
+// stand-in and overset pressure matrix.
+struct Scene {
+  CompositeMesh reference;
+  Mesh mesh;
+  Polygon wall = Polygon::circle(0.5, {0, 0}, 256);
+  std::unique_ptr<OversetAssembler> assembler;
+  RowPattern rows;
+  std::vector<int> mesh_colour;
+  std::vector<Eigen::Isometry2d> pose;
+  std::vector<OversetAssembly> assembly;
+  std::vector<CsrMatrix> stand_in, matrix;
+
+  Scene() {
+    OGridOptions opt;
+    opt.name = "body";
+    opt.wall_patch = "body";
+    opt.farfield_patch = "overset";
+    reference = composite_mesh({{testing::overset_benchmark_background()}, {o_grid(wall, 128, 40, 0.005, 1.5, opt).block}});
+    mesh = reference.mesh;
+    assembler = std::make_unique<OversetAssembler>(mesh, reference.block_component,
+                                                   std::vector<OversetComponent>{{"background", 0}, {"body", 1}});
+    rows = RowPattern::of(mesh);
+    const Colouring g = greedy_colouring(rows.matrix());
+    mesh_colour.resize(std::size_t(mesh.n_cells));
+    for (int c = 0; c < g.groups(); ++c)
+      for (int q = g.group_start[std::size_t(c)]; q < g.group_start[std::size_t(c) + 1]; ++q)
+        mesh_colour[std::size_t(g.rows[std::size_t(q)])] = c;
+    OversetCoarseOperator S;
+    for (int s = 0; s < kSteps; ++s) {
+      Eigen::Isometry2d X = Eigen::Isometry2d::Identity();
+      X.translation() = Eigen::Vector2d(0, kStepM * s);
+      pose.push_back(X);
+      move_component(reference.mesh, reference.block_component, 1, X, mesh);
+      assembly.push_back(assembler->assemble(mesh, walls(s), s > 0 ? &assembly.back() : nullptr));
+      S.build(mesh, assembly.back());
+      S.fill_geometric(mesh, kOversetLinkFactor);
+      stand_in.push_back(S.matrix());
+      const FaceMatrix F = testing::dirichlet_laplacian(mesh);
+      CsrMatrix M = rows.matrix(), A;
+      M.diag = F.diag;
+      rows.gather(F.off, F.off, M);
+      with_overset_rows(M, assembly.back(), A);
+      matrix.push_back(std::move(A));
+    }
+  }
+  std::vector<std::vector<Polygon>> walls(int s) const { return {{}, {transformed(wall, pose[std::size_t(s)])}}; }
+};
+
+Scene& scene() {
+  static Scene s;
+  return s;
+}
+
+void BM_Reassembly(benchmark::State& state) {
+  Scene& sc = scene();
+  Mesh mesh = sc.reference.mesh;
+  int s = 0;
+  OversetAssembly previous = sc.assembly[0];
+  for (auto _ : state) {
+    s = (s + 1) % kSteps;
+    move_component(sc.reference.mesh, sc.reference.block_component, 1, sc.pose[std::size_t(s)], mesh);
+    OversetAssembly a = sc.assembler->assemble(mesh, sc.walls(s), &previous);
+    benchmark::DoNotOptimize(a.type.data());
+    previous = std::move(a);
+  }
+}
+BENCHMARK(BM_Reassembly)->Unit(benchmark::kMillisecond);
+
+void BM_StandInBuild(benchmark::State& state) {
+  Scene& sc = scene();
+  Mesh mesh = sc.reference.mesh;
+  OversetCoarseOperator S;
+  int s = 0;
+  for (auto _ : state) {
+    s = (s + 1) % kSteps;
+    state.PauseTiming();
+    move_component(sc.reference.mesh, sc.reference.block_component, 1, sc.pose[std::size_t(s)], mesh);
+    state.ResumeTiming();
+    S.build(mesh, sc.assembly[std::size_t(s)]);
+    S.fill_geometric(mesh, kOversetLinkFactor);
+    benchmark::DoNotOptimize(S.matrix().val.data());
+  }
+}
+BENCHMARK(BM_StandInBuild)->Unit(benchmark::kMillisecond);
+
+void BM_Colouring(benchmark::State& state) {
+  Scene& sc = scene();
+  int s = 0, groups = 0;
+  for (auto _ : state) {
+    s = (s + 1) % kSteps;
+    const Colouring g = state.range(0) == 0
+                            ? overset_colouring(sc.matrix[std::size_t(s)], sc.assembly[std::size_t(s)], sc.rows, sc.mesh_colour)
+                            : greedy_colouring_nonsymmetric(sc.matrix[std::size_t(s)]);
+    groups = g.groups();
+  }
+  state.counters["groups"] = groups;
+}
+BENCHMARK(BM_Colouring)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+void BM_HierarchySetup(benchmark::State& state) {
+  Scene& sc = scene();
+  MultigridSettings ms;
+  AggregationMultigrid mg(ms);
+  mg.setup(sc.stand_in[0]);
+  int s = 0;
+  for (auto _ : state) {
+    s = (s + 1) % kSteps;
+    if (state.range(0) == 0)
+      mg.setup(sc.stand_in[std::size_t(s)]);
+    else
+      mg.setup_keeping_aggregates(sc.stand_in[std::size_t(s)]);
+  }
+  state.counters["levels"] = mg.levels();
+}
+BENCHMARK(BM_HierarchySetup)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
