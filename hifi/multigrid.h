@@ -109,8 +109,9 @@ class AggregationMultigrid {
   /// Smooths and forms residuals on the finest level with `A` instead of the set-up matrix
   /// (null: no override): for a non-symmetric operator that differs from the set-up matrix in
   /// a few rows (overset receptors), whose coarse levels still come from the symmetric one.
-  /// The cycle is then not symmetric. With `colours` (greedy_colouring_nonsymmetric of A's
-  /// pattern) the sweeps are multicolour, otherwise sequential lexicographic.
+  /// The cycle is then not symmetric. With `colours` (groups of which no row reads another:
+  /// overset_colouring or greedy_colouring_nonsymmetric of A's pattern) the sweeps are
+  /// multicolour, otherwise sequential lexicographic.
   /// `refresh` false: A and `colours` are those of the last call with refresh, unchanged, and
   /// what the sweeps derive from them is kept.
   void set_fine_operator(const CsrMatrix* A, const Colouring* colours = nullptr, bool refresh = true);

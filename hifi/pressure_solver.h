@@ -85,7 +85,7 @@ class PressureSolver {
   /// on the finest level and takes its coarse levels from `coarse_source`, the stand-in of
   /// set_overset_operator with this matrix's values; null: A, its stand-in and `colours` are
   /// those of the last call (a later PISO corrector of the same step), and the coarse levels
-  /// and the smoother's set-up are kept. `colours` (greedy_colouring_nonsymmetric of A) makes
+  /// and the smoother's set-up are kept. `colours` (overset_colouring of A) makes
   /// the finest sweeps multicolour; without, they are lexicographic.
   ///
   /// With a `border`, m extra unknowns λ join the system: A x + Σ_j λ_j b_j = b and
