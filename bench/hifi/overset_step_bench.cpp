@@ -22,7 +22,7 @@
 #include "hifi/multigrid.h"
 #include "hifi/overset.h"
 #include "hifi/polygon.h"
-#include "test_grids.h"  // tests/hifi: the benchmark's background and the Dirichlet Laplacian
+#include "test_grids.h"  // tests/hifi: the benchmark's grids and the Dirichlet Laplacian
 
 namespace {
 
@@ -36,7 +36,7 @@ constexpr double kStepM = 0.0043;
 struct Scene {
   CompositeMesh reference;
   Mesh mesh;
-  Polygon wall = Polygon::circle(0.5, {0, 0}, 256);
+  Polygon wall = testing::overset_benchmark_wall();
   std::unique_ptr<OversetAssembler> assembler;
   RowPattern rows;
   std::vector<int> mesh_colour;
@@ -45,11 +45,7 @@ struct Scene {
   std::vector<CsrMatrix> stand_in, matrix;
 
   Scene() {
-    OGridOptions opt;
-    opt.name = "body";
-    opt.wall_patch = "body";
-    opt.farfield_patch = "overset";
-    reference = composite_mesh({{testing::overset_benchmark_background()}, {o_grid(wall, 128, 40, 0.005, 1.5, opt).block}});
+    reference = composite_mesh({{testing::overset_benchmark_background()}, {testing::overset_benchmark_body()}});
     mesh = reference.mesh;
     assembler = std::make_unique<OversetAssembler>(mesh, reference.block_component,
                                                    std::vector<OversetComponent>{{"background", 0}, {"body", 1}});

@@ -189,13 +189,8 @@ TEST(Multigrid, OversetCompositeConvergesLikeItsGrids) {
   // overset pressure solve take more iterations than the single grid's (docs/PERFORMANCE.md,
   // "Where the rest goes"); this is the quick place to try what does.
   const StructuredBlock bg_block = testing::overset_benchmark_background();
-  const Polygon circle = Polygon::circle(0.5, {0, 0}, 256);
-  OGridOptions opt;
-  opt.name = "body";
-  opt.wall_patch = "body";
-  opt.farfield_patch = "overset";
-  const StructuredBlock body_block = o_grid(circle, 128, 40, 0.005, 1.5, opt).block;
-  const CompositeMesh cm = composite_mesh({{bg_block}, {body_block}});
+  const Polygon circle = testing::overset_benchmark_wall();
+  const CompositeMesh cm = composite_mesh({{bg_block}, {testing::overset_benchmark_body()}});
   const Mesh& m = cm.mesh;
   const OversetAssembler assembler(m, cm.block_component, {{"background", 0}, {"body", 1}});
   const OversetAssembly a = assembler.assemble(m, {{}, {circle}});
@@ -221,9 +216,7 @@ TEST(Multigrid, OversetCompositeConvergesLikeItsGrids) {
   EXPECT_TRUE(r.converged);
 
   const int it_bg = cg_iterations(assemble_mesh({bg_block}), ps);
-  OGridOptions alone = opt;
-  alone.farfield_patch = "farfield";
-  const int it_body = cg_iterations(assemble_mesh({o_grid(circle, 128, 40, 0.005, 1.5, alone).block}), ps);
+  const int it_body = cg_iterations(assemble_mesh({testing::overset_benchmark_body("farfield")}), ps);
   std::printf("overset composite: %d FGMRES iterations; the background alone %d, the body grid alone %d (CG)\n",
               r.iterations, it_bg, it_body);
   EXPECT_LE(r.iterations, std::max(it_bg, it_body) + 3);
@@ -239,13 +232,9 @@ TEST(Multigrid, KeptAggregatesFollowAMovingBody) {
   // the 21 steps against 441 (3 % more, kept 20 set-ups running: the flow solver matches afresh
   // every 16th), at most 2 more in a step. A hierarchy made from the kept aggregates (what a
   // restarted run does) is the same bit for bit.
-  const StructuredBlock bg_block = testing::overset_benchmark_background();
-  const Polygon circle = Polygon::circle(0.5, {0, 0}, 256);
-  OGridOptions opt;
-  opt.name = "body";
-  opt.wall_patch = "body";
-  opt.farfield_patch = "overset";
-  const CompositeMesh cm = composite_mesh({{bg_block}, {o_grid(circle, 128, 40, 0.005, 1.5, opt).block}});
+  const Polygon circle = testing::overset_benchmark_wall();
+  const CompositeMesh cm =
+      composite_mesh({{testing::overset_benchmark_background()}, {testing::overset_benchmark_body()}});
   Mesh m = cm.mesh;
   const OversetAssembler assembler(m, cm.block_component, {{"background", 0}, {"body", 1}});
   PressureSolverSettings ps;

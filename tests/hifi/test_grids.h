@@ -3,6 +3,7 @@
 
 #include "hifi/grid_gen.h"
 #include "hifi/mesh.h"
+#include "hifi/polygon.h"
 #include "hifi/pressure_solver.h"
 #include "hifi/structured_block.h"
 
@@ -27,6 +28,20 @@ inline StructuredBlock uniform_block(double x0, double x1, double y0, double y1,
 inline StructuredBlock overset_benchmark_background() {
   return cartesian_block(-25, 50, -25, 25, 200, 140, AxisSpacing::clustered(0.0, 0.07),
                          AxisSpacing::clustered(0.0, 0.07));
+}
+
+/// The wall of the overset benchmark's cylinder (D = 1 m) as its grid sees it.
+inline Polygon overset_benchmark_wall() { return Polygon::circle(0.5, {0, 0}, 256); }
+
+/// The overset benchmark's body grid: an O-grid 128 × 40 about overset_benchmark_wall() to
+/// r = 1.5 D (first cell 0.005 m), block "body", its wall patch "body" and its outer side
+/// `outer_patch` ("overset": a component grid; "farfield": the grid alone).
+inline StructuredBlock overset_benchmark_body(const std::string& outer_patch = "overset") {
+  OGridOptions opt;
+  opt.name = "body";
+  opt.wall_patch = "body";
+  opt.farfield_patch = outer_patch;
+  return o_grid(overset_benchmark_wall(), 128, 40, 0.005, 1.5, opt).block;
 }
 
 /// The two-point Laplacian −∇² of a mesh (per unit area integrated over cells) with φ = 0 on
