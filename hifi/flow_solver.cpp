@@ -116,13 +116,9 @@ void FlowSolver::set_overset(const OversetAssembly* a) {
   if (!(S == hierarchy_source_)) {
     const bool renew = changed_type_ > 0 || prev_type_.size() != n || hierarchy_source_.n != int(n) ||
                        (!S.same_pattern(hierarchy_source_) && map_stale(S) > std::max(8L, long(a->stencil_cell.size()) / 5));
-    if (renew && !restart_aggregates_.empty()) {
-      // a restarted run: first the hierarchy the checkpoint's step had, which this one's keeps
-      // aggregates from as the uninterrupted run's did
-      psolver_->set_overset_operator(hierarchy_source_, restart_aggregates_);
-      restart_aggregates_.clear();
-      hierarchy_built_ = true;
-    }
+    // a restarted run: first the hierarchy the checkpoint's step had, which this one's keeps
+    // aggregates from as the uninterrupted run's did
+    if (renew && !restart_aggregates_.empty()) restore_hierarchy();
     if (renew) {
       // The new set-up keeps the aggregates of the hierarchy it replaces (about half the time of
       // a set-up with its matching: AggregationMultigrid::setup_keeping_aggregates), except
@@ -160,6 +156,12 @@ void FlowSolver::set_overset(const OversetAssembly* a) {
   prev_type_ = a->type;
 }
 
+void FlowSolver::restore_hierarchy() {
+  psolver_->set_overset_operator(hierarchy_source_, restart_aggregates_);
+  restart_aggregates_.clear();
+  hierarchy_built_ = true;
+}
+
 long FlowSolver::map_stale(const CsrMatrix& S) {
   const CsrMatrix& H = hierarchy_source_;
   stale_map_.assign(H.col.size(), -1);
@@ -182,14 +184,13 @@ long FlowSolver::map_stale(const CsrMatrix& S) {
 const CsrMatrix& FlowSolver::coarse_values(const CsrMatrix& S) {
   if (!hierarchy_built_) {
     if (!restart_aggregates_.empty()) {
-      psolver_->set_overset_operator(hierarchy_source_, restart_aggregates_);
-      restart_aggregates_.clear();
+      restore_hierarchy();
     } else {
       psolver_->set_overset_operator(hierarchy_source_, hierarchy_keep_aggregates_);
       patched_setups_ = hierarchy_keep_aggregates_ ? patched_setups_ + 1 : 0;
+      hierarchy_built_ = true;
     }
     hierarchy_keep_aggregates_ = false;
-    hierarchy_built_ = true;
     ++hierarchy_setups_;
   }
   if (S.same_pattern(hierarchy_source_)) return S;

@@ -243,6 +243,8 @@ class FlowSolver {
   std::vector<int> stale_pos_;            // work of map_stale
   /// Entries of the present stand-in that hierarchy_source_'s pattern lacks; fills stale_map_.
   long map_stale(const CsrMatrix& S);
+  /// The hierarchy of hierarchy_source_ from restart_aggregates_ (a checkpoint's), which it clears.
+  void restore_hierarchy();
   /// The values for the hierarchy's coarse levels: the present stand-in `S` (its values of
   /// this matrix) on the pattern the hierarchy was set up from, which it sets up first if needed.
   const CsrMatrix& coarse_values(const CsrMatrix& S);

@@ -353,7 +353,7 @@ void AggregationMultigrid::setup_with_aggregates(const CsrMatrix& A, const std::
     const std::vector<int>& agg = aggregates[l];
     int nc = 0;
     for (int a : agg) nc = std::max(nc, a + 1);
-    if (agg.size() != std::size_t(f.A.n) || *std::min_element(agg.begin(), agg.end()) < 0)
+    if (agg.size() != std::size_t(f.A.n) || agg.empty() || *std::min_element(agg.begin(), agg.end()) < 0)
       throw std::invalid_argument("AggregationMultigrid::setup_with_aggregates: level " + std::to_string(l) + " has " +
                                   std::to_string(f.A.n) + " rows and " + std::to_string(agg.size()) + " aggregate indices");
     f.agg = agg;
