@@ -96,7 +96,156 @@ void read_blocks(ConfigSection g, HifiCase& c) {
   if (c.blocks.empty()) g.fail("block", "type = \"blocks\" needs at least one [[grid.block]]");
 }
 
+
+bool has_body(const HifiCase& c, const std::string& name) {
+  return std::any_of(c.bodies.begin(), c.bodies.end(), [&](const BodyGrid& b) { return b.name == name; });
+}
+
+// A table of one body's motion: time_s, y_m and optionally x_m, u_mps, v_mps; or, in the
+// motion.csv of a run that moved several bodies, the columns suffixed with the body's name
+// (y_<body>_m, ...).
+TableMotionConfig read_motion_table(ConfigSection m, const Config& config, const std::string& body) {
+  const std::string file = m.string("file");
+  const auto path = config.resolve_path(file);
+  if (!std::filesystem::is_regular_file(path))
+    m.fail("file", "a CSV file of the motion (time_s, y_m, ...); there is none at " + path.string());
+  const CsvTable t = read_csv(path);
+  auto col = [&](const std::string& q) {  // "y_m" → "y_m" or "y_<body>_m"
+    if (t.has(q)) return q;
+    std::string named = q;
+    named.insert(named.find('_'), "_" + body);
+    return t.has(named) ? named : std::string();
+  };
+  if (!t.has("time_s") || col("y_m").empty())
+    m.fail("file", "a CSV with columns time_s and y_m (or y_" + body + "_m); " + path.string() + " has neither");
+  TableMotionConfig tm;
+  tm.name = body;
+  tm.source = m.key_path("file") + " " + file;
+  tm.time_s = t.column("time_s");
+  const std::size_t n = tm.time_s.size();
+  const std::vector<double> zero(n, 0.0);
+  const auto& x = col("x_m").empty() ? zero : t.column(col("x_m"));
+  const auto& y = t.column(col("y_m"));
+  for (std::size_t i = 0; i < n; ++i) tm.displacement_m.emplace_back(x[i], y[i]);
+  if (!col("v_mps").empty()) {
+    const auto& u = col("u_mps").empty() ? zero : t.column(col("u_mps"));
+    const auto& v = t.column(col("v_mps"));
+    for (std::size_t i = 0; i < n; ++i) tm.velocity_mps.emplace_back(u[i], v[i]);
+  }
+  return tm;
+}
+
+// One body's prescribed motion from a [motion] table or a [[motion.component]] section.
+PrescribedComponentMotion read_prescribed(ConfigSection m, const Config& config, const std::string& type,
+                                          const std::string& body, double dt_s, double end_time_s,
+                                          ConfigSection solver) {
+  using Kind = PrescribedComponentMotion::Kind;
+  PrescribedComponentMotion pc;
+  pc.body = body;
+  if (type == "fixed") return pc;
+  if (type == "harmonic") {
+    pc.kind = Kind::kHarmonic;
+    const auto A = m.numbers("amplitude_m", std::vector<double>{0.0, 0.0});
+    if (A.size() != 2) m.fail("amplitude_m", "expected [A_x, A_y] in m");
+    pc.harmonic.name = body;
+    pc.harmonic.amplitude_m = Eigen::Vector2d(A[0], A[1]);
+    pc.harmonic.frequency_Hz = m.number("frequency_Hz", Range::positive());
+    if (m.has("phase_deg")) {
+      const auto ph = m.numbers("phase_deg");
+      if (ph.size() != 2) m.fail("phase_deg", "expected [phase_x, phase_y] in degrees");
+      pc.harmonic.phase_rad = Eigen::Vector2d(ph[0], ph[1]) * kPi / 180;
+    }
+    pc.harmonic.time_step_s = dt_s;
+  } else if (type == "constant_velocity") {
+    pc.kind = Kind::kConstantVelocity;
+    const auto U = m.numbers("velocity_mps");
+    if (U.size() != 2) m.fail("velocity_mps", "expected [u, v] in m/s");
+    pc.velocity_mps = Eigen::Vector2d(U[0], U[1]);
+  } else {
+    pc.kind = Kind::kTable;
+    pc.table = read_motion_table(m, config, body);
+    pc.table.time_step_s = dt_s;
+    if (end_time_s > pc.table.time_s.back() + 1e-9 * std::max(1.0, end_time_s))
+      solver.fail("end_time_s", "expected at most " + format_value(pc.table.time_s.back()) + " s, where the table of " +
+                                    m.key_path("file") + " ends");
+  }
+  return pc;
+}
+
+MotionCase read_motion(ConfigSection root, const Config& config, const HifiCase& c) {
+  ConfigSection m = root.section("motion");
+  const std::string type = m.string("type", "fixed", {"fixed", "harmonic", "constant_velocity", "table", "prescribed",
+                                                      "spring", "pantograph"});
+  auto start_s = [&] {
+    const double s = m.number("start_s", 0.0, Range::non_negative());
+    if (s >= c.end_time_s) m.fail("start_s", "must be below solver.end_time_s");
+    return s;
+  };
+  if (type == "pantograph") {
+    PantographMotionCase p;
+    p.bodies = m.strings("bodies", std::vector<std::string>{"contact_strip", "pan_head"});
+    if (p.bodies.size() != 2 || p.bodies[0] == p.bodies[1])
+      m.fail("bodies", "expected two different [[grid.component]] names: [contact strip, pan head]");
+    for (const auto& name : p.bodies)
+      if (!has_body(c, name)) m.fail("bodies", "\"" + name + "\" is not the name of a [[grid.component]]");
+    p.start_s = start_s();
+    p.pcs = pcs::PcsCase::from_config(root, config);
+    // one pcs coupling step (substeps Newmark steps) per flow step
+    const double step = p.pcs.time_step_s * p.pcs.substeps;
+    if (std::abs(step - c.flow.dt_s) > 1e-9 * c.flow.dt_s)
+      root.section("run").fail("time_step_s", "expected solver.time_step_s / run.substeps = " +
+                                                  format_value(c.flow.dt_s / p.pcs.substeps) +
+                                                  " s: the pantograph takes one coupling step per flow step");
+    if (std::abs(p.pcs.speed_mps() - c.speed_mps) > 1e-6 * c.speed_mps)
+      root.section("run").fail("speed_kmh", "expected the flow's speed, " + format_value(3.6 * c.speed_mps) + " km/h");
+    p.spans = PantographStructureConfig::from_config(root.section("pantograph_coupling"));
+    p.spans.validate(p.pcs.pantograph);
+    p.coupling = CouplingConfig::from_config(root.section("coupling"));
+    return p;
+  }
+  if (type == "prescribed") {
+    if (m.has("body")) m.fail("body", "with type = \"prescribed\" each body's motion is a [[motion.component]] section");
+    PrescribedMotionCase p;
+    const std::vector<ConfigSection> comps = m.sections("component");
+    if (comps.empty()) m.fail("component", "type = \"prescribed\" needs a [[motion.component]] per moving body");
+    for (ConfigSection s : comps) {
+      const std::string body = s.string("body");
+      if (!has_body(c, body)) s.fail("body", "expected the name of a [[grid.component]]");
+      for (const auto& o : p.components)
+        if (o.body == body) s.fail("body", "another [[motion.component]] moves \"" + body + "\"");
+      const std::string t = s.string("type", "fixed", {"fixed", "harmonic", "constant_velocity", "table"});
+      PrescribedComponentMotion pc = read_prescribed(s, config, t, body, c.flow.dt_s, c.end_time_s, root.section("solver"));
+      if (pc.kind != PrescribedComponentMotion::Kind::kFixed) p.components.push_back(std::move(pc));
+    }
+    return p;
+  }
+  const std::string body = m.string("body", c.bodies.front().name);
+  if (!has_body(c, body)) m.fail("body", "expected the name of a [[grid.component]]");
+  if (type == "fixed") return FixedMotion{};
+  if (type == "spring") {
+    SpringMotionCase sp;
+    sp.body = body;
+    sp.start_s = start_s();
+    ConfigSection st = root.section("structure");
+    sp.added_mass_coefficient = st.number("added_mass_coefficient", 1.0, Range::non_negative());
+    sp.structure = SpringMassDamperConfig::from_config(st, c.flow.dt_s);
+    sp.coupling = CouplingConfig::from_config(root.section("coupling"));
+    return sp;
+  }
+  PrescribedMotionCase p;
+  p.type = type;
+  p.components.push_back(read_prescribed(m, config, type, body, c.flow.dt_s, c.end_time_s, root.section("solver")));
+  return p;
+}
+
 }  // namespace
+
+std::string motion_type(const MotionCase& m) {
+  if (std::holds_alternative<FixedMotion>(m)) return "fixed";
+  if (const auto* p = std::get_if<PrescribedMotionCase>(&m)) return p->type;
+  if (std::holds_alternative<SpringMotionCase>(m)) return "spring";
+  return "pantograph";
+}
 
 HifiCase HifiCase::from_config(ConfigSection root, const Config& config) {
   HifiCase c;
@@ -135,54 +284,6 @@ HifiCase HifiCase::from_config(ConfigSection root, const Config& config) {
   if (c.grid_type == "overset") {
     c.boundaries = {{"overset", FlowBoundary{FlowBoundary::Kind::kOverset, Eigen::Vector2d::Zero(), 0}}};
     for (const auto& b : c.bodies) c.boundaries[b.name] = FlowBoundary{};
-    ConfigSection m = root.section("motion");
-    c.moving_body = m.string("body", c.bodies.front().name);
-    if (std::none_of(c.bodies.begin(), c.bodies.end(), [&](const BodyGrid& b) { return b.name == c.moving_body; }))
-      m.fail("body", "expected the name of a [[grid.component]]");
-    c.motion = m.string("type", "fixed", {"fixed", "harmonic", "constant_velocity", "table", "spring", "pantograph"});
-    if (c.motion == "pantograph") {
-      c.pantograph_bodies = m.strings("bodies", std::vector<std::string>{"contact_strip", "pan_head"});
-      if (c.pantograph_bodies.size() != 2 || c.pantograph_bodies[0] == c.pantograph_bodies[1])
-        m.fail("bodies", "expected two different [[grid.component]] names: [contact strip, pan head]");
-      for (const auto& name : c.pantograph_bodies)
-        if (std::none_of(c.bodies.begin(), c.bodies.end(), [&](const BodyGrid& b) { return b.name == name; }))
-          m.fail("bodies", "\"" + name + "\" is not the name of a [[grid.component]]");
-    }
-    if (c.motion == "pantograph" || c.motion == "spring") c.coupling_start_s = m.number("start_s", 0.0, Range::non_negative());
-    if (c.motion == "harmonic") {
-      const auto A = m.numbers("amplitude_m", std::vector<double>{0.0, 0.0});
-      if (A.size() != 2) m.fail("amplitude_m", "expected [A_x, A_y] in m");
-      c.motion_amplitude_m = Eigen::Vector2d(A[0], A[1]);
-      c.motion_frequency_Hz = m.number("frequency_Hz", Range::positive());
-    }
-    if (c.motion == "constant_velocity") {
-      const auto U = m.numbers("velocity_mps");
-      if (U.size() != 2) m.fail("velocity_mps", "expected [u, v] in m/s");
-      c.motion_velocity_mps = Eigen::Vector2d(U[0], U[1]);
-    }
-    if (c.motion == "table") {
-      // time_s, x_m (optional), y_m, and optionally u_mps, v_mps: the motion.csv of a run fits
-      const std::string file = m.string("file");
-      const auto path = config.resolve_path(file);
-      if (!std::filesystem::is_regular_file(path))
-        m.fail("file", "a CSV file of the motion (time_s, y_m, ...); there is none at " + path.string());
-      const CsvTable t = read_csv(path);
-      TableMotionConfig& tm = c.motion_table;
-      tm.name = c.moving_body;
-      tm.source = "motion.file " + file;
-      tm.time_s = t.column("time_s");
-      const std::size_t n = tm.time_s.size();
-      const std::vector<double> zero(n, 0.0);
-      const auto& x = t.has("x_m") ? t.column("x_m") : zero;
-      const auto& y = t.column("y_m");
-      for (std::size_t i = 0; i < n; ++i) tm.displacement_m.emplace_back(x[i], y[i]);
-      if (t.has("v_mps")) {
-        const auto& u = t.has("u_mps") ? t.column("u_mps") : zero;
-        const auto& v = t.column("v_mps");
-        for (std::size_t i = 0; i < n; ++i) tm.velocity_mps.emplace_back(u[i], v[i]);
-      }
-    }
-
   } else if (c.grid_type == "o_grid") {
     FlowBoundary far;
     far.kind = FlowBoundary::Kind::kFarfield;
@@ -222,12 +323,6 @@ HifiCase HifiCase::from_config(ConfigSection root, const Config& config) {
   c.end_time_s = s.number("end_time_s", 1.0, Range::positive());
   c.spin_up_s = s.number("spin_up_s", 0.0, Range::non_negative());
   if (c.spin_up_s >= c.end_time_s) s.fail("spin_up_s", "must be below end_time_s (statistics need samples)");
-  if (c.motion == "table") {
-    c.motion_table.time_step_s = c.flow.dt_s;
-    if (c.end_time_s > c.motion_table.time_s.back() + 1e-9 * std::max(1.0, c.end_time_s))
-      s.fail("end_time_s", "expected at most " + format_value(c.motion_table.time_s.back()) +
-                               " s, where the table of motion.file ends");
-  }
   c.flow.correctors = int(s.integer("correctors", 2, 1, 20));
   c.flow.outer_correctors = int(s.integer("outer_correctors", 1, 1, 20));
   c.flow.momentum_predictor = s.boolean("momentum_predictor", true);
@@ -259,26 +354,10 @@ HifiCase HifiCase::from_config(ConfigSection root, const Config& config) {
   c.flow.fringe_mass_correction = s.boolean("fringe_mass_correction", true);
   c.max_courant = s.number("max_courant", 50, Range::positive());
   c.threads = int(s.integer("threads", 1, 1, 256));
-  if (c.coupling_start_s >= c.end_time_s) root.section("motion").fail("start_s", "must be below solver.end_time_s");
-  if (c.motion == "pantograph") {
-    c.pcs = pcs::PcsCase::from_config(root, config);
-    // one pcs coupling step (substeps Newmark steps) per flow step
-    const double step = c.pcs->time_step_s * c.pcs->substeps;
-    if (std::abs(step - c.flow.dt_s) > 1e-9 * c.flow.dt_s)
-      root.section("run").fail("time_step_s", "expected solver.time_step_s / run.substeps = " +
-                                                  format_value(c.flow.dt_s / c.pcs->substeps) +
-                                                  " s: the pantograph takes one coupling step per flow step");
-    if (std::abs(c.pcs->speed_mps() - c.speed_mps) > 1e-6 * c.speed_mps)
-      root.section("run").fail("speed_kmh", "expected the flow's speed, " + format_value(3.6 * c.speed_mps) + " km/h");
-    c.pantograph_coupling = PantographStructureConfig::from_config(root.section("pantograph_coupling"));
-    c.pantograph_coupling.validate(c.pcs->pantograph);
-    c.coupling = CouplingConfig::from_config(root.section("coupling"));
-  }
-  if (c.motion == "spring") {
-    ConfigSection st = root.section("structure");
-    c.added_mass_coefficient = st.number("added_mass_coefficient", 1.0, Range::non_negative());
-    c.structure = SpringMassDamperConfig::from_config(st, c.flow.dt_s);
-    c.coupling = CouplingConfig::from_config(root.section("coupling"));
+  if (c.grid_type == "overset") {
+    c.motion = read_motion(root, config, c);
+  } else if (root.has("motion")) {
+    root.section("motion").fail("type", "motion needs grid.type = \"overset\" (the body grids move over a background)");
   }
 
   ConfigSection o = root.section("output");
@@ -287,6 +366,7 @@ HifiCase HifiCase::from_config(ConfigSection root, const Config& config) {
   c.checkpoint_every = int(o.integer("checkpoint_every", 0, 0, 100000000));
   c.keep_checkpoints = int(o.integer("keep_checkpoints", 2, 1, 1000));
   c.restart = o.string("restart", "");
+  if (!c.restart.empty() && c.restart != "latest") c.restart = config.resolve_path(c.restart).string();
   return c;
 }
 

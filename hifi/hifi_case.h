@@ -5,6 +5,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "core/config.h"
@@ -27,6 +28,57 @@ struct BodyGrid {
   double outer_radius_m = 20;
   int priority = 1;                  ///< overset: the higher covers the lower where they overlap (background 0)
 };
+
+/// [motion] type = "fixed": every grid stays where it stands.
+struct FixedMotion {};
+
+/// One component's prescribed motion: a translation given as a function of time.
+struct PrescribedComponentMotion {
+  enum class Kind { kFixed, kHarmonic, kConstantVelocity, kTable };
+  std::string body;                  ///< the [[grid.component]] it moves
+  Kind kind = Kind::kFixed;
+  HarmonicMotionConfig harmonic;     ///< kHarmonic
+  Eigen::Vector2d velocity_mps = Eigen::Vector2d::Zero();  ///< kConstantVelocity
+  TableMotionConfig table;           ///< kTable: the samples of its file
+};
+
+/// [motion] type = "harmonic" | "constant_velocity" | "table" (one body, [motion] body), or
+/// type = "prescribed" with a [[motion.component]] section per body, each on its own motion:
+/// the forced-motion runs of surrogate training. Components not listed stay.
+struct PrescribedMotionCase {
+  std::string type = "prescribed";   ///< the [motion] type it was read from (summary, log)
+  std::vector<PrescribedComponentMotion> components;  ///< the moving ones, in case order
+};
+
+/// [motion] type = "spring": one body on springs and dampers ([structure]), coupled with
+/// sub-iterations ([coupling]); held until start_s, then released from its equilibrium.
+struct SpringMotionCase {
+  std::string body = "body";
+  SpringMassDamperConfig structure;
+  CouplingConfig coupling;
+  double start_s = 0;
+  /// The natural frequency that response.frequency_ratio divides by includes the added mass
+  /// C_a ρ π D²/4 (C_a = 1: f_n in water, as Chang 2010 reports it; 0: in vacuum).
+  double added_mass_coefficient = 1.0;
+};
+
+/// [motion] type = "pantograph": the pcs model of the case's [pantograph], [catenary], [run]
+/// sections moves two body grids, [motion] bodies = [contact strip, pan head], by their
+/// masses' displacements (PantographStructure); [pantograph_coupling] holds the span lengths.
+/// The bodies are held until start_s (the flow's spin-up past the impulsive start); the
+/// pantograph then starts from the mean sectional forces of the second half of that time.
+struct PantographMotionCase {
+  std::vector<std::string> bodies;   ///< the grid components of the strip and the pan head
+  pcs::PcsCase pcs;
+  PantographStructureConfig spans;
+  CouplingConfig coupling;
+  double start_s = 0;
+};
+
+using MotionCase = std::variant<FixedMotion, PrescribedMotionCase, SpringMotionCase, PantographMotionCase>;
+
+/// The [motion] type a case's motion came from ("fixed", "harmonic", ..., "prescribed").
+std::string motion_type(const MotionCase& m);
 
 struct HifiCase {
   std::string name = "hifi";
@@ -51,31 +103,8 @@ struct HifiCase {
   /// The body grids (grid.type o_grid or overset): one named "body" from the [grid] keys, or
   /// with grid.type = overset any number from [[grid.component]] sections.
   std::vector<BodyGrid> bodies;
-  // motion of one body grid (overset only): fixed, harmonic, constant_velocity or table
-  // (prescribed), spring or
-  // pantograph (coupled)
-  std::string moving_body = "body";  ///< [motion] body: the component it moves (the others stay)
-  std::string motion = "fixed";
-  Eigen::Vector2d motion_amplitude_m = Eigen::Vector2d::Zero();  ///< harmonic: A_x, A_y
-  double motion_frequency_Hz = 1.0;                              ///< harmonic
-  TableMotionConfig motion_table;  ///< table: the samples of [motion] file
-  Eigen::Vector2d motion_velocity_mps = Eigen::Vector2d::Zero();  ///< constant_velocity: U
-  // spring: [structure] and [coupling] (hifi/coupling.h)
-  SpringMassDamperConfig structure;
-  CouplingConfig coupling;
-  // pantograph: the pcs model of the case's [pantograph], [catenary], [run] sections moves two
-  // body grids, [motion] bodies = [contact strip, pan head], by their masses' displacements
-  // (PantographStructure); [pantograph_coupling] holds the span lengths.
-  std::optional<pcs::PcsCase> pcs;
-  PantographStructureConfig pantograph_coupling;
-  std::vector<std::string> pantograph_bodies;  ///< the grid components of the strip and the pan head
-  /// [motion] start_s (pantograph, spring): the bodies are held until then, the flow's spin-up
-  /// past the impulsive start. The pantograph then starts from the mean sectional forces of the
-  /// second half of that time; the spring from rest at its equilibrium.
-  double coupling_start_s = 0;
-  /// The natural frequency that response.frequency_ratio divides by includes the added mass
-  /// C_a ρ π D²/4 (C_a = 1: f_n in water, as Chang 2010 reports it; 0: in vacuum).
-  double added_mass_coefficient = 1.0;
+  /// How the body grids move (overset only): one of the kinds below, each its own struct.
+  MotionCase motion = FixedMotion{};
   // solver
   FlowSettings flow;
   double end_time_s = 1.0;
@@ -87,10 +116,13 @@ struct HifiCase {
   int snapshots_every = 0;           ///< steps between POD snapshots (0: none)
   int checkpoint_every = 0;          ///< steps between checkpoints (0: only the last)
   int keep_checkpoints = 2;
-  std::string restart;               ///< "" or a checkpoint file to continue from ("latest": newest in RUN)
+  std::string restart;               ///< "" or a checkpoint file to continue from (resolved; "latest": newest in RUN)
 
   double reynolds_number() const { return speed_mps * reference_length_m / nu_m2ps; }
   int steps() const { return int(std::lround(end_time_s / flow.dt_s)); }
+  /// The motion's kind, or nullptr: `c.motion_as<SpringMotionCase>()`.
+  template <class M>
+  const M* motion_as() const { return std::get_if<M>(&motion); }
   static HifiCase from_config(ConfigSection root, const Config& config);
 };
 
