@@ -365,6 +365,25 @@ HifiCase HifiCase::from_config(ConfigSection root, const Config& config) {
   c.snapshots_every = int(o.integer("snapshots_every", 0, 0, 100000000));
   c.checkpoint_every = int(o.integer("checkpoint_every", 0, 0, 100000000));
   c.keep_checkpoints = int(o.integer("keep_checkpoints", 2, 1, 1000));
+  c.sampled_every = int(o.integer("sampled_every", 0, 0, 100000000));
+  {
+    // default window: the bodies' bounding box, one reference length upstream, above and below,
+    // four downstream (the near wake)
+    Eigen::AlignedBox2d box;
+    for (const auto& b : c.bodies)
+      for (const auto& p : b.polygon.points) box.extend(p);
+    if (box.isEmpty()) box.extend(Eigen::Vector2d::Zero());
+    const double L = c.reference_length_m;
+    const std::vector<double> dflt = {box.min().x() - L, box.max().x() + 4 * L, box.min().y() - L, box.max().y() + L};
+    const auto w = o.numbers("sampled_window_m", dflt);
+    if (w.size() != 4 || !(w[1] > w[0]) || !(w[3] > w[2]))
+      o.fail("sampled_window_m", "expected [x0, x1, y0, y1] in m with x1 > x0 and y1 > y0");
+    c.sampled_window_m = {w[0], w[1], w[2], w[3]};
+    const auto n = o.numbers("sampled_points", std::vector<double>{400, 200}, Range::between(2, 100000));
+    if (n.size() != 2 || n[0] != std::floor(n[0]) || n[1] != std::floor(n[1]))
+      o.fail("sampled_points", "expected [nx, ny]: two whole numbers of raster points");
+    c.sampled_points = {int(n[0]), int(n[1])};
+  }
   c.restart = o.string("restart", "");
   if (!c.restart.empty() && c.restart != "latest") c.restart = config.resolve_path(c.restart).string();
   return c;

@@ -2,6 +2,7 @@
 // case file: the body and its O-grid, the free stream and turbulence, the solver, output.
 #pragma once
 
+#include <array>
 #include <map>
 #include <optional>
 #include <string>
@@ -115,6 +116,11 @@ struct HifiCase {
   int fields_every = 0;              ///< steps between ParaView fields (0: only the last)
   int snapshots_every = 0;           ///< steps between POD snapshots (0: none)
   int checkpoint_every = 0;          ///< steps between checkpoints (0: only the last)
+  /// Composite sampled fields (RUN/sampled/*.vti): the flow resampled from the grid the overset
+  /// priority gives onto a fixed raster in the train frame, every `sampled_every` steps (0: none).
+  int sampled_every = 0;
+  std::array<double, 4> sampled_window_m{};  ///< x0, x1, y0, y1 (default: around the bodies)
+  std::array<int, 2> sampled_points{400, 200};  ///< raster points along x and y
   int keep_checkpoints = 2;
   std::string restart;               ///< "" or a checkpoint file to continue from (resolved; "latest": newest in RUN)
 
