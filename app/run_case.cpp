@@ -118,12 +118,13 @@ std::string pcs_table(const Json& j) {
   row("longest loss (ms)", "longest_loss_ms");
   const auto& en = j["en50367"];
   const double target = en["target_mean_N"].get<double>();
-  s << "  EN 50367: mean " << fmt(r["mean_N"].get<double>()) << " N vs target " << fmt(target)
+  s << "  EN 50367 (0-" << fmt(f["lowpass_Hz"].get<double>(), 0) << " Hz force): mean "
+    << fmt(f["mean_N"].get<double>()) << " N vs target " << fmt(target)
     << " N " << pass_fail(en["mean_ok"].get<bool>()) << "; sigma < 0.3 Fm "
     << pass_fail(en["std_ok"].get<bool>()) << "; Fmax < 350 N " << pass_fail(en["max_ok"].get<bool>())
     << "; amplitude " << fmt(j["contact_point"]["amplitude_mm"].get<double>()) << " mm < 80 mm "
     << pass_fail(en["amplitude_ok"].get<bool>()) << " => " << (en["pass"].get<bool>() ? "PASS" : "FAIL")
-    << "\n";
+    << " (raw force: " << (en["raw"]["pass"].get<bool>() ? "PASS" : "FAIL") << ")\n";
   s << "  dominant frequency: contact force " << fmt(j["frequencies"]["contact_force_Hz"].get<double>(), 3)
     << " Hz, contact point " << fmt(j["frequencies"]["contact_point_Hz"].get<double>(), 3) << " Hz\n";
   return s.str();

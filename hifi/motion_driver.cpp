@@ -7,6 +7,7 @@
 #include "core/signal.h"
 #include "core/units.h"
 #include "hifi/binary_io.h"
+#include "pcs/contact_summary.h"
 
 namespace panto::hifi {
 
@@ -277,9 +278,12 @@ class PantographDriver final : public MotionDriver {
     const double gap = m[0].displacement_m.y() - m[1].displacement_m.y();
     const double Ls = m_.spans.contact_strip_span_m * s.forces[0].y();
     const double Lh = m_.spans.pan_head_span_m * s.forces[1].y();
-    rec.series("pantograph").row({fs.flow().time_s(), ps.contact_force_N(), ps.in_contact() ? 1.0 : 0.0, ps.position_m(),
-                                  ps.wire_height_m(), m[0].displacement_m.y(), m[1].displacement_m.y(), gap, Ls, Lh,
-                                  pose.lower_arm_angle_rad, pose.upper_frame_angle_rad});
+    std::vector<double> row{fs.flow().time_s(), ps.contact_force_N(), ps.in_contact() ? 1.0 : 0.0, ps.position_m(),
+                            ps.wire_height_m(), m[0].displacement_m.y(), m[1].displacement_m.y(), gap, Ls, Lh,
+                            pose.lower_arm_angle_rad, pose.upper_frame_angle_rad, ps.q()(m_.pcs.pantograph.top())};
+    for (int i = 0; i < m_.pcs.pantograph.dof(); ++i)
+      for (double v : {ps.q()(i), ps.v()(i), ps.a()(i), ps.aero_N()(i)}) row.push_back(v);
+    rec.series("pantograph").row(row);
     return s;
   }
   void save(std::ostream& o) const override {
@@ -314,21 +318,12 @@ class PantographDriver final : public MotionDriver {
     const std::vector<double> force = p.column_from("contact_force_N", t0), gap = p.column_from("gap_m", t0),
                               strip_lift = p.column_from("lift_" + moving_[0] + "_N", t0),
                               head_lift = p.column_from("lift_" + moving_[1] + "_N", t0),
-                              strip_y = p.column_from("y_" + moving_[0] + "_m", t0),
-                              contact = p.column_from("in_contact", t0);
+                              strip_y = p.column_from("y_" + moving_[0] + "_m", t0);
     if (force.size() > 16) {
-      long loss = 0;
-      for (double v : contact) loss += v > 0.5 ? 0 : 1;
       const double fs = 1.0 / c_.flow.dt_s, f_lo = 2.0 / (double(force.size()) / fs);
       auto minmax = [](const std::vector<double>& v) { return std::minmax_element(v.begin(), v.end()); };
       j["pantograph"] = {{"samples", force.size()},
                          {"coupling_start_s", m_.start_s},
-                         {"contact_force_mean_N", mean(force)},
-                         {"contact_force_std_N", std_dev(force)},
-                         {"contact_force_min_N", *minmax(force).first},
-                         {"contact_force_max_N", *minmax(force).second},
-                         {"loss_of_contact_fraction", double(loss) / double(force.size())},
-                         {"contact_force_frequency_Hz", dominant_frequency_Hz(force, fs, f_lo, 0.5 * fs)},
                          {"strip_lift_mean_N", mean(strip_lift)},
                          {"strip_lift_std_N", std_dev(strip_lift)},
                          {"strip_lift_frequency_Hz", dominant_frequency_Hz(strip_lift, fs, f_lo, 0.5 * fs)},
@@ -345,6 +340,25 @@ class PantographDriver final : public MotionDriver {
         j["pantograph"]["lower_arm_lift_at_rest_N"] = f(0);
         j["pantograph"]["upper_frame_lift_at_rest_N"] = f(1);
       }
+      // the contact schema every pantograph run writes (pcs/contact_summary.h), over the same
+      // window; the low-pass filter runs over the whole coupled record
+      const CsvTable& all = p.table();
+      pcs::ContactRecord cr;
+      cr.dt_s = c_.flow.dt_s;
+      cr.time_s = p.column_from("time_s", t0);
+      cr.contact_force_N = force;
+      const std::vector<double> filtered = lowpass_zero_phase(all.column("contact_force_N"), fs, m_.pcs.lowpass_Hz);
+      cr.contact_force_filtered_N.assign(filtered.end() - long(force.size()), filtered.end());
+      cr.contact_point_height_m = p.column_from("contact_point_height_m", t0);
+      cr.mass_names = m_.pcs.pantograph.names;
+      for (const auto& name : cr.mass_names) {
+        cr.x_m.push_back(p.column_from("x_" + name + "_m", t0));
+        cr.a_mps2.push_back(p.column_from("a_" + name + "_mps2", t0));
+        cr.aero_N.push_back(p.column_from("aero_" + name + "_N", t0));
+      }
+      for (double a : p.column_from("lower_arm_angle_rad", t0)) cr.lower_arm_angle_deg.push_back(a * 180 / kPi);
+      pcs::contact_statistics(cr, pcs::ContactSettings::of(m_.pcs, structure_ ? structure_->simulator().uplift_N() : 0.0))
+          .write_json(j);
     }
     const Json r = response_of(c_, rec);
     if (!r.is_null()) j["response"] = r;
@@ -369,12 +383,22 @@ class PantographDriver final : public MotionDriver {
   }
   void open_pantograph_series(Recorder& rec) {
     rec.open("pantograph",
-             {"time_s", "contact_force_N", "in_contact", "position_m", "wire_height_m", "y_" + moving_[0] + "_m",
-              "y_" + moving_[1] + "_m", "gap_m", "lift_" + moving_[0] + "_N", "lift_" + moving_[1] + "_N",
-              "lower_arm_angle_rad", "upper_frame_angle_rad"},
+             pantograph_columns(),
              {{"y", "displacement of the grid from where it stood when the coupling started, m"},
               {"gap", "y of the contact strip minus y of the pan head: the strip-pan-head spring's stretch, m"},
-              {"lift", "sectional lift times the span length (pantograph_coupling), N"}});
+              {"lift", "sectional lift times the span length (pantograph_coupling), N"},
+              {"x, v, a, aero", "each lumped mass's displacement from the working position, velocity, acceleration "
+                                "and aerodynamic load (the pcs model's state, as in a pcs run's pcs.csv)"}});
+  }
+  std::vector<std::string> pantograph_columns() const {
+    std::vector<std::string> cols{"time_s", "contact_force_N", "in_contact", "position_m", "wire_height_m",
+                                  "y_" + moving_[0] + "_m", "y_" + moving_[1] + "_m", "gap_m", "lift_" + moving_[0] + "_N",
+                                  "lift_" + moving_[1] + "_N", "lower_arm_angle_rad", "upper_frame_angle_rad",
+                                  "contact_point_height_m"};
+    for (const auto& name : m_.pcs.pantograph.names)
+      for (const auto& q : {"x_" + name + "_m", "v_" + name + "_mps", "a_" + name + "_mps2", "aero_" + name + "_N"})
+        cols.push_back(q);
+    return cols;
   }
 
   const HifiCase& c_;

@@ -70,13 +70,14 @@ Recorder::Recorder(fs::path run_dir, long step0, double time0_s, double dt_s)
 
 TimeSeries& Recorder::open(const std::string& name, const std::vector<std::string>& columns,
                            const std::vector<std::pair<std::string, std::string>>& metadata) {
-  const fs::path path = dir_ / "timeseries" / (name + ".csv");
+  fs::path path = dir_ / "timeseries" / name;
+  path += ".csv";
   // Read before the writer opens (and truncates) the file: the rows up to the checkpoint.
   CsvTable earlier;
   if (step0_ > 0 && fs::exists(path)) {
     const CsvTable t = read_csv(path);
     if (t.names != columns)
-      throw InputError("output.restart", "\"" + path.string() + "\"",
+      throw InputError("output.restart", std::string(1, '"').append(path.string()).append(1, '"'),
                        "a time series with the columns this case writes (this one has other columns: a run of another case?)");
     earlier.names = t.names;
     earlier.columns.assign(t.names.size(), {});

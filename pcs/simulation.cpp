@@ -165,35 +165,23 @@ PcsResult run_pcs(const PcsCase& c, AeroLoad& aero,
     r.upper_frame_angle_deg.push_back(pose.beta_rad * 180 / kPi);
   }
 
-  const double fs = 1.0 / dt;
   {
-    const std::vector<double> filtered = lowpass_zero_phase(fc_all, fs, c.lowpass_Hz);
+    const std::vector<double> filtered = lowpass_zero_phase(fc_all, 1.0 / dt, c.lowpass_Hz);
     r.contact_force_filtered_N.assign(filtered.end() - long(r.time_s.size()), filtered.end());
   }
-  r.raw = force_statistics(r.contact_force_N, dt);
-  r.filtered = force_statistics(r.contact_force_filtered_N, dt);
-  const auto [lo, hi] = std::minmax_element(r.contact_point_height_m.begin(), r.contact_point_height_m.end());
-  r.uplift_max_mm = 1000 * *hi;
-  r.peak_to_peak_mm = 1000 * (*hi - *lo);
-  r.amplitude_mm = 0.5 * r.peak_to_peak_mm;
-  r.en = en50367_check(r.raw, c.speed_kmh, r.amplitude_mm);
-
-  // Spectra on a decimated copy (≥ 10 samples per period of the band's top frequency).
-  auto decimated = [&](const std::vector<double>& x, double f_top, double& fs_out) {
-    const int stride = std::max(1, int(std::floor(fs / (10 * f_top))));
-    fs_out = fs / stride;
-    std::vector<double> y = stride > 1 ? lowpass_zero_phase(x, fs, std::min(f_top * 2, 0.4 * fs)) : x;
-    std::vector<double> out;
-    for (std::size_t i = 0; i < y.size(); i += std::size_t(stride)) out.push_back(y[i]);
-    return out;
-  };
-  double fs_d = fs;
-  auto fc_d = decimated(r.contact_force_N, c.force_band_Hz[1], fs_d);
-  r.f_contact_force_Hz = dominant_frequency_Hz(fc_d, fs_d, c.force_band_Hz[0], c.force_band_Hz[1]);
-  auto y_d = decimated(r.contact_point_height_m, c.contact_point_band_Hz[1], fs_d);
-  r.f_contact_point_Hz = dominant_frequency_Hz(y_d, fs_d, c.contact_point_band_Hz[0], c.contact_point_band_Hz[1]);
-  r.f_lower_arm_Hz = dominant_frequency_Hz(r.lower_arm_angle_deg, fs / r.kinematics_stride,
-                                           c.lower_arm_band_Hz[0], c.lower_arm_band_Hz[1]);
+  ContactRecord rec;
+  rec.dt_s = dt;
+  rec.time_s = r.time_s;
+  rec.contact_force_N = r.contact_force_N;
+  rec.contact_force_filtered_N = r.contact_force_filtered_N;
+  rec.contact_point_height_m = r.contact_point_height_m;
+  rec.mass_names = c.pantograph.names;
+  rec.x_m = r.x_m;
+  rec.a_mps2 = r.a_mps2;
+  rec.aero_N = r.aero_N;
+  rec.lower_arm_angle_deg = r.lower_arm_angle_deg;
+  rec.kinematics_stride = r.kinematics_stride;
+  static_cast<ContactStatistics&>(r) = contact_statistics(rec, ContactSettings::of(c, sim.uplift_N()));
 
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return r;
@@ -203,21 +191,7 @@ Json PcsResult::summary(const PcsCase& c) const {
   Json j;
   j["kind"] = "pcs";
   j["case"] = c.name;
-  j["contact_force"] = raw.to_json();
-  j["contact_force_filtered"] = filtered.to_json();
-  j["contact_force_filtered"]["lowpass_Hz"] = c.lowpass_Hz;
-  j["uplift"] = {{"max_mm", uplift_max_mm}, {"static_uplift_N", uplift_N}};
-  j["contact_point"] = {{"amplitude_mm", amplitude_mm}, {"peak_to_peak_mm", peak_to_peak_mm}};
-  j["en50367"] = en.to_json();
-  j["frequencies"] = {{"contact_force_Hz", f_contact_force_Hz},
-                      {"contact_point_Hz", f_contact_point_Hz},
-                      {"lower_arm_angle_Hz", f_lower_arm_Hz}};
-  Json acc = Json::object();
-  for (std::size_t i = 0; i < mass_names.size(); ++i) {
-    const auto [lo, hi] = std::minmax_element(a_mps2[i].begin(), a_mps2[i].end());
-    acc[mass_names[i]] = {{"max_mps2", *hi}, {"min_mps2", *lo}};
-  }
-  j["accelerations"] = acc;
+  write_json(j);
   j["kinematics"] = {{"max_residual", kinematics_max_residual},
                      {"lower_arm_angle_mean_deg", mean(lower_arm_angle_deg)},
                      {"upper_frame_angle_mean_deg", mean(upper_frame_angle_deg)}};

@@ -11,6 +11,7 @@
 
 #include "core/json.h"
 #include "pcs/aero_load.h"
+#include "pcs/contact_summary.h"
 #include "pcs/pcs_case.h"
 #include "pcs/statistics.h"
 
@@ -55,8 +56,9 @@ class PcsSimulator {
   Eigen::VectorXd f_aero_, f_;
 };
 
-/// Everything a run produced: full-rate histories over the evaluation window and summaries.
-struct PcsResult {
+/// Everything a run produced: full-rate histories over the evaluation window and their
+/// statistics (the shared contact schema, pcs/contact_summary.h).
+struct PcsResult : ContactStatistics {
   double dt_s = 0;  ///< sample step of the histories (one coupling step)
   std::vector<double> time_s, contact_force_N, contact_force_filtered_N, stiffness_N_per_m,
       wire_height_m, contact_point_height_m, in_contact;
@@ -64,17 +66,11 @@ struct PcsResult {
   std::vector<double> lower_arm_angle_deg, upper_frame_angle_deg;  ///< every kinematics_stride-th sample
   int kinematics_stride = 1;
   double kinematics_max_residual = 0;
-  ForceStatistics raw, filtered;
-  En50367Check en;
-  double uplift_N = 0;
-  double uplift_max_mm = 0, amplitude_mm = 0, peak_to_peak_mm = 0;
-  double f_contact_force_Hz = 0, f_contact_point_Hz = 0, f_lower_arm_Hz = 0;
   double wall_s = 0;
   long steps = 0;
   /// Empty on success; otherwise why the run stopped early (the histories end there and the
   /// statistics are not computed).
   std::string failure;
-  std::vector<std::string> mass_names;
 
   /// summary.json body (stable keys of DESIGN.md, plus case-specific ones).
   Json summary(const PcsCase& c) const;

@@ -208,7 +208,7 @@ TEST(RunHifi, PantographDrivesTheStripAndPanHeadGrids) {
   ASSERT_EQ(j["status"], "ok");
   const Json& p = j["pantograph"];
   ASSERT_GT(p["samples"].get<int>(), 16);
-  EXPECT_EQ(p["loss_of_contact_fraction"].get<double>(), 0.0);
+  EXPECT_EQ(j["contact_force"]["loss_of_contact_percent"].get<double>(), 0.0);
   const CsvTable m = read_csv(dir / "timeseries" / "motion.csv");
   const CsvTable pc = read_csv(dir / "timeseries" / "pantograph.csv");
   ASSERT_EQ(m.rows(), pc.rows());
@@ -233,7 +233,7 @@ TEST(RunHifi, PantographDrivesTheStripAndPanHeadGrids) {
   const double coupled = p["strip_lift_mean_N"].get<double>() + p["pan_head_lift_mean_N"].get<double>();
   const double target = 0.00097 * 3.6 * 3.6 + 70;  // EN 50367 at the run's 3.6 km/h
   EXPECT_GT(std::abs(coupled - hold), 5.0);         // the lift did change
-  EXPECT_NEAR(p["contact_force_mean_N"].get<double>(), target + (coupled - hold), 3.0);
+  EXPECT_NEAR(j["contact_force"]["mean_N"].get<double>(), target + (coupled - hold), 3.0);
 }
 
 TEST(RunHifi, BadPantographInputNamesTheField) {

@@ -396,8 +396,8 @@ TEST(Studies, PanHeadCoupledShortForm) {
   ASSERT_EQ(j["status"], "ok");
   const Json& p = j["pantograph"];
   EXPECT_EQ(p["samples"].get<int>(), 26);
-  EXPECT_EQ(p["loss_of_contact_fraction"].get<double>(), 0.0);
-  EXPECT_NEAR(p["contact_force_mean_N"].get<double>(), 0.00097 * 450 * 450 + 70, 30.0);
+  EXPECT_EQ(j["contact_force"]["loss_of_contact_percent"].get<double>(), 0.0);
+  EXPECT_NEAR(j["contact_force"]["mean_N"].get<double>(), 0.00097 * 450 * 450 + 70, 30.0);
   EXPECT_GT(p["strip_displacement_std_m"].get<double>(), 0.0);
   EXPECT_EQ(read_csv(dir / "timeseries" / "pantograph.csv").rows(), 30u);
   // the frame's quasi-steady lift is in: the lower arm lifted, the upper frame pushed down
