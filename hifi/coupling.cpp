@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "core/error.h"
-#include "hifi/binary_io.h"
+#include "core/binary_io.h"
 #include "core/units.h"
 
 namespace panto::hifi {

@@ -7,7 +7,7 @@
 #include <type_traits>
 
 #include "core/error.h"
-#include "hifi/binary_io.h"
+#include "core/binary_io.h"
 
 namespace panto::hifi {
 

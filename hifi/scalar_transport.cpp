@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "hifi/binary_io.h"
+#include "core/binary_io.h"
 
 namespace panto::hifi {
 

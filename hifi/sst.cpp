@@ -4,7 +4,7 @@
 #include <cmath>
 #include <set>
 
-#include "hifi/binary_io.h"
+#include "core/binary_io.h"
 #include "hifi/csr_matrix.h"
 
 namespace panto::hifi {

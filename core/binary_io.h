@@ -1,4 +1,5 @@
 // Binary state for checkpoints: raw doubles (and ints) with a size prefix, read back exactly.
+// In core so that every layer's state (the pcs simulator's, the flow solver's) writes alike.
 #pragma once
 
 #include <cstdint>
@@ -10,7 +11,7 @@
 
 #include <Eigen/Dense>
 
-namespace panto::hifi::binary {
+namespace panto::binary {
 
 inline void write(std::ostream& o, double v) { o.write(reinterpret_cast<const char*>(&v), sizeof v); }
 inline void write(std::ostream& o, std::int64_t v) { o.write(reinterpret_cast<const char*>(&v), sizeof v); }
@@ -28,6 +29,10 @@ inline void write(std::ostream& o, const std::vector<Eigen::Vector2d>& v) {
 inline void write(std::ostream& o, const std::vector<int>& v) {
   write(o, std::int64_t(v.size()));
   o.write(reinterpret_cast<const char*>(v.data()), std::streamsize(v.size() * sizeof(int)));
+}
+inline void write(std::ostream& o, const Eigen::VectorXd& v) {
+  write(o, std::int64_t(v.size()));
+  o.write(reinterpret_cast<const char*>(v.data()), std::streamsize(v.size()) * std::streamsize(sizeof(double)));
 }
 inline void read(std::istream& i, double& v) {
   if (!i.read(reinterpret_cast<char*>(&v), sizeof v)) throw std::runtime_error("checkpoint truncated");
@@ -64,4 +69,16 @@ inline void read(std::istream& i, std::vector<Eigen::Vector2d>& v, std::size_t e
   }
 }
 
-}  // namespace panto::hifi::binary
+/// `v` is resized to `expected`; a record of another size is refused before anything is read.
+inline void read(std::istream& i, Eigen::VectorXd& v, Eigen::Index expected) {
+  std::int64_t n = 0;
+  read(i, n);
+  if (n != std::int64_t(expected))
+    throw std::runtime_error("checkpoint holds a vector of " + std::to_string(n) + " values where " +
+                             std::to_string(expected) + " were expected: it belongs to another model");
+  v.resize(expected);
+  if (!i.read(reinterpret_cast<char*>(v.data()), std::streamsize(expected) * std::streamsize(sizeof(double))))
+    throw std::runtime_error("checkpoint truncated");
+}
+
+}  // namespace panto::binary
