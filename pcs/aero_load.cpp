@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/binary_io.h"
 #include "core/error.h"
 
 namespace panto::pcs {
@@ -15,6 +16,10 @@ std::string ConstantAero::describe() const {
   s << "] N";
   return s.str();
 }
+
+void SettableAero::save(std::ostream& o) const { binary::write(o, f_); }
+
+void SettableAero::load(std::istream& i) { binary::read(i, f_, f_.size()); }
 
 TableAero::TableAero(const CsvTable& table, const std::string& time_column,
                      const std::vector<std::string>& columns, double scale, double time_offset_s,
@@ -42,7 +47,7 @@ double TableAero::map_time(double t) const {
 }
 
 void TableAero::forces(double t_s, const Eigen::VectorXd&, const Eigen::VectorXd&,
-                       Eigen::VectorXd& out) {
+                       Eigen::VectorXd& out) const {
   const double t = map_time(t_s);
   // Walk from the last interval (calls come in time order), fall back to bisection.
   if (hint_ + 1 >= time_.size() || time_[hint_] > t) hint_ = 0;
@@ -61,7 +66,7 @@ void TableAero::forces(double t_s, const Eigen::VectorXd&, const Eigen::VectorXd
                        : scale_ * ((1 - w) * values_[i][hint_] + w * values_[i][hint_ + 1]);
 }
 
-Eigen::VectorXd TableAero::mean_forces(double t0, double t1, int dof) {
+Eigen::VectorXd TableAero::mean_forces(double t0, double t1, int dof) const {
   Eigen::VectorXd sum = Eigen::VectorXd::Zero(dof), f(dof);
   const int n = 4000;
   Eigen::VectorXd dummy = Eigen::VectorXd::Zero(dof);
@@ -98,16 +103,22 @@ double FrameAero::lift(int k, double vy) const {
                                 -speed_, -vy);
 }
 
-void FrameAero::forces(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v, Eigen::VectorXd& out) {
+void FrameAero::forces(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v, Eigen::VectorXd& out) const {
   inner_.forces(t, q, v, out);
   for (int k = 0; k < 2; ++k) out(index_[k]) += lift(k, v(index_[k]));
 }
 
-Eigen::VectorXd FrameAero::mean_forces(double t0, double t1, int dof) {
+Eigen::VectorXd FrameAero::mean_forces(double t0, double t1, int dof) const {
   Eigen::VectorXd f = inner_.mean_forces(t0, t1, dof);
   for (int k = 0; k < 2; ++k) f(index_[k]) += lift(k, 0.0);
   return f;
 }
+
+void FrameAero::commit(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v) { inner_.commit(t, q, v); }
+
+void FrameAero::save(std::ostream& o) const { inner_.save(o); }
+
+void FrameAero::load(std::istream& i) { inner_.load(i); }
 
 Eigen::Vector2d FrameAero::lifts_at_rest_N() const { return {lift(0, 0.0), lift(1, 0.0)}; }
 

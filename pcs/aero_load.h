@@ -4,7 +4,9 @@
 #pragma once
 
 #include <filesystem>
+#include <istream>
 #include <memory>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -15,6 +17,17 @@
 
 namespace panto::pcs {
 
+/// The contract between a load model and the time integrator that calls it (PcsSimulator;
+/// through it the coupling loop of hifi/coupling.h):
+///  - `forces` and `mean_forces` are evaluations. They may be called any number of times per
+///    step — every coupling sub-iteration solves the step again — and leave the model as it
+///    was (const; a cache such as TableAero's search hint is not state).
+///  - `commit` is called exactly once per accepted step, after it, with the time and the
+///    structural state at its end. A model with a history (the lags of an ARX surrogate) moves
+///    it there and nowhere else, so a rejected trial leaves no trace; trials never commit.
+///  - `save` / `load` write and read what `commit` moves, so that a model built from the same
+///    settings and loaded evaluates and commits as the saved one would have. A model without
+///    such state writes nothing.
 class AeroLoad {
  public:
   virtual ~AeroLoad() = default;
@@ -22,29 +35,34 @@ class AeroLoad {
   /// start of the step (q, v: displacements and velocities of the masses, SI). `out_N` has
   /// one entry per mass (upwards positive: lift).
   virtual void forces(double t_s, const Eigen::VectorXd& q_m, const Eigen::VectorXd& v_mps,
-                      Eigen::VectorXd& out_N) = 0;
+                      Eigen::VectorXd& out_N) const = 0;
   /// Mean force on each mass over [t0, t1], for setting the uplift to meet a mean contact
   /// force; state-dependent models return their best estimate.
-  virtual Eigen::VectorXd mean_forces(double t0_s, double t1_s, int dof) = 0;
+  virtual Eigen::VectorXd mean_forces(double t0_s, double t1_s, int dof) const = 0;
+  /// The step ending at t_s, with the state (q, v) at its end, is accepted.
+  virtual void commit(double /*t_s*/, const Eigen::VectorXd& /*q_m*/, const Eigen::VectorXd& /*v_mps*/) {}
+  virtual void save(std::ostream& /*o*/) const {}
+  /// Throws std::runtime_error for a record that is not this model's.
+  virtual void load(std::istream& /*i*/) {}
   virtual std::string describe() const = 0;
 };
 
 class NoAero final : public AeroLoad {
  public:
-  void forces(double, const Eigen::VectorXd&, const Eigen::VectorXd&, Eigen::VectorXd& out) override {
+  void forces(double, const Eigen::VectorXd&, const Eigen::VectorXd&, Eigen::VectorXd& out) const override {
     out.setZero();
   }
-  Eigen::VectorXd mean_forces(double, double, int dof) override { return Eigen::VectorXd::Zero(dof); }
+  Eigen::VectorXd mean_forces(double, double, int dof) const override { return Eigen::VectorXd::Zero(dof); }
   std::string describe() const override { return "none"; }
 };
 
 class ConstantAero final : public AeroLoad {
  public:
   explicit ConstantAero(Eigen::VectorXd forces_N) : f_(std::move(forces_N)) {}
-  void forces(double, const Eigen::VectorXd&, const Eigen::VectorXd&, Eigen::VectorXd& out) override {
+  void forces(double, const Eigen::VectorXd&, const Eigen::VectorXd&, Eigen::VectorXd& out) const override {
     out = f_;
   }
-  Eigen::VectorXd mean_forces(double, double, int) override { return f_; }
+  Eigen::VectorXd mean_forces(double, double, int) const override { return f_; }
   std::string describe() const override;
 
  private:
@@ -63,10 +81,13 @@ class SettableAero final : public AeroLoad {
     f_ = forces_N;
   }
   const Eigen::VectorXd& get() const { return f_; }
-  void forces(double, const Eigen::VectorXd&, const Eigen::VectorXd&, Eigen::VectorXd& out) override {
+  void forces(double, const Eigen::VectorXd&, const Eigen::VectorXd&, Eigen::VectorXd& out) const override {
     out = f_;
   }
-  Eigen::VectorXd mean_forces(double, double, int) override { return f_; }
+  Eigen::VectorXd mean_forces(double, double, int) const override { return f_; }
+  /// The forces held: what the next evaluation returns unless set again.
+  void save(std::ostream& o) const override;
+  void load(std::istream& i) override;
   std::string describe() const override { return "set per coupling step"; }
 
  private:
@@ -82,8 +103,8 @@ class TableAero final : public AeroLoad {
   TableAero(const CsvTable& table, const std::string& time_column,
             const std::vector<std::string>& columns, double scale, double time_offset_s,
             bool repeat, const std::string& source_name);
-  void forces(double t_s, const Eigen::VectorXd&, const Eigen::VectorXd&, Eigen::VectorXd& out) override;
-  Eigen::VectorXd mean_forces(double t0_s, double t1_s, int dof) override;
+  void forces(double t_s, const Eigen::VectorXd&, const Eigen::VectorXd&, Eigen::VectorXd& out) const override;
+  Eigen::VectorXd mean_forces(double t0_s, double t1_s, int dof) const override;
   std::string describe() const override { return "table " + source_; }
 
  private:
@@ -127,8 +148,12 @@ class FrameAero final : public AeroLoad {
   FrameAero(AeroLoad& inner, const FrameAeroSettings& s, double train_speed_mps, int lower_arm, int upper_frame,
             double lower_arm_angle_rad, double upper_frame_axis_angle_rad, double lower_arm_length_m,
             double upper_frame_length_m);
-  void forces(double t_s, const Eigen::VectorXd& q_m, const Eigen::VectorXd& v_mps, Eigen::VectorXd& out_N) override;
-  Eigen::VectorXd mean_forces(double t0_s, double t1_s, int dof) override;
+  void forces(double t_s, const Eigen::VectorXd& q_m, const Eigen::VectorXd& v_mps, Eigen::VectorXd& out_N) const override;
+  Eigen::VectorXd mean_forces(double t0_s, double t1_s, int dof) const override;
+  /// The frame lift has no state of its own: these are the inner model's.
+  void commit(double t_s, const Eigen::VectorXd& q_m, const Eigen::VectorXd& v_mps) override;
+  void save(std::ostream& o) const override;
+  void load(std::istream& i) override;
   std::string describe() const override;
   /// The frame lifts at rest (lower arm, upper frame), N.
   Eigen::Vector2d lifts_at_rest_N() const;
