@@ -488,7 +488,9 @@ PantographStructure::PantographStructure(pcs::PcsCase c, PantographStructureConf
     : case_(std::move(c)),
       cfg_(std::move(config)),
       aero_(case_.pantograph.dof()),
+      frame_aero_(case_.make_frame_aero(aero_)),
       kin_(case_.kinematics),
+      sim_(case_, frame_aero_ ? *frame_aero_ : static_cast<pcs::AeroLoad&>(aero_)),
       force_now_(f0.empty() ? SectionForces(2, Eigen::Vector2d::Zero()) : f0) {
   cfg_.validate(case_.pantograph);
   strip_ = mass_index(case_.pantograph, cfg_.contact_strip_mass, "pantograph_coupling.contact_strip_mass");
@@ -500,15 +502,13 @@ PantographStructure::PantographStructure(pcs::PcsCase c, PantographStructureConf
   check_forces(force_now_, 2, "pantograph initial");
   force_trial_ = force_now_;
   aero_.set(lumped_forces_N(force_now_));
-  frame_aero_ = case_.make_frame_aero(aero_);
-  committed_.emplace(case_, frame_aero_ ? *frame_aero_ : static_cast<pcs::AeroLoad&>(aero_));
-  committed_->initialise();
-  motion_ = trial_motion_ = motions_of(*committed_);
+  sim_.initialise();
+  motion_ = trial_motion_ = motions_of(sim_);
   const pcs::FourBarPose working = kin_.working_pose();
   FramePose guess;
   guess.lower_arm_angle_rad = working.delta_rad;
   guess.upper_frame_angle_rad = working.beta_rad;
-  pose_ = trial_pose_ = pose_of(*committed_, guess);
+  pose_ = trial_pose_ = pose_of(sim_, guess);
 }
 
 Eigen::VectorXd PantographStructure::lumped_forces_N(const SectionForces& f) const {
@@ -557,18 +557,16 @@ std::optional<Eigen::Vector2d> PantographStructure::frame_lifts_at_rest_N() cons
 
 void PantographStructure::advance(const SectionForces& f) {
   check_forces(f, 2, "pantograph");
-  trial_.emplace(*committed_);  // the step restarts from tⁿ
   aero_.set(lumped_forces_N(f));
-  trial_->advance();
-  trial_motion_ = motions_of(*trial_);
-  trial_pose_ = pose_of(*trial_, pose_);
+  sim_.step_trial();  // from tⁿ again
+  trial_motion_ = motions_of(sim_);
+  trial_pose_ = pose_of(sim_, pose_);
   force_trial_ = f;
 }
 
 void PantographStructure::commit() {
-  PANTO_CHECK(trial_.has_value(), "commit() without advance()");
-  committed_.emplace(*trial_);
-  trial_.reset();
+  PANTO_CHECK(sim_.has_trial(), "commit() without advance()");
+  sim_.commit_step();
   motion_ = trial_motion_;
   pose_ = trial_pose_;
   force_now_ = force_trial_;

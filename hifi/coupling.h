@@ -359,8 +359,8 @@ class PantographStructure final : public StructureModel {
   PantographStructure& operator=(const PantographStructure&) = delete;
 
   const std::vector<std::string>& components() const override { return names_; }
-  double time_s() const override { return committed_->time_s(); }
-  double step_s() const override { return committed_->coupling_step_s(); }
+  double time_s() const override { return sim_.committed_time_s(); }
+  double step_s() const override { return sim_.coupling_step_s(); }
   void advance(const SectionForces& force_N_per_m) override;
   const Motions& trial_motion() const override { return trial_motion_; }
   const Motions& motion() const override { return motion_; }
@@ -375,8 +375,9 @@ class PantographStructure final : public StructureModel {
 
   /// The lumped loads (N, one per mass) that sectional forces give.
   Eigen::VectorXd lumped_forces_N(const SectionForces& force_N_per_m) const;
-  /// The committed state at tⁿ: contact force, q, v, a, catenary.
-  const pcs::PcsSimulator& simulator() const { return *committed_; }
+  /// Contact force, q, v, a, catenary: the committed state at tⁿ after `commit` (as the
+  /// coupling loop leaves it), the trial at tⁿ⁺¹ between `advance` and `commit`.
+  const pcs::PcsSimulator& simulator() const { return sim_; }
   const FramePose& frame_pose() const { return pose_; }
   const FramePose& trial_frame_pose() const { return trial_pose_; }
   const PantographStructureConfig& config() const { return cfg_; }
@@ -385,7 +386,7 @@ class PantographStructure final : public StructureModel {
   Motions motions_of(const pcs::PcsSimulator& s) const;
   FramePose pose_of(const pcs::PcsSimulator& s, const FramePose& guess) const;
 
-  // Declared before the simulators: they hold references to the case and the load.
+  // Declared before the simulator: it holds references to the case and the load.
   pcs::PcsCase case_;
   PantographStructureConfig cfg_;
   pcs::SettableAero aero_;
@@ -393,7 +394,9 @@ class PantographStructure final : public StructureModel {
   pcs::FourBarKinematics kin_;
   int strip_ = 0, head_ = 0, frame_ = 0;
   std::vector<std::string> names_{"contact_strip", "pan_head"};
-  std::optional<pcs::PcsSimulator> committed_, trial_;
+  /// One simulator for the trials and the commits of a step (PcsSimulator::step_trial), so
+  /// that the load model commits once per step however many sub-iterations solve it.
+  pcs::PcsSimulator sim_;
   Motions motion_, trial_motion_;
   SectionForces force_now_, force_trial_;
   FramePose pose_, trial_pose_;

@@ -124,6 +124,36 @@ void CatenaryStepper::advance() {
            (2 * w_.tension_N);
 }
 
+CatenaryStepper::State CatenaryStepper::state() const {
+  State s;
+  s.n = n_;
+  for (int i = 0; i < 3; ++i) {
+    s.c[i] = c_[i];
+    s.s[i] = s_[i];
+  }
+  s.xs_m = xs_;
+  s.bay_a_m = bay_a_;
+  s.bay_b_m = bay_b_;
+  s.bay = bay_;
+  s.stiffness_N_per_m = k_now_;
+  s.wire_height_m = y_now_;
+  return s;
+}
+
+void CatenaryStepper::restore(const State& s) {
+  n_ = s.n;
+  for (int i = 0; i < 3; ++i) {
+    c_[i] = s.c[i];
+    s_[i] = s.s[i];
+  }
+  xs_ = s.xs_m;
+  bay_a_ = s.bay_a_m;
+  bay_b_ = s.bay_b_m;
+  bay_ = s.bay;
+  k_now_ = s.stiffness_N_per_m;
+  y_now_ = s.wire_height_m;
+}
+
 double common_period_m(const std::vector<double>& lengths_m, double limit_m) {
   long long lcm = 1;
   for (double L : lengths_m) {

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <vector>
 
 namespace panto::pcs {
@@ -58,6 +59,19 @@ class CatenaryStepper {
   double wire_height_m() const { return y_now_; }
   double position_m() const { return x0_ + double(n_) * dx_; }
   static constexpr long kResyncSteps = 1024;
+
+  /// Everything `advance` changes. The phasors carry their round-off since the last resync,
+  /// so a stepper continues bit-identically only from this whole state, not from n alone.
+  struct State {
+    long n = 0;
+    double c[3] = {}, s[3] = {};
+    double xs_m = 0, bay_a_m = 0, bay_b_m = 0;
+    std::size_t bay = 0;
+    double stiffness_N_per_m = 0, wire_height_m = 0;
+  };
+  State state() const;
+  /// Back to a state of a stepper built with the same functions, x0 and dx.
+  void restore(const State& s);
 
  private:
   void sync();

@@ -41,6 +41,14 @@ void NewmarkContact::initialise(const Eigen::VectorXd& q, const Eigen::VectorXd&
   a_ = M_.ldlt().solve(rhs);
 }
 
+void NewmarkContact::restore(const Eigen::VectorXd& q, const Eigen::VectorXd& v, const Eigen::VectorXd& a) {
+  PANTO_CHECK(q.size() == q_.size() && v.size() == q_.size() && a.size() == q_.size(),
+              "a state of the same structure");
+  q_ = q;
+  v_ = v;
+  a_ = a;
+}
+
 namespace {
 
 struct StepData {

@@ -32,6 +32,11 @@ class NewmarkContact {
   void initialise(const Eigen::VectorXd& q, const Eigen::VectorXd& v, const Eigen::VectorXd& f,
                   double contact_stiffness_N_per_m, double wire_height_m);
 
+  /// Sets the state as it was (q, v, a of an earlier step, or of a saved run): unlike
+  /// `initialise`, the acceleration is taken as given, so the steps that follow repeat those
+  /// of the original bit for bit.
+  void restore(const Eigen::VectorXd& q, const Eigen::VectorXd& v, const Eigen::VectorXd& a);
+
   struct StepResult {
     double contact_force_N = 0;
     bool in_contact = false;

@@ -53,6 +53,7 @@ void PcsSimulator::initialise() {
                                     c_.mean_stiffness_N_per_m, c_.mean_wire_height_m);
   }
   t_ = 0;
+  has_trial_ = false;
   cat_.reset();
   k_ = cat_.stiffness_N_per_m();
   yc_ = cat_.wire_height_m();
@@ -71,7 +72,31 @@ void PcsSimulator::initialise() {
   in_contact_ = fc_ > 0;
 }
 
-void PcsSimulator::advance() {
+void PcsSimulator::capture(State& s) const {
+  s.t_s = t_;
+  s.contact_force_N = fc_;
+  s.stiffness_N_per_m = k_;
+  s.wire_height_m = yc_;
+  s.in_contact = in_contact_;
+  s.q_m = nm_.q();
+  s.v_mps = nm_.v();
+  s.a_mps2 = nm_.a();
+  s.aero_N = f_aero_;
+  s.catenary = cat_.state();
+}
+
+void PcsSimulator::restore(const State& s) {
+  t_ = s.t_s;
+  fc_ = s.contact_force_N;
+  k_ = s.stiffness_N_per_m;
+  yc_ = s.wire_height_m;
+  in_contact_ = s.in_contact;
+  nm_.restore(s.q_m, s.v_mps, s.a_mps2);
+  f_aero_ = s.aero_N;
+  cat_.restore(s.catenary);
+}
+
+void PcsSimulator::step() {
   aero_.forces(t_ + coupling_step_s(), nm_.q(), nm_.v(), f_aero_);
   f_ = f_aero_;
   f_(0) += uplift_;
@@ -84,6 +109,30 @@ void PcsSimulator::advance() {
     fc_ = r.contact_force_N;
     in_contact_ = r.in_contact;
   }
+}
+
+void PcsSimulator::advance() {
+  // step_trial() + commit_step() without keeping the state at tⁿ, which only a second trial
+  // of the step would need (copying it: 3–5 % of a step of the Table 1 case, measured).
+  if (has_trial_) restore(committed_);
+  has_trial_ = false;
+  step();
+  aero_.commit(t_, nm_.q(), nm_.v());
+}
+
+void PcsSimulator::step_trial() {
+  if (has_trial_)
+    restore(committed_);
+  else
+    capture(committed_);
+  step();
+  has_trial_ = true;
+}
+
+void PcsSimulator::commit_step() {
+  PANTO_CHECK(has_trial_, "commit_step() without step_trial()");
+  has_trial_ = false;
+  aero_.commit(t_, nm_.q(), nm_.v());
 }
 
 PcsResult run_pcs(const PcsCase& c, AeroLoad& aero,

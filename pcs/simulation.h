@@ -23,15 +23,30 @@ double uplift_for_mean_force(const LumpedPantograph& p, double target_N,
                              const Eigen::VectorXd& mean_aero_N, double mean_stiffness_N_per_m,
                              double mean_wire_height_m);
 
+/// One coupling step is a trial and a commit. `step_trial` solves tⁿ → tⁿ⁺¹ from the
+/// committed state at tⁿ and may be called again to solve the same step afresh (a coupling
+/// loop's sub-iterations, with new forces in a SettableAero); `commit_step` accepts the last
+/// trial and is the one place the aero model is committed (AeroLoad's contract), so a model
+/// with a history moves once per step however many trials there were. `advance` is both, as
+/// run_pcs steps. Between a trial and its commit the accessors show the trial at tⁿ⁺¹.
 class PcsSimulator {
  public:
   PcsSimulator(const PcsCase& c, AeroLoad& aero);
   /// Static equilibrium at the start position, in contact, with the aero forces at t = 0.
   void initialise();
-  /// Advances by one coupling step (= `substeps` Newmark steps of time_step_s), holding the
-  /// aero forces evaluated at the start of the coupling step.
+  /// One accepted coupling step: `step_trial` then `commit_step`.
   void advance();
+  /// Solves the coupling step from the committed state (= `substeps` Newmark steps of
+  /// time_step_s), holding the aero forces evaluated at the start of the coupling step; an
+  /// earlier trial of the same step is discarded. Does not commit the aero model.
+  void step_trial();
+  /// The last trial becomes the committed state; the aero model commits the step with the
+  /// state at its end. Needs a `step_trial` since the last commit.
+  void commit_step();
+  bool has_trial() const { return has_trial_; }
   double time_s() const { return t_; }
+  /// tⁿ: `time_s` less the trial step while one is pending.
+  double committed_time_s() const { return has_trial_ ? committed_.t_s : t_; }
   double position_m() const { return c_.start_position_m + c_.speed_mps() * t_; }
   double contact_force_N() const { return fc_; }
   bool in_contact() const { return in_contact_; }
@@ -45,6 +60,17 @@ class PcsSimulator {
   double coupling_step_s() const { return c_.time_step_s * c_.substeps; }
 
  private:
+  /// What a step changes: the state at the end of the last committed step.
+  struct State {
+    double t_s = 0, contact_force_N = 0, stiffness_N_per_m = 0, wire_height_m = 0;
+    bool in_contact = false;
+    Eigen::VectorXd q_m, v_mps, a_mps2, aero_N;
+    CatenaryStepper::State catenary;
+  };
+  void capture(State& s) const;
+  void restore(const State& s);
+  void step();
+
   const PcsCase& c_;
   AeroLoad& aero_;
   NewmarkContact nm_;
@@ -53,6 +79,8 @@ class PcsSimulator {
   double t_ = 0, fc_ = 0, k_ = 0, yc_ = 0;
   bool in_contact_ = false;
   Eigen::VectorXd f_aero_, f_;
+  State committed_;  ///< the state at tⁿ while a trial is pending
+  bool has_trial_ = false;
 };
 
 /// Everything a run produced: full-rate histories over the evaluation window and summaries.
