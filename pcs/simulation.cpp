@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
+#include <sstream>
 
+#include "core/binary_io.h"
 #include "core/csv.h"
 #include "core/error.h"
 #include "core/signal.h"
@@ -133,6 +136,123 @@ void PcsSimulator::commit_step() {
   PANTO_CHECK(has_trial_, "commit_step() without step_trial()");
   has_trial_ = false;
   aero_.commit(t_, nm_.q(), nm_.v());
+}
+
+namespace {
+
+// The state record: these 8 bytes, a version word, then the fields in the order of save().
+constexpr char kRecordMagic[8] = {'p', 'a', 'n', 't', 'o', 'p', 'c', 's'};
+constexpr std::int64_t kRecordVersion = 1;
+// A load model's state is a lag history of a few kilobytes; a larger length is a corrupt word,
+// refused before it is allocated.
+constexpr std::int64_t kMaxAeroRecordBytes = std::int64_t(1) << 30;
+
+}  // namespace
+
+void PcsSimulator::save(std::ostream& o) const {
+  State s;
+  if (has_trial_)
+    s = committed_;
+  else
+    capture(s);
+  o.write(kRecordMagic, sizeof kRecordMagic);
+  binary::write(o, kRecordVersion);
+  binary::write(o, std::int64_t(c_.pantograph.dof()));
+  binary::write(o, c_.time_step_s);
+  binary::write(o, std::int64_t(c_.substeps));
+  binary::write(o, uplift_);
+  binary::write(o, s.t_s);
+  binary::write(o, s.contact_force_N);
+  binary::write(o, s.stiffness_N_per_m);
+  binary::write(o, s.wire_height_m);
+  binary::write(o, std::int64_t(s.in_contact ? 1 : 0));
+  for (const Eigen::VectorXd* v : {&s.q_m, &s.v_mps, &s.a_mps2, &s.aero_N}) binary::write(o, *v);
+  const CatenaryStepper::State& k = s.catenary;
+  binary::write(o, std::int64_t(k.n));
+  for (int j = 0; j < 3; ++j) {
+    binary::write(o, k.c[j]);
+    binary::write(o, k.s[j]);
+  }
+  for (double x : {k.xs_m, k.bay_a_m, k.bay_b_m}) binary::write(o, x);
+  binary::write(o, std::int64_t(k.bay));
+  binary::write(o, k.stiffness_N_per_m);
+  binary::write(o, k.wire_height_m);
+  // Length-prefixed, so that a record read by another load model is caught at its end.
+  std::ostringstream aero;
+  aero_.save(aero);
+  const std::string bytes = std::move(aero).str();
+  binary::write(o, std::int64_t(bytes.size()));
+  o.write(bytes.data(), std::streamsize(bytes.size()));
+}
+
+void PcsSimulator::load(std::istream& i) {
+  char magic[sizeof kRecordMagic] = {};
+  if (!i.read(magic, sizeof magic)) throw std::runtime_error("checkpoint truncated: no pcs simulator state record");
+  if (!std::equal(magic, magic + sizeof magic, kRecordMagic))
+    throw std::runtime_error("not a pcs simulator state record (it does not start with \"pantopcs\")");
+  std::int64_t version = 0, dof = 0, substeps = 0;
+  binary::read(i, version);
+  if (version != kRecordVersion)
+    throw std::runtime_error("pcs simulator state record of version " + std::to_string(version) +
+                             ": this build reads version " + std::to_string(kRecordVersion));
+  double dt = 0;
+  binary::read(i, dof);
+  binary::read(i, dt);
+  binary::read(i, substeps);
+  const int n = c_.pantograph.dof();
+  if (dof != n || dt != c_.time_step_s || substeps != c_.substeps)
+    throw std::runtime_error("pcs simulator state record of another case: written for " + std::to_string(dof) +
+                             " masses, time_step_s = " + format_value(dt) + ", substeps = " + std::to_string(substeps) +
+                             "; this case has " + std::to_string(n) + ", " + format_value(c_.time_step_s) + ", " +
+                             std::to_string(c_.substeps));
+  // Everything into locals first: a record refused before its load-model part leaves the
+  // simulator as it was.
+  double uplift = 0;
+  State s;
+  std::int64_t in_contact = 0;
+  binary::read(i, uplift);
+  binary::read(i, s.t_s);
+  binary::read(i, s.contact_force_N);
+  binary::read(i, s.stiffness_N_per_m);
+  binary::read(i, s.wire_height_m);
+  binary::read(i, in_contact);
+  if (in_contact != 0 && in_contact != 1)
+    throw std::runtime_error("corrupt pcs simulator state record: in_contact = " + std::to_string(in_contact));
+  s.in_contact = in_contact == 1;
+  for (Eigen::VectorXd* v : {&s.q_m, &s.v_mps, &s.a_mps2, &s.aero_N}) binary::read(i, *v, n);
+  CatenaryStepper::State& k = s.catenary;
+  std::int64_t steps = 0, bay = 0;
+  binary::read(i, steps);
+  k.n = long(steps);
+  for (int j = 0; j < 3; ++j) {
+    binary::read(i, k.c[j]);
+    binary::read(i, k.s[j]);
+  }
+  for (double* x : {&k.xs_m, &k.bay_a_m, &k.bay_b_m}) binary::read(i, *x);
+  binary::read(i, bay);
+  if (steps < 0 || bay < 0 || std::size_t(bay) > c_.wire.dropper_positions_m.size())
+    throw std::runtime_error("corrupt pcs simulator state record: catenary step " + std::to_string(steps) +
+                             ", bay " + std::to_string(bay));
+  k.bay = std::size_t(bay);
+  binary::read(i, k.stiffness_N_per_m);
+  binary::read(i, k.wire_height_m);
+  std::int64_t aero_bytes = 0;
+  binary::read(i, aero_bytes);
+  if (aero_bytes < 0 || aero_bytes > kMaxAeroRecordBytes)
+    throw std::runtime_error("corrupt pcs simulator state record: a load-model state of " +
+                             std::to_string(aero_bytes) + " bytes");
+  std::string bytes(std::size_t(aero_bytes), '\0');
+  if (!i.read(bytes.data(), std::streamsize(bytes.size())))
+    throw std::runtime_error("checkpoint truncated: the pcs simulator state record ends inside the load model's state");
+  std::istringstream aero(bytes);
+  aero_.load(aero);
+  if (const std::streamsize left = aero.rdbuf()->in_avail(); left > 0)
+    throw std::runtime_error("the load model (" + aero_.describe() + ") left " + std::to_string(left) + " of the " +
+                             std::to_string(aero_bytes) +
+                             " bytes of its saved state unread: the record was written with another load model");
+  restore(s);
+  uplift_ = uplift;
+  has_trial_ = false;
 }
 
 PcsResult run_pcs(const PcsCase& c, AeroLoad& aero,

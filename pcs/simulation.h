@@ -6,6 +6,8 @@
 
 #include <filesystem>
 #include <functional>
+#include <istream>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -58,6 +60,17 @@ class PcsSimulator {
   const Eigen::VectorXd& aero_N() const { return f_aero_; }
   double uplift_N() const { return uplift_; }
   double coupling_step_s() const { return c_.time_step_s * c_.substeps; }
+
+  /// The committed state (a pending trial is not kept) as a small versioned binary record:
+  /// time, Newmark q v a, the catenary stepper, contact force, stiffness, wire height, contact,
+  /// uplift, aero forces, then the aero model's own record (AeroLoad::save). A simulator built
+  /// from the same case and load model and `load`ed in place of `initialise` continues
+  /// bit-identically.
+  void save(std::ostream& o) const;
+  /// Throws std::runtime_error, saying which, for a record that is not a pcs simulator state,
+  /// of another version, truncated, written for another case (masses, time step, substeps) or
+  /// whose load-model part the aero model does not read to its end.
+  void load(std::istream& i);
 
  private:
   /// What a step changes: the state at the end of the last committed step.

@@ -5,8 +5,12 @@
 
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "core/config.h"
+#include "core/csv.h"
 #include "core/error.h"
 #include "pcs/pcs_case.h"
 #include "tests/pcs/lagged_lift_load.h"
@@ -94,6 +98,128 @@ TEST(PcsSimulator, CommitsTheLoadOncePerAcceptedStep) {
   EXPECT_EQ(lift.commits(), 8);
   EXPECT_EQ(lift.evaluations(), 1 + 5 + 3 * 4);
   EXPECT_THROW(s.commit_step(), InternalError);  // nothing to commit
+}
+
+// A table of strip and pan-head loads over 0.05 s, repeated (the CFD section loads of a run).
+TableAero section_table() {
+  CsvTable t;
+  std::vector<double> time, strip, head;
+  for (int i = 0; i <= 50; ++i) {
+    time.push_back(1e-3 * i);
+    strip.push_back(-15 + 4 * std::sin(0.4 * i));
+    head.push_back(20 + 6 * std::cos(0.3 * i));
+  }
+  t.add_column("time_s", time);
+  t.add_column("strip_N", strip);
+  t.add_column("head_N", head);
+  return TableAero(t, "time_s", {"", "", "head_N", "strip_N"}, 1.0, 0.0, true, "section table");
+}
+
+// Runs `a` for `before` steps, saves it, runs it `after` more; a fresh simulator of the same
+// case loaded from the save (never initialised) runs `after` steps with every output equal.
+void expect_continues_bit_identically(const PcsCase& pc, AeroLoad& aero_a, AeroLoad& aero_b, int before, int after) {
+  PcsSimulator a(pc, aero_a), b(pc, aero_b);
+  a.initialise();
+  for (int n = 0; n < before; ++n) a.advance();
+  std::stringstream record;
+  a.save(record);
+  b.load(record);
+  EXPECT_EQ(b.uplift_N(), a.uplift_N());
+  expect_same_state(a, b, "after load");
+  for (int n = 0; n < after; ++n) {
+    a.advance();
+    b.advance();
+    expect_same_state(a, b, "step " + std::to_string(n) + " after load");
+    if (::testing::Test::HasFailure()) return;
+  }
+}
+
+// Over 1500 + 1500 steps: the save falls between two resynchronisations of the catenary
+// phasors (every 1024 steps), whose round-off the record must carry, and the table wraps.
+TEST(PcsSimulator, SavedStateContinuesBitIdentically) {
+  const PcsCase pc = table1_case();
+  TableAero table_a = section_table(), table_b = section_table();
+  expect_continues_bit_identically(pc, table_a, table_b, 1500, 1500);
+
+  // with the quasi-steady frame lift on top of the table, as the en50367 study runs
+  const PcsCase framed = table1_case("[frame_aero]\nmodel = \"quasi_steady\"\n");
+  auto frame_a = framed.make_frame_aero(table_a), frame_b = framed.make_frame_aero(table_b);
+  expect_continues_bit_identically(framed, *frame_a, *frame_b, 1500, 1500);
+}
+
+// The lag of a stateful load model is in the record: the loaded one goes on from the saved
+// lift, not from zero.
+TEST(PcsSimulator, SavedStateCarriesTheLoadModelsHistory) {
+  const PcsCase pc = table1_case();
+  LaggedLift lift_a(2, 10.0, 20.0, 5e-3), lift_b(2, 10.0, 20.0, 5e-3);
+  expect_continues_bit_identically(pc, lift_a, lift_b, 1500, 1500);
+  EXPECT_EQ(lift_a.lift_N(), lift_b.lift_N());
+  EXPECT_NE(lift_b.lift_N(), 0.0);
+}
+
+// A pending trial is not saved: the record is the committed state's.
+TEST(PcsSimulator, SaveDuringATrialWritesTheCommittedState) {
+  const PcsCase pc = table1_case();
+  SettableAero aero(4);
+  PcsSimulator s(pc, aero);
+  s.initialise();
+  for (int n = 0; n < 10; ++n) s.advance();
+  std::ostringstream before, during;
+  s.save(before);
+  s.step_trial();
+  s.save(during);
+  EXPECT_EQ(before.str(), during.str());
+}
+
+void expect_refused(PcsSimulator& s, const std::string& record, const std::string& message) {
+  std::istringstream in(record);
+  try {
+    s.load(in);
+    FAIL() << "accepted a record that should say \"" << message << "\"";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+  }
+}
+
+TEST(PcsSimulator, RefusesARecordThatIsNotItsState) {
+  const PcsCase pc = table1_case();
+  LaggedLift lift(2, 10.0, 20.0, 5e-3);
+  PcsSimulator s(pc, lift);
+  s.initialise();
+  for (int n = 0; n < 10; ++n) s.advance();
+  std::ostringstream out;
+  s.save(out);
+  const std::string good = out.str();
+
+  PcsSimulator fresh(pc, lift);
+  // cut anywhere: truncated (at 0 bytes there is no record at all)
+  for (std::size_t len = 0; len < good.size(); ++len) {
+    std::istringstream in(good.substr(0, len));
+    EXPECT_THROW(fresh.load(in), std::runtime_error) << "cut at " << len << " of " << good.size();
+  }
+  expect_refused(fresh, good.substr(0, 40), "truncated");
+  expect_refused(fresh, std::string(good.size(), 'x'), "not a pcs simulator state record");
+  std::string other_version = good;
+  other_version[8] = 2;  // the version word follows the 8 bytes of magic
+  expect_refused(fresh, other_version, "version 2");
+
+  const PcsCase finer = table1_case("time_step_s = 5e-5\n");
+  PcsSimulator other_case(finer, lift);
+  expect_refused(other_case, good, "another case");
+
+  // the load model's part read by another load model: SettableAero takes the lag's lift for
+  // its vector's length, and the lag leaves most of SettableAero's forces over
+  SettableAero settable(4);
+  PcsSimulator with_settable(pc, settable);
+  expect_refused(with_settable, good, "another model");
+  std::ostringstream settable_record;
+  with_settable.initialise();
+  with_settable.save(settable_record);
+  expect_refused(fresh, settable_record.str(), "unread");
+
+  std::istringstream in(good);
+  fresh.load(in);  // and the good record still loads
+  expect_same_state(s, fresh, "loaded");
 }
 
 }  // namespace
