@@ -21,6 +21,32 @@ void SettableAero::save(std::ostream& o) const { binary::write(o, f_); }
 
 void SettableAero::load(std::istream& i) { binary::read(i, f_, f_.size()); }
 
+void SumAero::forces(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v, Eigen::VectorXd& out) const {
+  second_N_.resize(out.size());
+  first_.forces(t, q, v, out);
+  second_.forces(t, q, v, second_N_);
+  out += second_N_;
+}
+
+Eigen::VectorXd SumAero::mean_forces(double t0, double t1, int dof) const {
+  return first_.mean_forces(t0, t1, dof) + second_.mean_forces(t0, t1, dof);
+}
+
+void SumAero::commit(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
+  first_.commit(t, q, v);
+  second_.commit(t, q, v);
+}
+
+void SumAero::save(std::ostream& o) const {
+  first_.save(o);
+  second_.save(o);
+}
+
+void SumAero::load(std::istream& i) {
+  first_.load(i);
+  second_.load(i);
+}
+
 TableAero::TableAero(const CsvTable& table, const std::string& time_column,
                      const std::vector<std::string>& columns, double scale, double time_offset_s,
                      bool repeat, const std::string& source_name)

@@ -94,6 +94,24 @@ class SettableAero final : public AeroLoad {
   Eigen::VectorXd f_;
 };
 
+/// The sum of two load models, e.g. the CFD section's and a surrogate's of the parts the
+/// section leaves out. Both are kept by reference and committed, saved and loaded in turn.
+class SumAero final : public AeroLoad {
+ public:
+  SumAero(AeroLoad& first, AeroLoad& second) : first_(first), second_(second) {}
+  void forces(double t_s, const Eigen::VectorXd& q_m, const Eigen::VectorXd& v_mps, Eigen::VectorXd& out_N) const override;
+  Eigen::VectorXd mean_forces(double t0_s, double t1_s, int dof) const override;
+  void commit(double t_s, const Eigen::VectorXd& q_m, const Eigen::VectorXd& v_mps) override;
+  void save(std::ostream& o) const override;
+  void load(std::istream& i) override;
+  std::string describe() const override { return first_.describe() + " + " + second_.describe(); }
+
+ private:
+  AeroLoad& first_;
+  AeroLoad& second_;
+  mutable Eigen::VectorXd second_N_;  // workspace of an evaluation, not state
+};
+
 /// Forces interpolated linearly in time from a table (CSV with a time column and one column
 /// per loaded mass, e.g. exported from Fluent or OpenFOAM force monitors). Outside the table
 /// the series repeats (`repeat`) or holds its end values.

@@ -5,11 +5,13 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "core/config.h"
 #include "core/error.h"
 #include "pcs/pcs_case.h"
 #include "pcs/simulation.h"
+#include "tests/pcs/lagged_lift_load.h"
 
 namespace panto::pcs {
 namespace {
@@ -117,6 +119,27 @@ TEST(FrameAero, LiftsTheLowerArmLoadsTheUpperFrameAndDampsTheirMotion) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("frame_aero.model"), std::string::npos) << e.what();
   }
+}
+
+// The sum evaluates both models, commits both and saves both, in turn.
+TEST(SumAero, AddsTheForcesAndCommitsAndSavesBothModels) {
+  ConstantAero constant((Eigen::VectorXd(4) << 1.0, 2.0, 3.0, 4.0).finished());
+  test_loads::LaggedLift lift(2, 10.0, 20.0, 5e-3);
+  SumAero sum(constant, lift);
+  const Eigen::VectorXd q = Eigen::VectorXd::Zero(4);
+  Eigen::VectorXd v = Eigen::VectorXd::Zero(4), out(4);
+  v(2) = 0.1;
+  sum.commit(1e-3, q, v);  // z = 1e-3/5e-3 · (10 − 20 · 0.1) = 1.6 N
+  EXPECT_DOUBLE_EQ(lift.lift_N(), 1.6);
+  sum.forces(2e-3, q, v, out);
+  EXPECT_TRUE(out == (Eigen::VectorXd(4) << 1.0, 2.0, 3.0 + lift.lift_N(), 4.0).finished()) << out.transpose();
+  EXPECT_EQ(sum.mean_forces(0, 1, 4)(2), 13.0);  // 3 + F0
+  std::stringstream record;
+  sum.save(record);
+  test_loads::LaggedLift other(2, 10.0, 20.0, 5e-3);
+  SumAero loaded(constant, other);
+  loaded.load(record);
+  EXPECT_EQ(other.lift_N(), lift.lift_N());
 }
 
 }  // namespace
