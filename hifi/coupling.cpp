@@ -484,13 +484,14 @@ void PantographStructureConfig::validate(const pcs::LumpedPantograph& p) const {
 }
 
 PantographStructure::PantographStructure(pcs::PcsCase c, PantographStructureConfig config,
-                                         const SectionForces& f0)
+                                         const SectionForces& f0, pcs::AeroLoad* added_load)
     : case_(std::move(c)),
       cfg_(std::move(config)),
       aero_(case_.pantograph.dof()),
-      frame_aero_(case_.make_frame_aero(aero_)),
+      with_added_(added_load ? std::make_unique<pcs::SumAero>(aero_, *added_load) : nullptr),
+      frame_aero_(case_.make_frame_aero(unframed_load())),
       kin_(case_.kinematics),
-      sim_(case_, frame_aero_ ? *frame_aero_ : static_cast<pcs::AeroLoad&>(aero_)),
+      sim_(case_, load_model()),
       force_now_(f0.empty() ? SectionForces(2, Eigen::Vector2d::Zero()) : f0) {
   cfg_.validate(case_.pantograph);
   strip_ = mass_index(case_.pantograph, cfg_.contact_strip_mass, "pantograph_coupling.contact_strip_mass");
@@ -572,12 +573,32 @@ void PantographStructure::commit() {
   force_now_ = force_trial_;
 }
 
-void PantographStructure::save(std::ostream&) const {
-  throw std::logic_error("the pantograph structure keeps no checkpoint (the pcs model's state is not saved)");
+void PantographStructure::save(std::ostream& o) const {
+  write_tag(o, "pantograph");
+  binary::write(o, force_now_);
+  const FramePose& p = pose_;
+  for (double x : {p.lower_arm_angle_rad, p.upper_frame_angle_rad, p.lower_arm_rate_radps, p.upper_frame_rate_radps,
+                   p.pan_head_pivot_m.x(), p.pan_head_pivot_m.y(), p.residual})
+    binary::write(o, x);
+  binary::write(o, std::int64_t(p.converged ? 1 : 0));
+  sim_.save(o);
 }
 
-void PantographStructure::load(std::istream&) {
-  throw std::logic_error("the pantograph structure keeps no checkpoint (the pcs model's state is not saved)");
+void PantographStructure::load(std::istream& i) {
+  expect_tag(i, "pantograph");
+  SectionForces f;
+  binary::read(i, f, names_.size());
+  FramePose p;
+  for (double* x : {&p.lower_arm_angle_rad, &p.upper_frame_angle_rad, &p.lower_arm_rate_radps,
+                    &p.upper_frame_rate_radps, &p.pan_head_pivot_m.x(), &p.pan_head_pivot_m.y(), &p.residual})
+    binary::read(i, *x);
+  std::int64_t converged = 0;
+  binary::read(i, converged);
+  p.converged = converged != 0;
+  sim_.load(i);
+  force_now_ = force_trial_ = f;
+  pose_ = trial_pose_ = p;
+  motion_ = trial_motion_ = motions_of(sim_);
 }
 
 }  // namespace panto::hifi

@@ -353,8 +353,11 @@ struct FramePose {
 /// construction, from the forces given then (e.g. the mean of a CFD spin-up).
 class PantographStructure final : public StructureModel {
  public:
+  /// `added_load`: a load model whose forces on the masses add to the section forces' (e.g. a
+  /// surrogate of the parts outside the 2D section), kept by reference; it is committed once
+  /// per coupling step, never by a sub-iteration, and saved with the structure.
   PantographStructure(pcs::PcsCase c, PantographStructureConfig config = {},
-                      const SectionForces& initial_force_N_per_m = {});
+                      const SectionForces& initial_force_N_per_m = {}, pcs::AeroLoad* added_load = nullptr);
   PantographStructure(const PantographStructure&) = delete;
   PantographStructure& operator=(const PantographStructure&) = delete;
 
@@ -368,9 +371,12 @@ class PantographStructure final : public StructureModel {
   /// With [frame_aero]: the quasi-steady lifts of the lower arm and upper frame at rest, N.
   std::optional<Eigen::Vector2d> frame_lifts_at_rest_N() const;
   void commit() override;
-  /// Not available: the pcs model (catenary, contact, Newmark history) keeps no checkpoint
-  /// yet. Both throw std::logic_error; run_hifi refuses a restart of such a run up front.
+  /// The committed state at tⁿ: the committed forces, the frame pose (whose angles seed the
+  /// next four-bar solve) and the simulator's record (pcs::PcsSimulator::save: time, Newmark
+  /// state, catenary, contact, uplift, and the load models' states). A structure built from the
+  /// same case, settings and load models and `load`ed continues bit-identically.
   void save(std::ostream& o) const override;
+  /// Throws std::runtime_error for a record of another structure model or another case.
   void load(std::istream& i) override;
 
   /// The lumped loads (N, one per mass) that sectional forces give.
@@ -385,12 +391,15 @@ class PantographStructure final : public StructureModel {
  private:
   Motions motions_of(const pcs::PcsSimulator& s) const;
   FramePose pose_of(const pcs::PcsSimulator& s, const FramePose& guess) const;
+  pcs::AeroLoad& unframed_load() { return with_added_ ? static_cast<pcs::AeroLoad&>(*with_added_) : aero_; }
+  pcs::AeroLoad& load_model() { return frame_aero_ ? *frame_aero_ : unframed_load(); }
 
   // Declared before the simulator: it holds references to the case and the load.
   pcs::PcsCase case_;
   PantographStructureConfig cfg_;
   pcs::SettableAero aero_;
-  std::unique_ptr<pcs::AeroLoad> frame_aero_;  ///< aero_ plus the quasi-steady frame lift ([frame_aero])
+  std::unique_ptr<pcs::SumAero> with_added_;   ///< aero_ plus the added load model, if any
+  std::unique_ptr<pcs::AeroLoad> frame_aero_;  ///< those plus the quasi-steady frame lift ([frame_aero])
   pcs::FourBarKinematics kin_;
   int strip_ = 0, head_ = 0, frame_ = 0;
   std::vector<std::string> names_{"contact_strip", "pan_head"};

@@ -13,6 +13,7 @@
 #include "pcs/aero_load.h"
 #include "pcs/pcs_case.h"
 #include "pcs/simulation.h"
+#include "tests/pcs/lagged_lift_load.h"
 
 namespace panto::hifi {
 namespace {
@@ -638,6 +639,122 @@ TEST(PantographStructure, FrameRatesMatchFiniteDifferencesOfTheAngles) {
   // displacement increments only to O(Δt²): 1 % of the largest rate bounds both.
   EXPECT_LT(worst, 1e-2 * scale) << worst << " of " << scale;
   EXPECT_GT(scale, 0.0);
+}
+
+// Added mass on both sections (0.3 and 0.5 kg/m, a quarter of the strip's and pan head's mass
+// per span) and a lift that follows the strip's velocity: every step needs sub-iterations.
+SectionForces section_forces(const Motions& m) {
+  return {Eigen::Vector2d(0, -12.5 - 0.3 * m[0].acceleration_mps2.y() - 30 * m[0].velocity_mps.y()),
+          Eigen::Vector2d(0, 10.0 - 0.5 * m[1].acceleration_mps2.y())};
+}
+
+constexpr int kPanHead = 2;  // li2025_table1: lower_arm, upper_frame, pan_head, contact_strip
+
+// A tolerance near the round-off of mm motions: the first flow solve of a step never suffices.
+CouplingConfig tight_coupling() {
+  CouplingConfig cc;
+  cc.max_iterations = 8;
+  cc.tolerance_m = 1e-14;
+  cc.relative_tolerance = 0;
+  return cc;
+}
+
+// A load model with a history (a lift lagging F0 − c ẏ on the pan head) added to the section
+// forces: however many sub-iterations solve a step, it is committed once, after the step, and
+// no sub-iteration moves it; the structure equals a plain simulator stepped once per step
+// with each step's converged forces, bit for bit.
+TEST(PantographStructure, AddedLoadModelCommitsOncePerStepWhateverTheSubIterations) {
+  const pcs::PcsCase pc = pcs_case();
+  pcs::test_loads::LaggedLift lift(kPanHead, 10.0, 20.0, 5e-3), lift_ref(kPanHead, 10.0, 20.0, 5e-3);
+  PantographStructure s(pc, {}, {}, &lift);
+  pcs::SettableAero section_ref(pc.pantograph.dof());
+  pcs::SumAero load_ref(section_ref, lift_ref);
+  pcs::PcsSimulator ref(pc, load_ref);
+  ref.initialise();
+  EXPECT_EQ(s.simulator().uplift_N(), ref.uplift_N());
+
+  AitkenRelaxation aitken(tight_coupling());
+  double lift_at_step_start = 0;
+  const FlowStep flow = [&](const Motions& m, int) {
+    EXPECT_EQ(lift.lift_N(), lift_at_step_start) << "a sub-iteration moved the load's state";
+    return section_forces(m);
+  };
+  long flow_solves = 0;
+  const int steps = 400;
+  for (int n = 0; n < steps; ++n) {
+    lift_at_step_start = lift.lift_N();
+    const CouplingStepSummary r = coupled_step(s, flow, aitken);
+    ASSERT_GE(r.iterations, 2) << "step " << n;
+    flow_solves += r.iterations;
+    ASSERT_EQ(lift.commits(), n + 1);
+    section_ref.set(s.lumped_forces_N(s.committed_forces_N_per_m()));
+    ref.advance();
+    ASSERT_EQ(lift.lift_N(), lift_ref.lift_N()) << "step " << n;
+    ASSERT_EQ(s.simulator().contact_force_N(), ref.contact_force_N()) << "step " << n;
+    ASSERT_TRUE(s.simulator().q() == ref.q()) << "step " << n;
+    ASSERT_TRUE(s.simulator().v() == ref.v()) << "step " << n;
+  }
+  // one evaluation at initialisation, then one per trial: the prediction and each flow solve
+  EXPECT_EQ(lift.evaluations(), 1 + steps + flow_solves);
+  EXPECT_NE(lift.lift_N(), 0.0);
+}
+
+// A pantograph structure (with the frame lift and an added load model with a history) and its
+// Aitken relaxation saved mid-run and loaded into fresh objects go on exactly as the originals;
+// a record of another model or cut short is refused.
+TEST(PantographStructure, SavedStateContinuesBitIdentically) {
+  const pcs::PcsCase pc = pcs_case("[frame_aero]\nmodel = \"quasi_steady\"\n");
+  const SectionForces f0{Eigen::Vector2d(0, -12.5), Eigen::Vector2d(0, 10.0)};
+  pcs::test_loads::LaggedLift lift_a(kPanHead, 10.0, 20.0, 5e-3), lift_b(kPanHead, 10.0, 20.0, 5e-3);
+  const CouplingConfig cc = tight_coupling();
+  const FlowStep flow = [](const Motions& m, int) { return section_forces(m); };
+  PantographStructure a(pc, {}, f0, &lift_a);
+  AitkenRelaxation ra(cc);
+  for (int n = 0; n < 300; ++n) coupled_step(a, flow, ra);
+  std::stringstream state;
+  a.save(state);
+  const std::string record = state.str();  // the structure's part alone
+  ra.save(state);
+  PantographStructure b(pc, {}, f0, &lift_b);
+  AitkenRelaxation rb(cc);
+  b.load(state);
+  rb.load(state);
+  EXPECT_EQ(b.time_s(), a.time_s());
+  EXPECT_EQ(b.simulator().uplift_N(), a.simulator().uplift_N());
+  long relaxed_steps = 0;
+  for (int n = 0; n < 300; ++n) {
+    const CouplingStepSummary sa = coupled_step(a, flow, ra), sb = coupled_step(b, flow, rb);
+    relaxed_steps += sa.omega.empty() ? 0 : 1;
+    ASSERT_EQ(sa.omega, sb.omega) << "step " << n;
+    ASSERT_EQ(sa.residual_m, sb.residual_m) << "step " << n;
+    ASSERT_EQ(a.simulator().contact_force_N(), b.simulator().contact_force_N()) << "step " << n;
+    for (std::size_t c = 0; c < 2; ++c) {
+      ASSERT_EQ(a.motion()[c].displacement_m, b.motion()[c].displacement_m) << "step " << n;
+      ASSERT_EQ(a.motion()[c].velocity_mps, b.motion()[c].velocity_mps) << "step " << n;
+      ASSERT_EQ(a.motion()[c].acceleration_mps2, b.motion()[c].acceleration_mps2) << "step " << n;
+      ASSERT_EQ(a.committed_forces_N_per_m()[c], b.committed_forces_N_per_m()[c]) << "step " << n;
+    }
+    ASSERT_EQ(a.frame_pose().lower_arm_angle_rad, b.frame_pose().lower_arm_angle_rad) << "step " << n;
+    ASSERT_EQ(a.frame_pose().upper_frame_rate_radps, b.frame_pose().upper_frame_rate_radps) << "step " << n;
+    ASSERT_EQ(lift_a.lift_N(), lift_b.lift_N()) << "step " << n;
+  }
+  EXPECT_EQ(a.time_s(), b.time_s());
+  EXPECT_TRUE(a.simulator().a() == b.simulator().a());
+  EXPECT_EQ(relaxed_steps, 300) << "steps without a relaxed sub-iteration use no Aitken state";
+
+  // A spring–mass–damper's record, and the pantograph's cut anywhere, are refused.
+  SpringMassDamper spring(chang2010(0.01));
+  std::stringstream spring_record;
+  spring.save(spring_record);
+  pcs::test_loads::LaggedLift lift_c(kPanHead, 10.0, 20.0, 5e-3);
+  PantographStructure c(pc, {}, f0, &lift_c);
+  EXPECT_THROW(c.load(spring_record), std::runtime_error);
+  std::stringstream pantograph_record(record);
+  EXPECT_THROW(spring.load(pantograph_record), std::runtime_error);
+  for (std::size_t len = 0; len < record.size(); ++len) {
+    std::stringstream cut(record.substr(0, len));
+    EXPECT_THROW(c.load(cut), std::runtime_error) << "cut at " << len << " of " << record.size();
+  }
 }
 
 TEST(PantographStructure, RejectsUnknownMassAndBadSpan) {
