@@ -73,7 +73,7 @@ class PcsSimulator {
   void load(std::istream& i);
 
  private:
-  /// What a step changes: the state at the end of the last committed step.
+  /// What a coupling step changes; `committed_` keeps it at tⁿ while a trial is pending.
   struct State {
     double t_s = 0, contact_force_N = 0, stiffness_N_per_m = 0, wire_height_m = 0;
     bool in_contact = false;
