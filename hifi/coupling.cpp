@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "core/error.h"
-#include "hifi/binary_io.h"
+#include "core/binary_io.h"
 #include "core/units.h"
 
 namespace panto::hifi {
@@ -484,11 +484,14 @@ void PantographStructureConfig::validate(const pcs::LumpedPantograph& p) const {
 }
 
 PantographStructure::PantographStructure(pcs::PcsCase c, PantographStructureConfig config,
-                                         const SectionForces& f0)
+                                         const SectionForces& f0, pcs::AeroLoad* added_load)
     : case_(std::move(c)),
       cfg_(std::move(config)),
       aero_(case_.pantograph.dof()),
+      with_added_(added_load ? std::make_unique<pcs::SumAero>(aero_, *added_load) : nullptr),
+      frame_aero_(case_.make_frame_aero(unframed_load())),
       kin_(case_.kinematics),
+      sim_(case_, load_model()),
       force_now_(f0.empty() ? SectionForces(2, Eigen::Vector2d::Zero()) : f0) {
   cfg_.validate(case_.pantograph);
   strip_ = mass_index(case_.pantograph, cfg_.contact_strip_mass, "pantograph_coupling.contact_strip_mass");
@@ -500,15 +503,13 @@ PantographStructure::PantographStructure(pcs::PcsCase c, PantographStructureConf
   check_forces(force_now_, 2, "pantograph initial");
   force_trial_ = force_now_;
   aero_.set(lumped_forces_N(force_now_));
-  frame_aero_ = case_.make_frame_aero(aero_);
-  committed_.emplace(case_, frame_aero_ ? *frame_aero_ : static_cast<pcs::AeroLoad&>(aero_));
-  committed_->initialise();
-  motion_ = trial_motion_ = motions_of(*committed_);
+  sim_.initialise();
+  motion_ = trial_motion_ = motions_of(sim_);
   const pcs::FourBarPose working = kin_.working_pose();
   FramePose guess;
   guess.lower_arm_angle_rad = working.delta_rad;
   guess.upper_frame_angle_rad = working.beta_rad;
-  pose_ = trial_pose_ = pose_of(*committed_, guess);
+  pose_ = trial_pose_ = pose_of(sim_, guess);
 }
 
 Eigen::VectorXd PantographStructure::lumped_forces_N(const SectionForces& f) const {
@@ -557,29 +558,47 @@ std::optional<Eigen::Vector2d> PantographStructure::frame_lifts_at_rest_N() cons
 
 void PantographStructure::advance(const SectionForces& f) {
   check_forces(f, 2, "pantograph");
-  trial_.emplace(*committed_);  // the step restarts from tⁿ
   aero_.set(lumped_forces_N(f));
-  trial_->advance();
-  trial_motion_ = motions_of(*trial_);
-  trial_pose_ = pose_of(*trial_, pose_);
+  sim_.step_trial();  // from tⁿ again
+  trial_motion_ = motions_of(sim_);
+  trial_pose_ = pose_of(sim_, pose_);
   force_trial_ = f;
 }
 
 void PantographStructure::commit() {
-  PANTO_CHECK(trial_.has_value(), "commit() without advance()");
-  committed_.emplace(*trial_);
-  trial_.reset();
+  PANTO_CHECK(sim_.has_trial(), "commit() without advance()");
+  sim_.commit_step();
   motion_ = trial_motion_;
   pose_ = trial_pose_;
   force_now_ = force_trial_;
 }
 
-void PantographStructure::save(std::ostream&) const {
-  throw std::logic_error("the pantograph structure keeps no checkpoint (the pcs model's state is not saved)");
+void PantographStructure::save(std::ostream& o) const {
+  write_tag(o, "pantograph");
+  binary::write(o, force_now_);
+  const FramePose& p = pose_;
+  for (double x : {p.lower_arm_angle_rad, p.upper_frame_angle_rad, p.lower_arm_rate_radps, p.upper_frame_rate_radps,
+                   p.pan_head_pivot_m.x(), p.pan_head_pivot_m.y(), p.residual})
+    binary::write(o, x);
+  binary::write(o, std::int64_t(p.converged ? 1 : 0));
+  sim_.save(o);
 }
 
-void PantographStructure::load(std::istream&) {
-  throw std::logic_error("the pantograph structure keeps no checkpoint (the pcs model's state is not saved)");
+void PantographStructure::load(std::istream& i) {
+  expect_tag(i, "pantograph");
+  SectionForces f;
+  binary::read(i, f, names_.size());
+  FramePose p;
+  for (double* x : {&p.lower_arm_angle_rad, &p.upper_frame_angle_rad, &p.lower_arm_rate_radps,
+                    &p.upper_frame_rate_radps, &p.pan_head_pivot_m.x(), &p.pan_head_pivot_m.y(), &p.residual})
+    binary::read(i, *x);
+  std::int64_t converged = 0;
+  binary::read(i, converged);
+  p.converged = converged != 0;
+  sim_.load(i);
+  force_now_ = force_trial_ = f;
+  pose_ = trial_pose_ = p;
+  motion_ = trial_motion_ = motions_of(sim_);
 }
 
 }  // namespace panto::hifi

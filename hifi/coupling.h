@@ -353,14 +353,17 @@ struct FramePose {
 /// construction, from the forces given then (e.g. the mean of a CFD spin-up).
 class PantographStructure final : public StructureModel {
  public:
+  /// `added_load`: a load model whose forces on the masses add to the section forces' (e.g. a
+  /// surrogate of the parts outside the 2D section), kept by reference; it is committed once
+  /// per coupling step, never by a sub-iteration, and saved with the structure.
   PantographStructure(pcs::PcsCase c, PantographStructureConfig config = {},
-                      const SectionForces& initial_force_N_per_m = {});
+                      const SectionForces& initial_force_N_per_m = {}, pcs::AeroLoad* added_load = nullptr);
   PantographStructure(const PantographStructure&) = delete;
   PantographStructure& operator=(const PantographStructure&) = delete;
 
   const std::vector<std::string>& components() const override { return names_; }
-  double time_s() const override { return committed_->time_s(); }
-  double step_s() const override { return committed_->coupling_step_s(); }
+  double time_s() const override { return sim_.committed_time_s(); }
+  double step_s() const override { return sim_.coupling_step_s(); }
   void advance(const SectionForces& force_N_per_m) override;
   const Motions& trial_motion() const override { return trial_motion_; }
   const Motions& motion() const override { return motion_; }
@@ -368,15 +371,19 @@ class PantographStructure final : public StructureModel {
   /// With [frame_aero]: the quasi-steady lifts of the lower arm and upper frame at rest, N.
   std::optional<Eigen::Vector2d> frame_lifts_at_rest_N() const;
   void commit() override;
-  /// Not available: the pcs model (catenary, contact, Newmark history) keeps no checkpoint
-  /// yet. Both throw std::logic_error; run_hifi refuses a restart of such a run up front.
+  /// The committed state at tⁿ: the committed forces, the frame pose (whose angles seed the
+  /// next four-bar solve) and the simulator's record (pcs::PcsSimulator::save: time, Newmark
+  /// state, catenary, contact, uplift, and the load models' states). A structure built from the
+  /// same case, settings and load models and `load`ed continues bit-identically.
   void save(std::ostream& o) const override;
+  /// Throws std::runtime_error for a record of another structure model or another case.
   void load(std::istream& i) override;
 
   /// The lumped loads (N, one per mass) that sectional forces give.
   Eigen::VectorXd lumped_forces_N(const SectionForces& force_N_per_m) const;
-  /// The committed state at tⁿ: contact force, q, v, a, catenary.
-  const pcs::PcsSimulator& simulator() const { return *committed_; }
+  /// Contact force, q, v, a, catenary: the committed state at tⁿ after `commit` (as the
+  /// coupling loop leaves it), the trial at tⁿ⁺¹ between `advance` and `commit`.
+  const pcs::PcsSimulator& simulator() const { return sim_; }
   const FramePose& frame_pose() const { return pose_; }
   const FramePose& trial_frame_pose() const { return trial_pose_; }
   const PantographStructureConfig& config() const { return cfg_; }
@@ -384,16 +391,21 @@ class PantographStructure final : public StructureModel {
  private:
   Motions motions_of(const pcs::PcsSimulator& s) const;
   FramePose pose_of(const pcs::PcsSimulator& s, const FramePose& guess) const;
+  pcs::AeroLoad& unframed_load() { return with_added_ ? static_cast<pcs::AeroLoad&>(*with_added_) : aero_; }
+  pcs::AeroLoad& load_model() { return frame_aero_ ? *frame_aero_ : unframed_load(); }
 
-  // Declared before the simulators: they hold references to the case and the load.
+  // Declared before the simulator: it holds references to the case and the load.
   pcs::PcsCase case_;
   PantographStructureConfig cfg_;
   pcs::SettableAero aero_;
-  std::unique_ptr<pcs::AeroLoad> frame_aero_;  ///< aero_ plus the quasi-steady frame lift ([frame_aero])
+  std::unique_ptr<pcs::SumAero> with_added_;   ///< aero_ plus the added load model, if any
+  std::unique_ptr<pcs::AeroLoad> frame_aero_;  ///< those plus the quasi-steady frame lift ([frame_aero])
   pcs::FourBarKinematics kin_;
   int strip_ = 0, head_ = 0, frame_ = 0;
   std::vector<std::string> names_{"contact_strip", "pan_head"};
-  std::optional<pcs::PcsSimulator> committed_, trial_;
+  /// One simulator for the trials and the commits of a step (PcsSimulator::step_trial), so
+  /// that the load model commits once per step however many sub-iterations solve it.
+  pcs::PcsSimulator sim_;
   Motions motion_, trial_motion_;
   SectionForces force_now_, force_trial_;
   FramePose pose_, trial_pose_;
