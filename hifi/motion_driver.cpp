@@ -6,7 +6,7 @@
 #include "core/error.h"
 #include "core/signal.h"
 #include "core/units.h"
-#include "hifi/binary_io.h"
+#include "core/binary_io.h"
 #include "pcs/contact_summary.h"
 
 namespace panto::hifi {
@@ -347,7 +347,7 @@ class PantographDriver final : public MotionDriver {
       cr.dt_s = c_.flow.dt_s;
       cr.time_s = p.column_from("time_s", t0);
       cr.contact_force_N = force;
-      const std::vector<double> filtered = lowpass_zero_phase(all.column("contact_force_N"), fs, m_.pcs.lowpass_Hz);
+      const std::vector<double> filtered = pcs::lowpass_contact_force(all.column("contact_force_N"), c_.flow.dt_s, m_.pcs.lowpass_Hz);
       cr.contact_force_filtered_N.assign(filtered.end() - long(force.size()), filtered.end());
       cr.contact_point_height_m = p.column_from("contact_point_height_m", t0);
       cr.mass_names = m_.pcs.pantograph.names;

@@ -21,6 +21,12 @@ ContactSettings ContactSettings::of(const PcsCase& c, double uplift_N) {
   return s;
 }
 
+std::vector<double> lowpass_contact_force(const std::vector<double>& f, double dt_s, double lowpass_Hz) {
+  const double fs = 1.0 / dt_s;
+  if (lowpass_Hz >= 0.5 * fs) return f;
+  return lowpass_zero_phase(f, fs, lowpass_Hz);
+}
+
 ContactStatistics contact_statistics(const ContactRecord& r, const ContactSettings& s) {
   PANTO_CHECK(r.time_s.size() >= 16 && r.contact_force_filtered_N.size() == r.time_s.size(),
               "contact statistics need 16 samples and the filtered force of each");

@@ -60,6 +60,11 @@ struct ContactStatistics {
   void write_json(Json& j) const;
 };
 
+/// The 0–lowpass_Hz contact force of a record sampled every dt_s (4th-order Butterworth, zero
+/// phase); a record sampled at 2·lowpass_Hz or less holds nothing above the cut-off and is
+/// returned as it is.
+std::vector<double> lowpass_contact_force(const std::vector<double>& force_N, double dt_s, double lowpass_Hz);
+
 /// Needs at least 16 samples; the spectra are taken on a decimated copy (≥ 10 samples per
 /// period of each band's top frequency).
 ContactStatistics contact_statistics(const ContactRecord& r, const ContactSettings& s);

@@ -335,7 +335,7 @@ PcsResult run_pcs(const PcsCase& c, AeroLoad& aero,
   }
 
   {
-    const std::vector<double> filtered = lowpass_zero_phase(fc_all, 1.0 / dt, c.lowpass_Hz);
+    const std::vector<double> filtered = lowpass_contact_force(fc_all, dt, c.lowpass_Hz);
     r.contact_force_filtered_N.assign(filtered.end() - long(r.time_s.size()), filtered.end());
   }
   ContactRecord rec;

@@ -339,16 +339,42 @@ TEST(Studies, VivCylinderChangRestartContinuesBitIdentically) {
   }
 }
 
-// The pcs pantograph keeps no checkpoint: a restart of a pantograph-coupled run is refused
-// before it starts, with the field named.
-TEST(Studies, PantographCoupledRestartIsRefused) {
-  try {
-    run_case_file(fs::path(PANTO_SOURCE_DIR) / "tests/data/pantograph_overset.toml", out("pantograph_restart"),
-                  {.overrides = {"output.restart=\"latest\""}, .quiet = true});
-    FAIL() << "expected a refusal";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("output.restart"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("pantograph"), std::string::npos) << e.what();
+// A pantograph-coupled run continued from a checkpoint ends in exactly the state of the
+// uninterrupted run: before the coupling starts (the hold's force sums are checkpointed), and
+// after it (the pcs model's state: Newmark, catenary, contact, the load's own state, the frame
+// pose, and the grids' origin). The coupling starts at step 20 (motion.start_s = 1 s).
+TEST(Studies, PantographCoupledRestartContinuesBitIdentically) {
+  const fs::path file = fs::path(PANTO_SOURCE_DIR) / "tests/data/pantograph_overset.toml";
+  const std::vector<std::string> o = {"solver.end_time_s=2.0", "solver.spin_up_s=1.0", "output.checkpoint_every=5",
+                                      "output.keep_checkpoints=20"};
+  const fs::path a = out("pantograph_restart_a");
+  const Json ja = run_case_file(file, a, {.overrides = o, .quiet = true});
+  ASSERT_EQ(ja["status"], "ok");
+  auto bytes = [](const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), {});
+  };
+  const std::string sa = bytes(a / "checkpoint" / "state_00000040.bin");
+  ASSERT_FALSE(sa.empty());
+  for (const char* from : {"00000015", "00000020", "00000025", "00000035"}) {
+    SCOPED_TRACE(std::string("restart from step ") + from);
+    const fs::path b = out(std::string("pantograph_restart_b") + from);
+    fs::create_directories(b / "checkpoint");
+    const std::string name = std::string("state_") + from + ".bin";
+    fs::copy_file(a / "checkpoint" / name, b / "checkpoint" / name);
+    fs::copy(a / "timeseries", b / "timeseries");  // with the rows past the checkpoint, which go
+    std::vector<std::string> ob = o;
+    ob.push_back("output.restart=\"latest\"");
+    const Json jb = run_case_file(file, b, {.overrides = ob, .quiet = true});
+    ASSERT_EQ(jb["status"], "ok");
+    EXPECT_TRUE(sa == bytes(b / "checkpoint" / "state_00000040.bin")) << "restarted state differs";
+    for (const char* f : {"motion.csv", "forces.csv", "overset.csv", "pantograph.csv"})
+      EXPECT_TRUE(bytes(a / "timeseries" / f) == bytes(b / "timeseries" / f)) << f;
+    for (const char* key : {"mean_N", "std_N", "max_N"}) {
+      EXPECT_EQ(ja["contact_force"][key].get<double>(), jb["contact_force"][key].get<double>()) << key;
+      EXPECT_EQ(ja["contact_force_filtered"][key].get<double>(), jb["contact_force_filtered"][key].get<double>()) << key;
+    }
+    EXPECT_EQ(ja["pantograph"]["gap_mean_m"].get<double>(), jb["pantograph"]["gap_mean_m"].get<double>());
   }
 }
 
