@@ -11,6 +11,7 @@
 #include <sstream>
 #include <thread>
 
+#include "app/case_kinds.h"
 #include "app/compare.h"
 #include "app/run_hifi.h"
 #include "hifi/hifi_case.h"
@@ -95,55 +96,10 @@ std::string fmt(double v, int prec = 2) {
   return s.str();
 }
 
-std::string pass_fail(bool ok) { return ok ? "pass" : "FAIL"; }
-
-/// The terminal table of one pcs run.
-std::string pcs_table(const Json& j) {
-  std::ostringstream s;
-  const auto& r = j["contact_force"];
-  const auto& f = j["contact_force_filtered"];
-  auto row = [&](const char* label, const char* key) {
-    s << "  " << std::left << std::setw(26) << label << std::right << std::setw(10)
-      << fmt(r[key].get<double>()) << std::setw(12) << fmt(f[key].get<double>()) << "\n";
-  };
-  s << "  contact force               raw (N)  0-" << fmt(f["lowpass_Hz"].get<double>(), 0)
-    << " Hz (N)\n";
-  row("mean", "mean_N");
-  row("standard deviation", "std_N");
-  row("max", "max_N");
-  row("min", "min_N");
-  row("statistical max (Fm+3s)", "stat_max_N");
-  row("statistical min (Fm-3s)", "stat_min_N");
-  row("loss of contact (%)", "loss_of_contact_percent");
-  row("longest loss (ms)", "longest_loss_ms");
-  const auto& en = j["en50367"];
-  const double target = en["target_mean_N"].get<double>();
-  s << "  EN 50367 (0-" << fmt(f["lowpass_Hz"].get<double>(), 0) << " Hz force): mean "
-    << fmt(f["mean_N"].get<double>()) << " N vs target " << fmt(target)
-    << " N " << pass_fail(en["mean_ok"].get<bool>()) << "; sigma < 0.3 Fm "
-    << pass_fail(en["std_ok"].get<bool>()) << "; Fmax < 350 N " << pass_fail(en["max_ok"].get<bool>())
-    << "; amplitude " << fmt(j["contact_point"]["amplitude_mm"].get<double>()) << " mm < 80 mm "
-    << pass_fail(en["amplitude_ok"].get<bool>()) << " => " << (en["pass"].get<bool>() ? "PASS" : "FAIL")
-    << " (raw force: " << (en["raw"]["pass"].get<bool>() ? "PASS" : "FAIL") << ")\n";
-  s << "  dominant frequency: contact force " << fmt(j["frequencies"]["contact_force_Hz"].get<double>(), 3)
-    << " Hz, contact point " << fmt(j["frequencies"]["contact_point_Hz"].get<double>(), 3) << " Hz\n";
-  return s.str();
-}
-
-/// The case kind ("pcs" or "hifi") of a case document.
-std::string case_kind(Config& config) {
-  Config probe = config.clone();
-  return probe.root().section("case").string("kind", "pcs", {"pcs", "hifi"});
-}
-
 /// Reads every section of the case's kind into `config` and checks for unknown keys,
 /// without running (sections read before, like [sweep], count as known).
 void validate_case_in_place(Config& config) {
-  ConfigSection root = config.root();
-  if (root.section("case").string("kind", "pcs", {"pcs", "hifi"}) == "hifi")
-    hifi::HifiCase::from_config(root, config);
-  else
-    pcs::PcsCase::from_config(root, config);
+  CaseKinds::instance().of(config).validate(config);
   config.check_all_keys_used();
 }
 
@@ -152,45 +108,9 @@ void validate_case(const Config& config) {
   validate_case_in_place(probe);
 }
 
-/// One full pcs run into `dir`. The config must already hold the point's values.
-Json run_single(Config& config, const fs::path& dir, bool quiet, const Json& parameters,
-                Log& log) {
-  if (case_kind(config) == "hifi") return run_hifi(config, dir, quiet, parameters, log);
-  fs::create_directories(dir / "timeseries");
-  ConfigSection root = config.root();
-  const pcs::PcsCase c = pcs::PcsCase::from_config(root, config);
-  root.section("case").string("kind", "pcs", {"pcs", "hifi"});
-  config.check_all_keys_used();
-  write_text_atomic(dir / "case.resolved.toml", config.resolved_toml() + "\n");
-
-  auto table_aero = c.aero.make(c.pantograph.dof());
-  auto frame_aero = c.make_frame_aero(*table_aero);
-  pcs::AeroLoad* aero = frame_aero ? frame_aero.get() : table_aero.get();
-  log.detail("case " + c.name + ": " + std::to_string(c.pantograph.dof()) + " masses, " +
-             fmt(c.speed_kmh, 1) + " km/h, dt " + format_value(c.time_step_s) + " s, " +
-             fmt(c.duration_s(), 3) + " s simulated, aero " + aero->describe());
-  Progress progress("pcs " + c.name, c.duration_s(), quiet);
-  const pcs::PcsResult r =
-      pcs::run_pcs(c, *aero, [&](double t, double) { progress.update(t); });
-  progress.finish();
-  r.write_timeseries(dir / "timeseries" / "pcs.csv", c.output_stride);
-  if (!r.failure.empty()) {
-    // Keep what the run had: its histories up to the failure and a summary that says why.
-    Json j = {{"kind", "pcs"}, {"case", c.name}, {"status", "diverged"}, {"error", r.failure},
-              {"parameters", parameters},
-              {"timing", {{"wall_s", r.wall_s}, {"simulated_s", r.time_s.empty() ? 0.0 : r.time_s.back()},
-                          {"steps", r.steps}}}};
-    write_json_atomic(dir / "summary.json", j);
-    log.detail("error: " + r.failure);
-    throw std::runtime_error("pcs " + c.name + ": " + r.failure + "; kept " + dir.string());
-  }
-  Json j = r.summary(c);
-  j["status"] = "ok";
-  j["parameters"] = parameters;
-  j["timing"]["us_per_step"] = 1e6 * r.wall_s / double(std::max(1L, r.steps));
-  write_json_atomic(dir / "summary.json", j);
-  log.detail(pcs_table(j));
-  return j;
+/// One full run of the case's kind into `dir`. The config must already hold the point's values.
+Json run_single(Config& config, const fs::path& dir, bool quiet, const Json& parameters, Log& log) {
+  return CaseKinds::instance().of(config).run(config, {.dir = dir, .quiet = quiet, .parameters = parameters, .log = &log});
 }
 
 std::string point_dir_name(std::size_t i) {
@@ -204,6 +124,12 @@ std::string point_dir_name(std::size_t i) {
 Json run_case_file(const fs::path& case_file, const fs::path& out_dir, const RunOptions& opt) {
   Config base = Config::from_file(case_file);
   for (const auto& o : opt.overrides) base.apply_override(o);
+  const Config pristine = base.clone();  // before any default is written into `base`
+  // Everything the case says is checked before any file is written: a bad case leaves no run
+  // directory behind (the sweep's points are checked one by one below, also before any run).
+  ConfigSection root = base.root();
+  const std::optional<CompareSpec> spec = read_compare_spec(root, base);
+  if (!root.has("sweep")) validate_case_in_place(base);
   fs::create_directories(out_dir);
   // A fresh log per run: what the terminal showed.
   std::error_code ec;
@@ -212,12 +138,10 @@ Json run_case_file(const fs::path& case_file, const fs::path& out_dir, const Run
   log.set_quiet(opt.quiet);
   log.info("panto run " + case_file.string() + " -> " + out_dir.string());
 
-  const Config pristine = base.clone();  // before any default is written into `base`
-  ConfigSection root = base.root();
-  const std::optional<CompareSpec> spec = read_compare_spec(root, base);
   if (!root.has("sweep")) {
     const Json j = run_single(base, out_dir, opt.quiet, Json::object(), log);
-    if (j["kind"] == "pcs") log.info(pcs_table(j));
+    const std::string table = CaseKinds::instance().of(base).report(j);
+    if (!table.empty()) log.info(table);
     log.info("wrote " + (out_dir / "summary.json").string() + " (" +
              fmt(j["timing"]["wall_s"].get<double>(), 3) + " s wall for " +
              fmt(j["timing"]["simulated_s"].get<double>(), 2) + " s simulated)");

@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "app/case_kinds.h"
 #include "hifi/hifi_case.h"
 #include "hifi/run.h"
 
@@ -11,7 +12,7 @@ namespace fs = std::filesystem;
 Json run_hifi(Config& config, const fs::path& dir, bool quiet, const Json& parameters, Log& log) {
   ConfigSection root = config.root();
   const hifi::HifiCase c = hifi::HifiCase::from_config(root, config);
-  root.section("case").string("kind", "hifi", {"pcs", "hifi"});
+  root.section("case").string("kind", "hifi", CaseKinds::instance().names());
   config.check_all_keys_used();
   fs::create_directories(dir / "timeseries");
   write_text_atomic(dir / "case.resolved.toml", config.resolved_toml() + "\n");

@@ -88,6 +88,26 @@ TEST(RunCase, OverrideOfUnknownKeyIsAnError) {
   }
 }
 
+// A case is checked whole before anything is written: a bad value, an unknown key or an
+// unknown kind leaves no run directory behind.
+TEST(RunCase, BadCaseWritesNothing) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"pantograph.masses_kg=[4.8, 4.63, -1]", "pantograph.masses_kg[2] = -1: must be > 0"},
+      {"run.sped_kmh=300", "unknown key 'run.sped_kmh'"},
+      {"case.kind=\"cfd\"", "case.kind = \"cfd\": expected one of \"pcs\", \"hifi\""},
+  };
+  for (const auto& [override, message] : cases) {
+    const fs::path dir = out("bad_writes_nothing");
+    try {
+      run_case_file(write_case("bad_writes_nothing", kShortCase), dir, {.overrides = {override}, .quiet = true});
+      FAIL() << override;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+    }
+    EXPECT_FALSE(fs::exists(dir)) << override;
+  }
+}
+
 TEST(RunCase, DivergingRunStopsWithAMessageAndKeepsItsFiles) {
   // β = 0.01 makes Newmark conditionally stable (ω Δt < 2.04); with a 10 MN/m contact the
   // head mode has ω Δt ≈ 11.

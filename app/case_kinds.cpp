@@ -1,0 +1,163 @@
+#include "app/case_kinds.h"
+
+#include <iomanip>
+#include <sstream>
+
+#include "app/run_hifi.h"
+#include "core/csv.h"
+#include "core/error.h"
+#include "core/progress.h"
+#include "hifi/hifi_case.h"
+#include "pcs/pcs_case.h"
+#include "pcs/simulation.h"
+
+namespace panto::app {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string fmt(double v, int prec = 2) {
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(prec) << v;
+  return s.str();
+}
+
+std::string pass_fail(bool ok) { return ok ? "pass" : "FAIL"; }
+
+/// The terminal table of a run's contact statistics (pcs/contact_summary.h).
+std::string contact_table(const Json& j) {
+  std::ostringstream s;
+  const auto& r = j["contact_force"];
+  const auto& f = j["contact_force_filtered"];
+  auto row = [&](const char* label, const char* key) {
+    s << "  " << std::left << std::setw(26) << label << std::right << std::setw(10) << fmt(r[key].get<double>())
+      << std::setw(12) << fmt(f[key].get<double>()) << "\n";
+  };
+  s << "  contact force               raw (N)  0-" << fmt(f["lowpass_Hz"].get<double>(), 0) << " Hz (N)\n";
+  row("mean", "mean_N");
+  row("standard deviation", "std_N");
+  row("max", "max_N");
+  row("min", "min_N");
+  row("statistical max (Fm+3s)", "stat_max_N");
+  row("statistical min (Fm-3s)", "stat_min_N");
+  row("loss of contact (%)", "loss_of_contact_percent");
+  row("longest loss (ms)", "longest_loss_ms");
+  const auto& en = j["en50367"];
+  const double target = en["target_mean_N"].get<double>();
+  s << "  EN 50367 (0-" << fmt(f["lowpass_Hz"].get<double>(), 0) << " Hz force): mean " << fmt(f["mean_N"].get<double>())
+    << " N vs target " << fmt(target) << " N " << pass_fail(en["mean_ok"].get<bool>()) << "; sigma < 0.3 Fm "
+    << pass_fail(en["std_ok"].get<bool>()) << "; Fmax < 350 N " << pass_fail(en["max_ok"].get<bool>()) << "; amplitude "
+    << fmt(j["contact_point"]["amplitude_mm"].get<double>()) << " mm < 80 mm " << pass_fail(en["amplitude_ok"].get<bool>())
+    << " => " << (en["pass"].get<bool>() ? "PASS" : "FAIL") << " (raw force: " << (en["raw"]["pass"].get<bool>() ? "PASS" : "FAIL")
+    << ")\n";
+  s << "  dominant frequency: contact force " << fmt(j["frequencies"]["contact_force_Hz"].get<double>(), 3)
+    << " Hz, contact point " << fmt(j["frequencies"]["contact_point_Hz"].get<double>(), 3) << " Hz\n";
+  return s.str();
+}
+
+/// Reads the [case] kind key with the registered kinds as its choices.
+void read_kind(Config& config, const std::string& kind) {
+  config.root().section("case").string("kind", "pcs", CaseKinds::instance().names());
+  (void)kind;
+}
+
+// ---- kind "pcs": the pantograph–catenary model alone (paper §3), any AeroLoad
+
+void validate_pcs(Config& config) {
+  ConfigSection root = config.root();
+  pcs::PcsCase::from_config(root, config);
+  read_kind(config, "pcs");
+}
+
+Json run_pcs_point(Config& config, const RunPoint& point) {
+  Log& log = *point.log;
+  const fs::path& dir = point.dir;
+  fs::create_directories(dir / "timeseries");
+  ConfigSection root = config.root();
+  const pcs::PcsCase c = pcs::PcsCase::from_config(root, config);
+  read_kind(config, "pcs");
+  config.check_all_keys_used();
+  write_text_atomic(dir / "case.resolved.toml", config.resolved_toml() + "\n");
+
+  auto table_aero = c.aero.make(c.pantograph.dof());
+  auto frame_aero = c.make_frame_aero(*table_aero);
+  pcs::AeroLoad* aero = frame_aero ? frame_aero.get() : table_aero.get();
+  log.detail("case " + c.name + ": " + std::to_string(c.pantograph.dof()) + " masses, " + fmt(c.speed_kmh, 1) +
+             " km/h, dt " + format_value(c.time_step_s) + " s, " + fmt(c.duration_s(), 3) + " s simulated, aero " +
+             aero->describe());
+  Progress progress("pcs " + c.name, c.duration_s(), point.quiet);
+  const pcs::PcsResult r = pcs::run_pcs(c, *aero, [&](double t, double) { progress.update(t); });
+  progress.finish();
+  r.write_timeseries(dir / "timeseries" / "pcs.csv", c.output_stride);
+  if (!r.failure.empty()) {
+    // Keep what the run had: its histories up to the failure and a summary that says why.
+    Json j = {{"kind", "pcs"},
+              {"case", c.name},
+              {"status", "diverged"},
+              {"error", r.failure},
+              {"parameters", point.parameters},
+              {"timing", {{"wall_s", r.wall_s}, {"simulated_s", r.time_s.empty() ? 0.0 : r.time_s.back()}, {"steps", r.steps}}}};
+    write_json_atomic(dir / "summary.json", j);
+    log.detail("error: " + r.failure);
+    throw std::runtime_error("pcs " + c.name + ": " + r.failure + "; kept " + dir.string());
+  }
+  Json j = r.summary(c);
+  j["status"] = "ok";
+  j["parameters"] = point.parameters;
+  j["timing"]["us_per_step"] = 1e6 * r.wall_s / double(std::max(1L, r.steps));
+  write_json_atomic(dir / "summary.json", j);
+  log.detail(contact_table(j));
+  return j;
+}
+
+// ---- kind "hifi": a flow case on body-fitted or overset grids, with any motion
+
+void validate_hifi(Config& config) {
+  ConfigSection root = config.root();
+  hifi::HifiCase::from_config(root, config);
+  read_kind(config, "hifi");
+}
+
+Json run_hifi_point(Config& config, const RunPoint& point) {
+  return run_hifi(config, point.dir, point.quiet, point.parameters, *point.log);
+}
+
+std::string hifi_report(const Json& j) { return j.contains("contact_force") ? contact_table(j) : ""; }
+
+}  // namespace
+
+CaseKinds::CaseKinds() {
+  kinds_.push_back({"pcs", "the pantograph-catenary model alone (paper §3): lumped pantograph, catenary, contact, aero loads",
+                    validate_pcs, run_pcs_point, contact_table});
+  kinds_.push_back({"hifi", "a flow case (URANS, overset grids), its bodies fixed, prescribed, on springs or on the pantograph",
+                    validate_hifi, run_hifi_point, hifi_report});
+}
+
+CaseKinds& CaseKinds::instance() {
+  static CaseKinds kinds;
+  return kinds;
+}
+
+void CaseKinds::add(CaseKind kind) {
+  PANTO_CHECK(!find(kind.name), "a case kind registered once");
+  kinds_.push_back(std::move(kind));
+}
+
+const CaseKind* CaseKinds::find(const std::string& name) const {
+  for (const auto& k : kinds_)
+    if (k.name == name) return &k;
+  return nullptr;
+}
+
+std::vector<std::string> CaseKinds::names() const {
+  std::vector<std::string> out;
+  for (const auto& k : kinds_) out.push_back(k.name);
+  return out;
+}
+
+const CaseKind& CaseKinds::of(Config& config) const {
+  Config probe = config.clone();
+  return *find(probe.root().section("case").string("kind", "pcs", names()));
+}
+
+}  // namespace panto::app
