@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -9,6 +10,7 @@
 #include "core/csv.h"
 #include "core/error.h"
 #include "core/npy.h"
+#include "core/units.h"
 
 namespace panto::app {
 namespace {
@@ -172,6 +174,81 @@ TEST(RunHifi, TwoBodyGridsOverOneBackground) {
   const std::size_t last = f.rows() - 1;
   EXPECT_NEAR(f.column("Fx_N_per_m")[last], f.column("Fx_upper_N_per_m")[last] + f.column("Fx_lower_N_per_m")[last],
               1e-12 * du);
+}
+
+// The two bodies each on its own motion table ([motion] type = "prescribed", one
+// [[motion.component]] per body; the tables of surrogate training): every step's motion row is
+// the linear interpolation of that body's own table (hifi::TableMotion), the grids move with
+// them (the lower body's lift changes against the fixed pair), and a body's table may carry
+// its name in its columns (a two-body run's motion.csv).
+TEST(RunHifi, EachBodyOnItsOwnMotionTable) {
+  const fs::path base = fs::path(PANTO_SOURCE_DIR) / "tests/data/two_cylinders_overset.toml";
+  const fs::path upper = fs::temp_directory_path() / "panto_hifi_test_upper_motion.csv";
+  const fs::path lower = fs::temp_directory_path() / "panto_hifi_test_lower_motion.csv";
+  CsvTable tu, tl;
+  std::vector<double> t, yu, xl, yl, vl;
+  for (int k = 0; k <= 40; ++k) {
+    t.push_back(0.025 * k);
+    yu.push_back(0.1 * std::sin(2 * kPi * 1.0 * t.back()));
+    xl.push_back(-0.05 * t.back());
+    yl.push_back(-0.08 * std::sin(2 * kPi * 0.7 * t.back()));
+    vl.push_back(-0.08 * 2 * kPi * 0.7 * std::cos(2 * kPi * 0.7 * t.back()));
+  }
+  tu.add_column("time_s", t);
+  tu.add_column("y_m", yu);
+  tl.add_column("time_s", t);
+  tl.add_column("x_lower_m", xl);
+  tl.add_column("y_lower_m", yl);
+  tl.add_column("v_lower_mps", vl);
+  write_csv(upper, tu);
+  write_csv(lower, tl);
+  std::ifstream in(base);
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  text += "\n[motion]\ntype = \"prescribed\"\n[[motion.component]]\nbody = \"upper\"\ntype = \"table\"\nfile = \"" +
+          upper.string() + "\"\n[[motion.component]]\nbody = \"lower\"\ntype = \"table\"\nfile = \"" + lower.string() +
+          "\"\n";
+  const std::vector<std::string> o = {"solver.end_time_s=1.0", "solver.spin_up_s=0.5"};
+  const fs::path moving = out("two_tables"), fixed = out("two_tables_fixed");
+  const Json j = run_case_file(write_case("two_tables", text), moving, {.overrides = o, .quiet = true});
+  run_case_file(base, fixed, {.overrides = o, .quiet = true});
+  ASSERT_EQ(j["status"], "ok");
+  EXPECT_EQ(j["overset"]["motion"], "prescribed");
+  const CsvTable m = read_csv(moving / "timeseries" / "motion.csv");
+  ASSERT_EQ(m.rows(), 20u);
+  for (std::size_t r = 0; r < m.rows(); ++r) {
+    const double tr = m.column("time_s")[r];
+    const std::size_t k = std::size_t(std::floor(tr / 0.025 + 1e-9));
+    const double w = (tr - t[k]) / 0.025;
+    auto lerp = [&](const std::vector<double>& v) { return k + 1 < v.size() ? (1 - w) * v[k] + w * v[k + 1] : v[k]; };
+    EXPECT_NEAR(m.column("y_upper_m")[r], lerp(yu), 1e-14) << "t = " << tr;
+    EXPECT_EQ(m.column("x_upper_m")[r], 0.0);
+    EXPECT_NEAR(m.column("x_lower_m")[r], lerp(xl), 1e-14);
+    EXPECT_NEAR(m.column("y_lower_m")[r], lerp(yl), 1e-14);
+    EXPECT_NEAR(m.column("v_lower_mps")[r], lerp(vl), 1e-13);
+  }
+  const CsvTable fm = read_csv(moving / "timeseries" / "forces.csv"), ff = read_csv(fixed / "timeseries" / "forces.csv");
+  EXPECT_GT(std::abs(fm.column("Fy_lower_N_per_m").back() - ff.column("Fy_lower_N_per_m").back()), 1e-3);
+  // a restart continues the two tables from the checkpoint's time
+  const Json jr = run_case_file(write_case("two_tables", text), moving,
+                                {.overrides = {"solver.end_time_s=1.0", "solver.spin_up_s=0.5", "output.restart=latest"},
+                                 .quiet = true});
+  EXPECT_EQ(jr["timing"]["steps"].get<long>(), 0);
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"motion.component[1].body=\"upper\"", "motion.component[1].body = \"upper\": another [[motion.component]] moves"},
+      {"motion.component[0].body=\"middle\"", "motion.component[0].body = \"middle\": expected the name of a"},
+      {"motion.component[0].type=\"spring\"", "motion.component[0].type = \"spring\": expected one of"},
+      {"solver.end_time_s=2.0", "solver.end_time_s = 2.0: expected at most 1 s, where the table of motion.component[0].file"},
+  };
+  for (const auto& [override, message] : bad) {
+    try {
+      std::vector<std::string> ob = o;
+      ob.push_back(override);
+      run_case_file(write_case("two_tables", text), out("two_tables_bad"), {.overrides = ob, .quiet = true});
+      ADD_FAILURE() << override;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+    }
+  }
 }
 
 // Each (override, message): running `file` with the override is refused with an InputError
