@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <set>
 #include <fstream>
 #include <iterator>
 #include <string>
@@ -16,6 +17,7 @@
 #include "core/csv.h"
 #include "core/error.h"
 #include "core/units.h"
+#include "pcs/contact_summary.h"
 #include "render/vts_reader.h"
 
 namespace panto::app {
@@ -376,6 +378,34 @@ TEST(Studies, PantographCoupledRestartContinuesBitIdentically) {
     }
     EXPECT_EQ(ja["pantograph"]["gap_mean_m"].get<double>(), jb["pantograph"]["gap_mean_m"].get<double>());
   }
+}
+
+// The dotted keys under `block` of a summary.
+std::set<std::string> keys_under(const Json& j, const std::string& prefix) {
+  std::set<std::string> out;
+  if (!j.is_object()) {
+    out.insert(prefix);
+    return out;
+  }
+  for (const auto& [k, v] : j.items())
+    for (const auto& s : keys_under(v, prefix + "." + k)) out.insert(s);
+  return out;
+}
+
+// One result schema: a pcs run and a hifi-coupled run of the same pantograph (Table 1) write
+// the same contact keys (pcs/contact_summary.h), per-mass keys named after its masses.
+TEST(Studies, PcsAndHifiCoupledRunsShareTheContactSchema) {
+  const Json pcs = run_case_file(study("en50367_250kmh"), out("schema_pcs"), {.quiet = true});
+  const Json cfd = run_case_file(fs::path(PANTO_SOURCE_DIR) / "tests/data/pantograph_overset.toml", out("schema_cfd"),
+                                 {.quiet = true});
+  for (const std::string& block : pcs::contact_summary_keys()) {
+    SCOPED_TRACE(block);
+    ASSERT_TRUE(pcs.contains(block) && cfd.contains(block));
+    EXPECT_EQ(keys_under(pcs[block], block), keys_under(cfd[block], block));
+  }
+  for (const char* mass : {"lower_arm", "upper_frame", "pan_head", "contact_strip"})
+    EXPECT_TRUE(cfd["masses"].contains(mass)) << mass;
+  EXPECT_EQ(cfd["en50367"]["judged_on"], "contact_force_filtered");
 }
 
 // studies/viv_cylinder_chang/still_water.toml on coarse grids: the cylinder heaving in still
