@@ -16,8 +16,6 @@ using Vec = Eigen::Vector2d;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // Parametric tolerance for "inside" a donor quadrilateral; points on a shared edge are inside both.
 constexpr double kParamTol = 1e-10;
-// Largest least-squares stencil: a cell, its 4 face neighbours and their neighbours.
-constexpr int kMaxStencil = 16;
 
 double cross(const Vec& a, const Vec& b) { return a.x() * b.y() - a.y() * b.x(); }
 
@@ -126,23 +124,14 @@ Eigen::Isometry2d pose_from_anchors(const Vec& a_ref, const Vec& b_ref, const Ve
   return X;
 }
 
-struct Stencil {
-  bool valid = false;
-  bool least_squares = false;
-  int n = 0;
-  int n_fringe = 0;
-  std::array<int, kMaxStencil> cell{};
-  std::array<double, kMaxStencil> weight{};
-};
-
 // Least-squares linear weights at p from the points x_k: φ ≈ a0 + g·(x − p), weights 1/r²
 // (regularised), so w_k = ω_k b_kᵀ M⁻¹ e0 with b_k = (1, (x_k − p)/h) and M = Σ ω_k b_k b_kᵀ.
 // Σ w_k = 1 and linear fields are exact by construction. False if the points are collinear.
-bool least_squares_weights(const Mesh& mesh, const Vec& p, double h, Stencil& s) {
+bool least_squares_weights(const Mesh& mesh, const Vec& p, double h, DonorStencil& s) {
   if (s.n < 3) return false;
   Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
-  std::array<Eigen::Vector3d, kMaxStencil> basis;
-  std::array<double, kMaxStencil> omega{};
+  std::array<Eigen::Vector3d, kMaxDonorStencil> basis;
+  std::array<double, kMaxDonorStencil> omega{};
   for (int k = 0; k < s.n; ++k) {
     const Vec r = (mesh.C[std::size_t(s.cell[std::size_t(k)])] - p) / h;
     basis[std::size_t(k)] = Eigen::Vector3d(1, r.x(), r.y());
@@ -420,6 +409,177 @@ OversetAssembler::OversetAssembler(const Mesh& mesh, std::vector<int> block_comp
   search_ = std::move(search);
 }
 
+DonorSearch::DonorSearch(const OversetAssembler& assembler, const Mesh& mesh, const std::vector<CellType>& type)
+    : as_(assembler), mesh_(mesh), type_(type) {
+  PANTO_CHECK(mesh.n_cells == as_.n_cells_ && mesh.blocks.size() == as_.block_component_.size() &&
+                  type.size() == std::size_t(mesh.n_cells),
+              "the mesh or the cell types are not those the overset assembler was built for");
+  // Current pose of each component relative to the construction mesh (rigid motion only).
+  const auto nc = as_.components_.size();
+  X_RW_.assign(nc, Eigen::Isometry2d::Identity());
+  for (std::size_t k = 0; k < nc; ++k) {
+    const auto& S = as_.search_->components[k];
+    if (S.anchor_a < 0) continue;
+    X_RW_[k] = pose_from_anchors(S.anchor_a_ref, S.anchor_b_ref, mesh.C[std::size_t(S.anchor_a)],
+                                 mesh.C[std::size_t(S.anchor_b)])
+                   .inverse();
+  }
+}
+
+void DonorSearch::block_ij(int c, int& b, int& i, int& j) const {
+  b = as_.cell_block_[std::size_t(c)];
+  const int local = c - mesh_.block_offset[std::size_t(b)];
+  const int ni = mesh_.blocks[std::size_t(b)].ni;
+  i = local % ni;
+  j = local / ni;
+}
+
+bool DonorSearch::may_contain(int k, const Vec& p) const {
+  const auto& S = as_.search_->components[std::size_t(k)];
+  return S.anchor_a >= 0 && S.buckets.box.contains(X_RW_[std::size_t(k)] * p);
+}
+
+// Stencil walk over the cells of the seed's block; −1 when it leaves the block.
+int DonorSearch::walk(int seed, const Vec& p, bool& left_through_overset, OversetStats* st) const {
+  int b, i, j;
+  block_ij(seed, b, i, j);
+  const auto& B = mesh_.blocks[std::size_t(b)];
+  const int max_steps = as_.options_.max_walk_steps;
+  if (st) ++st->n_walks;
+  left_through_overset = false;
+  for (int step = 0; step <= max_steps; ++step) {
+    const int k = farthest_outside_edge(cell_nodes(B, i, j), p);
+    if (k < 0) {
+      if (st) st->max_walk_steps = std::max(st->max_walk_steps, step);
+      return mesh_.block_offset[std::size_t(b)] + i + B.ni * j;
+    }
+    int side = -1;
+    if (k == 0 && --j < 0) side = 2;
+    if (k == 2 && ++j >= B.nj) side = 3;
+    if (k == 1 && ++i >= B.ni) {
+      if (B.periodic_i) i = 0; else side = 1;
+    }
+    if (k == 3 && --i < 0) {
+      if (B.periodic_i) i = B.ni - 1; else side = 0;
+    }
+    if (side >= 0) {
+      if (st) st->max_walk_steps = std::max(st->max_walk_steps, step);
+      left_through_overset = B.side_patch[std::size_t(side)] == as_.options_.overset_patch;
+      return -1;
+    }
+  }
+  if (st) st->max_walk_steps = std::max(st->max_walk_steps, max_steps);
+  return -1;
+}
+
+int DonorSearch::bucket_find(int k, const Vec& p, OversetStats* st) const {
+  if (st) ++st->n_bucket_searches;
+  const auto& G = as_.search_->components[std::size_t(k)].buckets;
+  const Vec q = X_RW_[std::size_t(k)] * p;
+  if (!G.box.contains(q)) return -1;
+  const std::size_t bucket = std::size_t(G.ix(q.x()) + G.nx * G.iy(q.y()));
+  for (int s = G.offset[bucket]; s < G.offset[bucket + 1]; ++s) {
+    const int c = G.cells[std::size_t(s)];
+    int b, i, j;
+    block_ij(c, b, i, j);
+    if (farthest_outside_edge(cell_nodes(mesh_.blocks[std::size_t(b)], i, j), p) < 0) return c;
+  }
+  return -1;
+}
+
+// A walk from a nearby seed, else the bucket grid (a distant seed would walk O(√N) cells).
+int DonorSearch::locate(int k, const Vec& p, int seed, bool trust_overset_exit, OversetStats* st) const {
+  if (!may_contain(k, p)) return -1;
+  if (as_.options_.walk) {
+    if (seed >= 0 && as_.cell_component_[std::size_t(seed)] == k) {
+      bool through_overset = false;
+      const int c = walk(seed, p, through_overset, st);
+      if (c >= 0) return c;
+      if (through_overset && trust_overset_exit) return -1;
+    }
+  }
+  return bucket_find(k, p, st);
+}
+
+bool DonorSearch::least_squares_at(int e, const Vec& p, bool field_only, DonorStencil& s) const {
+  s = DonorStencil{};
+  const auto& type = type_;
+  const auto& adjacency_offset = as_.adjacency_offset_;
+  const auto& adjacency = as_.adjacency_;
+  auto add = [&](int c) {
+    if (type[std::size_t(c)] == CellType::hole || (field_only && type[std::size_t(c)] != CellType::field)) return;
+    for (int k = 0; k < s.n; ++k)
+      if (s.cell[std::size_t(k)] == c) return;
+    if (s.n < kMaxDonorStencil) s.cell[std::size_t(s.n++)] = c;
+  };
+  add(e);
+  for (int k = adjacency_offset[std::size_t(e)]; k < adjacency_offset[std::size_t(e) + 1]; ++k) {
+    const int nb = adjacency[std::size_t(k)];
+    add(nb);
+    for (int l = adjacency_offset[std::size_t(nb)]; l < adjacency_offset[std::size_t(nb) + 1]; ++l)
+      add(adjacency[std::size_t(l)]);
+  }
+  if (!least_squares_weights(mesh_, p, as_.h_m_[std::size_t(e)], s)) return false;
+  for (int k = 0; k < s.n; ++k) s.n_fringe += type[std::size_t(s.cell[std::size_t(k)])] == CellType::fringe;
+  return true;
+}
+
+DonorStencil DonorSearch::stencil(int e, const Vec& p) const {
+  const auto& type = type_;
+  int b, i, j;
+  block_ij(e, b, i, j);
+  const auto& B = mesh_.blocks[std::size_t(b)];
+  const int off = mesh_.block_offset[std::size_t(b)];
+  double xi = 0.5, eta = 0.5;
+  if (!invert_bilinear(cell_nodes(B, i, j), p, xi, eta)) xi = eta = 0.5;
+  // The quadrilateral of centres around p is most likely the one toward p's quadrant.
+  const int a0 = xi < 0.5 ? i - 1 : i, b0 = eta < 0.5 ? j - 1 : j;
+  const std::array<std::array<int, 2>, 4> candidates = {
+      {{a0, b0}, {2 * i - 1 - a0, b0}, {a0, 2 * j - 1 - b0}, {2 * i - 1 - a0, 2 * j - 1 - b0}}};
+  DonorStencil best;
+  for (auto [ia, jb] : candidates) {
+    if (jb < 0 || jb + 1 >= B.nj) continue;
+    int ia1 = ia + 1;
+    if (B.periodic_i) {
+      ia = (ia + B.ni) % B.ni;
+      ia1 = ia1 % B.ni;
+    } else if (ia < 0 || ia1 >= B.ni) {
+      continue;
+    }
+    const std::array<int, 4> cs = {off + ia + B.ni * jb, off + ia1 + B.ni * jb, off + ia1 + B.ni * (jb + 1),
+                                   off + ia + B.ni * (jb + 1)};
+    bool has_hole = false;
+    int n_fringe = 0;
+    std::array<Vec, 4> q;
+    for (std::size_t k = 0; k < 4; ++k) {
+      has_hole = has_hole || type[std::size_t(cs[k])] == CellType::hole;
+      n_fringe += type[std::size_t(cs[k])] == CellType::fringe;
+      q[k] = mesh_.C[std::size_t(cs[k])];
+    }
+    if (has_hole || (best.valid && n_fringe >= best.n_fringe)) continue;
+    double s, t;
+    if (!invert_bilinear(q, p, s, t) || s < -kParamTol || s > 1 + kParamTol || t < -kParamTol || t > 1 + kParamTol)
+      continue;
+    best = DonorStencil{};
+    best.valid = true;
+    best.n = 4;
+    best.n_fringe = n_fringe;
+    for (std::size_t k = 0; k < 4; ++k) best.cell[k] = cs[k];
+    best.weight[0] = (1 - s) * (1 - t);
+    best.weight[1] = s * (1 - t);
+    best.weight[2] = s * t;
+    best.weight[3] = (1 - s) * t;
+    if (n_fringe == 0) return best;
+  }
+  DonorStencil ls;
+  if (least_squares_at(e, p, true, ls)) return ls;
+  if (best.valid) return best;
+  if (least_squares_at(e, p, false, ls)) return ls;
+  return DonorStencil{};
+}
+
+// ---------------------------------------------------------------------------------------------
+
 OversetAssembly OversetAssembler::assemble(const Mesh& mesh, const std::vector<std::vector<Polygon>>& walls_W,
                                            const OversetAssembly* previous) const {
   const auto t0 = std::chrono::steady_clock::now();
@@ -439,87 +599,7 @@ OversetAssembly OversetAssembler::assemble(const Mesh& mesh, const std::vector<s
   auto& type = a.type;
   OversetStats& st = a.stats;
 
-  // Current pose of each component relative to the construction mesh (rigid motion only).
-  std::vector<Eigen::Isometry2d> X_RW(static_cast<std::size_t>(nc), Eigen::Isometry2d::Identity());
-  for (int k = 0; k < nc; ++k) {
-    const auto& S = search_->components[std::size_t(k)];
-    if (S.anchor_a < 0) continue;
-    X_RW[std::size_t(k)] = pose_from_anchors(S.anchor_a_ref, S.anchor_b_ref, mesh.C[std::size_t(S.anchor_a)],
-                                             mesh.C[std::size_t(S.anchor_b)])
-                               .inverse();
-  }
-
-  auto block_ij = [&](int c, int& b, int& i, int& j) {
-    b = cell_block_[std::size_t(c)];
-    const int local = c - mesh.block_offset[std::size_t(b)];
-    const int ni = mesh.blocks[std::size_t(b)].ni;
-    i = local % ni;
-    j = local / ni;
-  };
-  auto in_box = [&](int k, const Vec& p) {
-    const auto& S = search_->components[std::size_t(k)];
-    return S.anchor_a >= 0 && S.buckets.box.contains(X_RW[std::size_t(k)] * p);
-  };
-  // Stencil walk over the cells of the seed's block; −1 when it leaves the block.
-  auto walk = [&](int seed, const Vec& p, bool& left_through_overset) {
-    int b, i, j;
-    block_ij(seed, b, i, j);
-    const auto& B = mesh.blocks[std::size_t(b)];
-    ++st.n_walks;
-    left_through_overset = false;
-    for (int step = 0; step <= options_.max_walk_steps; ++step) {
-      const int k = farthest_outside_edge(cell_nodes(B, i, j), p);
-      if (k < 0) {
-        st.max_walk_steps = std::max(st.max_walk_steps, step);
-        return mesh.block_offset[std::size_t(b)] + i + B.ni * j;
-      }
-      int side = -1;
-      if (k == 0 && --j < 0) side = 2;
-      if (k == 2 && ++j >= B.nj) side = 3;
-      if (k == 1 && ++i >= B.ni) {
-        if (B.periodic_i) i = 0; else side = 1;
-      }
-      if (k == 3 && --i < 0) {
-        if (B.periodic_i) i = B.ni - 1; else side = 0;
-      }
-      if (side >= 0) {
-        st.max_walk_steps = std::max(st.max_walk_steps, step);
-        left_through_overset = B.side_patch[std::size_t(side)] == options_.overset_patch;
-        return -1;
-      }
-    }
-    st.max_walk_steps = std::max(st.max_walk_steps, options_.max_walk_steps);
-    return -1;
-  };
-  auto bucket_find = [&](int k, const Vec& p) {
-    ++st.n_bucket_searches;
-    const auto& G = search_->components[std::size_t(k)].buckets;
-    const Vec q = X_RW[std::size_t(k)] * p;
-    if (!G.box.contains(q)) return -1;
-    const std::size_t bucket = std::size_t(G.ix(q.x()) + G.nx * G.iy(q.y()));
-    for (int s = G.offset[bucket]; s < G.offset[bucket + 1]; ++s) {
-      const int c = G.cells[std::size_t(s)];
-      int b, i, j;
-      block_ij(c, b, i, j);
-      if (farthest_outside_edge(cell_nodes(mesh.blocks[std::size_t(b)], i, j), p) < 0) return c;
-    }
-    return -1;
-  };
-  // The cell of component k containing p, or −1: a walk from a nearby seed, else the bucket
-  // grid (a distant seed would walk O(√N) cells). A walk that leaves through an overset side
-  // is trusted to mean "outside" only where a wrong answer is conservative.
-  auto locate = [&](int k, const Vec& p, int seed, bool trust_overset_exit) {
-    if (!in_box(k, p)) return -1;
-    if (options_.walk) {
-      if (seed >= 0 && cell_component_[std::size_t(seed)] == k) {
-        bool through_overset = false;
-        const int c = walk(seed, p, through_overset);
-        if (c >= 0) return c;
-        if (through_overset && trust_overset_exit) return -1;
-      }
-    }
-    return bucket_find(k, p);
-  };
+  const DonorSearch search(*this, mesh, type);
 
   // 1. Hole cutting by the walls of the other components. Points nearer the vertices' mean
   // than the nearest edge are inside (the disc about it crosses no edge), those farther than
@@ -571,10 +651,10 @@ OversetAssembly OversetAssembler::assemble(const Mesh& mesh, const std::vector<s
             for (int i = 0; i < B.ni; ++i) {
               const int c = off + i + B.ni * j;
               host[std::size_t(c)] = -1;
-              if (type[std::size_t(c)] == CellType::hole || !in_box(H, mesh.C[std::size_t(c)])) continue;
+              if (type[std::size_t(c)] == CellType::hole || !search.may_contain(H, mesh.C[std::size_t(c)])) continue;
               int seed = i > 0 ? host[std::size_t(c - 1)] : -1;
               if (seed < 0 && j > 0) seed = host[std::size_t(c - B.ni)];
-              const int e = locate(H, mesh.C[std::size_t(c)], seed, true);
+              const int e = search.locate(H, mesh.C[std::size_t(c)], seed, true, &st);
               host[std::size_t(c)] = e;
               if (e < 0 || type[std::size_t(e)] == CellType::hole || overset_fringe_[std::size_t(e)]) continue;
               const double bound_m =
@@ -608,78 +688,6 @@ OversetAssembly OversetAssembler::assemble(const Mesh& mesh, const std::vector<s
   }
 
   // 4–5. Donor stencils.
-  auto least_squares_at = [&](int e, const Vec& p, bool field_only, Stencil& s) {
-    s = Stencil{};
-    auto add = [&](int c) {
-      if (type[std::size_t(c)] == CellType::hole || (field_only && type[std::size_t(c)] != CellType::field)) return;
-      for (int k = 0; k < s.n; ++k)
-        if (s.cell[std::size_t(k)] == c) return;
-      if (s.n < kMaxStencil) s.cell[std::size_t(s.n++)] = c;
-    };
-    add(e);
-    for (int k = adjacency_offset_[std::size_t(e)]; k < adjacency_offset_[std::size_t(e) + 1]; ++k) {
-      const int nb = adjacency_[std::size_t(k)];
-      add(nb);
-      for (int l = adjacency_offset_[std::size_t(nb)]; l < adjacency_offset_[std::size_t(nb) + 1]; ++l)
-        add(adjacency_[std::size_t(l)]);
-    }
-    if (!least_squares_weights(mesh, p, h_m_[std::size_t(e)], s)) return false;
-    for (int k = 0; k < s.n; ++k) s.n_fringe += type[std::size_t(s.cell[std::size_t(k)])] == CellType::fringe;
-    return true;
-  };
-  auto stencil_at = [&](int e, const Vec& p) {
-    int b, i, j;
-    block_ij(e, b, i, j);
-    const auto& B = mesh.blocks[std::size_t(b)];
-    const int off = mesh.block_offset[std::size_t(b)];
-    double xi = 0.5, eta = 0.5;
-    if (!invert_bilinear(cell_nodes(B, i, j), p, xi, eta)) xi = eta = 0.5;
-    // The quadrilateral of centres around p is most likely the one toward p's quadrant.
-    const int a0 = xi < 0.5 ? i - 1 : i, b0 = eta < 0.5 ? j - 1 : j;
-    const std::array<std::array<int, 2>, 4> candidates = {
-        {{a0, b0}, {2 * i - 1 - a0, b0}, {a0, 2 * j - 1 - b0}, {2 * i - 1 - a0, 2 * j - 1 - b0}}};
-    Stencil best;
-    for (auto [ia, jb] : candidates) {
-      if (jb < 0 || jb + 1 >= B.nj) continue;
-      int ia1 = ia + 1;
-      if (B.periodic_i) {
-        ia = (ia + B.ni) % B.ni;
-        ia1 = ia1 % B.ni;
-      } else if (ia < 0 || ia1 >= B.ni) {
-        continue;
-      }
-      const std::array<int, 4> cs = {off + ia + B.ni * jb, off + ia1 + B.ni * jb, off + ia1 + B.ni * (jb + 1),
-                                     off + ia + B.ni * (jb + 1)};
-      bool has_hole = false;
-      int n_fringe = 0;
-      std::array<Vec, 4> q;
-      for (std::size_t k = 0; k < 4; ++k) {
-        has_hole = has_hole || type[std::size_t(cs[k])] == CellType::hole;
-        n_fringe += type[std::size_t(cs[k])] == CellType::fringe;
-        q[k] = mesh.C[std::size_t(cs[k])];
-      }
-      if (has_hole || (best.valid && n_fringe >= best.n_fringe)) continue;
-      double s, t;
-      if (!invert_bilinear(q, p, s, t) || s < -kParamTol || s > 1 + kParamTol || t < -kParamTol || t > 1 + kParamTol)
-        continue;
-      best = Stencil{};
-      best.valid = true;
-      best.n = 4;
-      best.n_fringe = n_fringe;
-      for (std::size_t k = 0; k < 4; ++k) best.cell[k] = cs[k];
-      best.weight[0] = (1 - s) * (1 - t);
-      best.weight[1] = s * (1 - t);
-      best.weight[2] = s * t;
-      best.weight[3] = (1 - s) * t;
-      if (n_fringe == 0) return best;
-    }
-    Stencil ls;
-    if (least_squares_at(e, p, true, ls)) return ls;
-    if (best.valid) return best;
-    if (least_squares_at(e, p, false, ls)) return ls;
-    return Stencil{};
-  };
-
   std::vector<int> previous_donor;
   if (previous && options_.walk && previous->type.size() == n) {
     previous_donor.assign(n, -1);
@@ -691,7 +699,7 @@ OversetAssembly OversetAssembler::assemble(const Mesh& mesh, const std::vector<s
     if (type[c] != CellType::fringe) continue;
     const Vec& p = mesh.C[c];
     const int own = cell_component_[c];
-    Stencil best;
+    DonorStencil best;
     int best_component = -1, best_cell = -1;
     std::size_t best_group = 0;
     for (std::size_t g = 0; g < order.size();) {
@@ -702,9 +710,9 @@ OversetAssembly OversetAssembler::assemble(const Mesh& mesh, const std::vector<s
       for (std::size_t h = g; h < g_end; ++h) {
         const int H = order[h];
         if (H == own) continue;
-        const int e = locate(H, p, previous_donor.empty() ? -1 : previous_donor[c], false);
+        const int e = search.locate(H, p, previous_donor.empty() ? -1 : previous_donor[c], false, &st);
         if (e < 0 || type[std::size_t(e)] == CellType::hole) continue;
-        const Stencil s = stencil_at(e, p);
+        const DonorStencil s = search.stencil(e, p);
         if (!s.valid) continue;
         const bool better = !best.valid || s.n_fringe < best.n_fringe ||
                             (s.n_fringe == best.n_fringe && g == best_group &&

@@ -24,7 +24,7 @@
 //      here, docs/overset.md);
 //   3. fringe: the n_f layers of non-hole cells around holes, and the n_f layers inward of
 //      each overset patch;
-//   4. donor search: for each fringe cell, the cell containing its centre in the other
+//   4. donor search (DonorSearch): for each fringe cell, the cell containing its centre in the other
 //      components, highest priority first (equal priority: smaller donor cell first), found by
 //      a stencil walk in the donor block's (i, j) cells seeded by the previous assembly's donor,
 //      with a uniform bucket grid over cell bounding boxes (built once, queried through the
@@ -47,6 +47,7 @@
 // searched as if not periodic; equal priorities get no overlap minimisation between them.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -264,6 +265,63 @@ class OversetAssembler {
   std::vector<std::vector<int>> component_blocks_;
   struct Search;  ///< bucket grids and pose anchors, in the frame of the construction mesh
   std::shared_ptr<const Search> search_;
+  friend class DonorSearch;
+};
+
+/// Largest donor stencil: a cell, its face neighbours and theirs (least squares).
+constexpr int kMaxDonorStencil = 16;
+
+/// Interpolation at a point from the cells of one component grid:
+/// φ(p) ≈ Σ_{k < n} weight[k] φ[cell[k]], Σ weight = 1, exact for linear φ.
+struct DonorStencil {
+  bool valid = false;          ///< false: no acceptable stencil
+  bool least_squares = false;  ///< least-squares (not bilinear) weights
+  int n = 0;
+  int n_fringe = 0;            ///< fringe cells among cell[0, n)
+  std::array<int, kMaxDonorStencil> cell{};
+  std::array<double, kMaxDonorStencil> weight{};
+};
+
+/// Steps 4–5 of the assembly for any point: locating a point in a component grid at its
+/// current pose, and the interpolation stencil there, given the cells' types (holes are never
+/// in a stencil). The assembly uses it for its receptors; samplers of the flow on other points
+/// use it so that a point is interpolated by the same rule as a receptor.
+///
+/// It references the assembler, `mesh` and `type` (it copies none of them): they must outlive
+/// it, and `mesh` must not move while it is used (the component poses are read at construction).
+/// The const member functions may be called from several threads at once (with distinct
+/// `stats`, or none).
+class DonorSearch {
+ public:
+  /// `mesh`: the assembler's composite at the current poses; `type`: one entry per cell.
+  DonorSearch(const OversetAssembler& assembler, const Mesh& mesh, const std::vector<CellType>& type);
+
+  /// False if p_W lies outside the bounding box of component k's grid: no cell of k contains it.
+  bool may_contain(int component, const Eigen::Vector2d& p_W) const;
+  /// The cell of component k whose quadrilateral contains p_W (edges included), or −1. A
+  /// stencil walk in the (i, j) cells of `seed`'s block when `seed` is a cell of k (a previous
+  /// answer for a nearby point), else, or where the walk leaves the block, the bucket grid.
+  /// With trust_overset_exit a walk leaving through an overset side answers −1 at once: use it
+  /// only where a false "outside" is harmless (the walk is greedy; a concave block can fool it).
+  /// Counts walks and bucket searches in `stats` if given.
+  int locate(int component, const Eigen::Vector2d& p_W, int seed, bool trust_overset_exit,
+             OversetStats* stats = nullptr) const;
+  /// The stencil at p_W in the grid of `donor_cell`, a cell that contains p_W (locate): the
+  /// bilinear weights in a quadrilateral of 4 block-cell centres around p_W without holes
+  /// (fewest fringe cells first); else least squares over the donor cell and its two rings of
+  /// face neighbours, field cells only, then any non-hole cells. Invalid if none exists.
+  DonorStencil stencil(int donor_cell, const Eigen::Vector2d& p_W) const;
+
+ private:
+  void block_ij(int cell, int& block, int& i, int& j) const;
+  int walk(int seed, const Eigen::Vector2d& p_W, bool& left_through_overset, OversetStats* stats) const;
+  int bucket_find(int component, const Eigen::Vector2d& p_W, OversetStats* stats) const;
+  bool least_squares_at(int donor_cell, const Eigen::Vector2d& p_W, bool field_only, DonorStencil& s) const;
+
+  const OversetAssembler& as_;
+  const Mesh& mesh_;
+  const std::vector<CellType>& type_;
+  std::vector<Eigen::Isometry2d> X_RW_;  ///< per component: world → construction-mesh frame
 };
 
 }  // namespace panto::hifi
