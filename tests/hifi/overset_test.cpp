@@ -16,33 +16,6 @@ namespace {
 
 using Vec = Eigen::Vector2d;
 
-// Polar O-grid between radii r0 (wall, j = 0) and r1 (overset side, j = n_radial) about
-// centre_m; i runs clockwise so that the cells are counter-clockwise.
-StructuredBlock polar_block(const Vec& centre_m, double r0_m, double r1_m, int n_around, int n_radial) {
-  StructuredBlock b;
-  b.name = "body";
-  b.ni = n_around;
-  b.nj = n_radial;
-  b.periodic_i = true;
-  b.side_patch = {"", "", "wall", "overset"};
-  b.nodes.resize(std::size_t((n_around + 1) * (n_radial + 1)));
-  for (int j = 0; j <= n_radial; ++j)
-    for (int i = 0; i <= n_around; ++i) {
-      const double theta = -2 * M_PI * (i % n_around) / n_around;
-      const double r = r0_m + (r1_m - r0_m) * j / n_radial;
-      b.node(i, j) = centre_m + r * Vec(std::cos(theta), std::sin(theta));
-    }
-  return b;
-}
-
-// The wall ring of a polar block as a counter-clockwise polygon: the body's outline as the
-// grid sees it.
-Polygon wall_polygon(const StructuredBlock& b) {
-  Polygon p;
-  for (int i = b.ni; i > 0; --i) p.points.push_back(b.node(i % b.ni, 0));
-  return p;
-}
-
 Eigen::Isometry2d pose(double x_m, double y_m, double angle_rad) {
   Eigen::Isometry2d X = Eigen::Isometry2d::Identity();
   X.translate(Vec(x_m, y_m));
@@ -62,10 +35,10 @@ struct Scene {
     const auto background = testing::uniform_block(-half_width_m, half_width_m, -half_width_m, half_width_m,
                                                    n_background, n_background,
                                                    {"farfield", "farfield", "farfield", "farfield"}, "background");
-    const auto body = polar_block(Vec::Zero(), r0_m, r1_m, n_around, n_radial);
+    const auto body = testing::polar_block(Vec::Zero(), r0_m, r1_m, n_around, n_radial);
     reference = composite_mesh({{background}, {body}});
     mesh = reference.mesh;
-    wall_G = wall_polygon(body);
+    wall_G = testing::wall_polygon(body);
     move(X_WG);
   }
   void move(const Eigen::Isometry2d& X_WG) {
