@@ -13,3 +13,9 @@ target_include_directories(bench_pressure PRIVATE ${PROJECT_SOURCE_DIR}/tests/hi
 add_executable(bench_overset_step overset_step_bench.cpp)
 target_link_libraries(bench_overset_step PRIVATE panto::hifi benchmark::benchmark)
 target_include_directories(bench_overset_step PRIVATE ${PROJECT_SOURCE_DIR}/tests/hifi)
+
+# The composite sampled field (FieldSampler) of a moving pan-head section on 70k cells
+add_executable(bench_sampled_field sampled_field_bench.cpp)
+target_link_libraries(bench_sampled_field PRIVATE panto::hifi benchmark::benchmark)
+target_include_directories(bench_sampled_field PRIVATE ${PROJECT_SOURCE_DIR}/tests/hifi)
+target_compile_definitions(bench_sampled_field PRIVATE PANTO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
