@@ -28,9 +28,9 @@
 // the search there: the point is outside. Rows are independent, so the result does not depend
 // on the number of threads.
 //
-// Limits: 2D; the raster is axis-aligned in the world frame; values inside a hole-free cell
-// that straddles a wall outline are extrapolations of that cell's stencil (the mask marks the
-// polygon's inside only).
+// Limits: 2D; the raster is axis-aligned in the world frame; the body mask is the wall
+// polygons given, not the grids' discretised walls (a point between the two is sampled from
+// whichever live cell covers it, or is uncovered).
 #pragma once
 
 #include <cstdint>
