@@ -48,9 +48,9 @@ void FlowSystem::place(const std::vector<int>& components, const Motions& m) {
   }
   if (sst_) sst_->update_wall_distance();  // the background's distance to the moved walls
   const auto t0 = std::chrono::steady_clock::now();
-  std::vector<std::vector<Polygon>> walls_now(c_.bodies.size() + 1);
-  for (std::size_t k = 0; k < c_.bodies.size(); ++k) walls_now[k + 1] = {transformed(c_.bodies[k].polygon, X_WG_[k + 1])};
-  assembly_ = assembler_->assemble(mesh_, walls_now, assembly_.type.empty() ? nullptr : &assembly_);
+  walls_W_.assign(c_.bodies.size() + 1, {});
+  for (std::size_t k = 0; k < c_.bodies.size(); ++k) walls_W_[k + 1] = {transformed(c_.bodies[k].polygon, X_WG_[k + 1])};
+  assembly_ = assembler_->assemble(mesh_, walls_W_, assembly_.type.empty() ? nullptr : &assembly_);
   assembly_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ++assemblies_;
   failure_.clear();

@@ -40,6 +40,9 @@ class FlowSystem {
   int component_of(const std::string& body) const;
   /// Each component's pose X_WG now (index 0 the background).
   const std::vector<Eigen::Isometry2d>& poses() const { return X_WG_; }
+  /// Overset: each component's wall polygons at its current pose (index 0 the background's:
+  /// none), as the last assembly used them.
+  const std::vector<std::vector<Polygon>>& walls_W() const { return walls_W_; }
 
   /// Overset: moves `components[i]` to its reference pose translated by `motion[i]` at the
   /// velocity of `motion[i]` (the other components keep their poses and are at rest), updates
@@ -70,6 +73,7 @@ class FlowSystem {
   std::unique_ptr<OversetAssembler> assembler_;
   OversetAssembly assembly_;
   std::vector<Eigen::Isometry2d> X_WG_;
+  std::vector<std::vector<Polygon>> walls_W_;
   std::string failure_;
   long assemblies_ = 0;
   double assembly_s_ = 0;

@@ -1,10 +1,11 @@
 #include "hifi/recorder.h"
 
 #include <cstdio>
+#include <fstream>
 
 #include "core/error.h"
-#include "core/npy.h"
 #include "core/vtk.h"
+#include "hifi/derived_fields.h"
 #include "hifi/flow_system.h"
 #include "hifi/forces.h"
 
@@ -20,17 +21,6 @@ std::string step_name(long step) {
 }
 
 }  // namespace
-
-void derived_fields(const std::vector<Eigen::Matrix2d>& G, std::vector<double>& vort, std::vector<double>& Q) {
-  vort.resize(G.size());
-  Q.resize(G.size());
-  for (std::size_t c = 0; c < G.size(); ++c) {
-    const Eigen::Matrix2d S = 0.5 * (G[c] + G[c].transpose());
-    const Eigen::Matrix2d W = 0.5 * (G[c] - G[c].transpose());
-    vort[c] = G[c](1, 0) - G[c](0, 1);
-    Q[c] = 0.5 * ((W.array() * W.array()).sum() - (S.array() * S.array()).sum());
-  }
-}
 
 // ---------------------------------------------------------------------------------------------
 
@@ -66,6 +56,16 @@ std::vector<double> TimeSeries::column_from(const std::string& name, double t0_s
 Recorder::Recorder(fs::path run_dir, long step0, double time0_s, double dt_s)
     : dir_(std::move(run_dir)), step0_(step0), t_keep_s_(time0_s + 0.5 * dt_s) {
   fs::create_directories(dir_ / "timeseries");
+  // A continued run keeps the snapshots listed up to its checkpoint (as its time series keep
+  // their rows); the files are where the run that wrote them left them.
+  const fs::path index = dir_ / "snapshots" / "index.json";
+  if (step0_ > 0 && fs::exists(index)) {
+    std::ifstream in(index);
+    const Json j = Json::parse(in, nullptr, /*allow_exceptions=*/false);
+    if (j.is_object() && j.contains("snapshots") && j.at("snapshots").is_array())
+      for (const auto& e : j.at("snapshots"))
+        if (e.contains("step") && e.at("step").get<long>() <= step0_) snapshot_entries_.push_back(e);
+  }
 }
 
 TimeSeries& Recorder::open(const std::string& name, const std::vector<std::string>& columns,
@@ -139,20 +139,56 @@ void Recorder::write_fields(const FlowSystem& system, long step) {
 }
 
 void Recorder::write_snapshot(const FlowSystem& system, long step) {
+  const Mesh& mesh = system.mesh();
   const FlowSolver& flow = system.flow();
-  const std::size_t n = flow.u().size();
-  std::vector<double> data(3 * n);
-  for (std::size_t c = 0; c < n; ++c) {
-    data[3 * c] = flow.u()[c];
-    data[3 * c + 1] = flow.v()[c];
-    data[3 * c + 2] = flow.p()[c];
+  std::vector<int> block_component = system.grid().block_component;
+  std::vector<OversetComponent> components;
+  if (const OversetAssembler* a = system.assembler()) {
+    components = a->components();
+  } else {
+    block_component.assign(mesh.blocks.size(), 0);
+    components = {{"grid", 0}};
   }
-  const std::string file = "snapshot_" + step_name(step) + ".npy";
-  write_npy(dir_ / "snapshots" / file, data, n, 3);
-  snapshot_index_.push_back({{"step", step}, {"time_s", flow.time_s()}, {"file", file}});
-  write_json_atomic(dir_ / "snapshots" / "index.json",
-                    Json{{"columns", {"u_mps", "v_mps", "p_m2ps2"}}, {"rows", "cells of every block in mesh order, i fastest"},
-                         {"snapshots", snapshot_index_}});
+  if (!snapshots_)
+    snapshots_ = std::make_unique<SnapshotWriter>(dir_ / "snapshots", mesh, block_component, components, snapshot_entries_);
+  std::vector<ComponentPose> poses;
+  for (std::size_t k = 0; k < components.size(); ++k) poses.push_back(ComponentPose::of(system.poses().at(k)));
+  snapshots_->write(step, flow.time_s(), flow.u(), flow.v(), flow.p(), mesh, system.assembly(), poses);
+  snapshot_entries_ = snapshots_->entries();
+}
+
+void Recorder::write_sampled(const FlowSystem& system, long step) {
+  const HifiCase& c = system.config();
+  const Mesh& mesh = system.mesh();
+  if (!sampler_) {
+    RasterSpec spec;
+    spec.x0_m = c.sampled_window_m[0];
+    spec.x1_m = c.sampled_window_m[1];
+    spec.y0_m = c.sampled_window_m[2];
+    spec.y1_m = c.sampled_window_m[3];
+    spec.nx = c.sampled_points[0];
+    spec.ny = c.sampled_points[1];
+    spec.validate("output.sampled_window_m");
+    if (system.assembler()) {
+      sampler_ = std::make_unique<FieldSampler>(spec, *system.assembler());
+    } else {
+      // a single grid: one component, its walls the bodies'
+      single_grid_ = std::make_unique<OversetAssembler>(mesh, std::vector<int>(mesh.blocks.size(), 0),
+                                                        std::vector<OversetComponent>{{"grid", 0}});
+      std::vector<std::vector<Polygon>> walls(1);
+      for (const auto& b : c.bodies) walls[0].push_back(b.polygon);
+      single_grid_assembly_ = single_grid_->assemble(mesh, walls);
+      sampler_ = std::make_unique<FieldSampler>(spec, *single_grid_);
+      sampler_->update(mesh, single_grid_assembly_, walls);
+    }
+  }
+  if (system.assembler()) sampler_->update(mesh, *system.assembly(), system.walls_W());
+  const SampledFrame frame = sample_flow(*sampler_, system.flow(), step);
+  char name[48];
+  std::snprintf(name, sizeof name, "sampled_%08ld.vti", step);
+  write_sampled_frame(dir_ / "sampled" / name, frame);
+  sampled_pvd_.emplace_back(frame.time_s, name, 0);
+  write_pvd(dir_ / "sampled" / "sampled.pvd", sampled_pvd_);
 }
 
 void Recorder::add_surface_pressure(const FlowSystem& system, const std::string& wall) {
@@ -179,8 +215,10 @@ void Recorder::write_surface_pressure(const FlowSystem& system, const std::strin
 std::string Recorder::save() const {
   Json fields = Json::array();
   for (const auto& [t, file, block] : pvd_) fields.push_back({t, file, block});
-  const Json run{{"fields", fields}, {"snapshots", snapshot_index_}, {"surface_cp_sum", cp_sum_},
-                 {"surface_cp_samples", cp_samples_}};
+  Json sampled = Json::array();
+  for (const auto& [t, file, block] : sampled_pvd_) sampled.push_back({t, file});
+  const Json run{{"fields", fields}, {"sampled", sampled},
+                 {"surface_cp_sum", cp_sum_}, {"surface_cp_samples", cp_samples_}};
   return run.dump();
 }
 
@@ -189,7 +227,8 @@ void Recorder::load(const std::string& state) {
   const Json run = Json::parse(state);
   pvd_.clear();
   for (const auto& e : run.at("fields")) pvd_.emplace_back(e.at(0).get<double>(), e.at(1).get<std::string>(), e.at(2).get<int>());
-  snapshot_index_ = run.at("snapshots");
+  sampled_pvd_.clear();
+  for (const auto& e : run.at("sampled")) sampled_pvd_.emplace_back(e.at(0).get<double>(), e.at(1).get<std::string>(), 0);
   cp_sum_ = run.at("surface_cp_sum").get<std::vector<double>>();
   cp_samples_ = run.at("surface_cp_samples").get<long>();
 }

@@ -14,10 +14,11 @@
 #include <utility>
 #include <vector>
 
-#include <Eigen/Dense>
-
 #include "core/csv.h"
 #include "core/json.h"
+#include "hifi/overset.h"
+#include "hifi/sampled_field.h"
+#include "hifi/snapshot_io.h"
 
 namespace panto::hifi {
 
@@ -59,8 +60,12 @@ class Recorder {
 
   /// RUN/fields/fields_<step>[_<block>].vts for every block and the fields.pvd index.
   void write_fields(const FlowSystem& fs, long step);
-  /// RUN/snapshots/snapshot_<step>.npy: (u, v, p) of every cell, and index.json.
+  /// RUN/snapshots/snapshot_<step>.npy: (u, v, p) of every cell, with the cells' geometry,
+  /// types and the components' poses (hifi/snapshot_io.h).
   void write_snapshot(const FlowSystem& fs, long step);
+  /// RUN/sampled/sampled_<step>.vti: the composite raster of the flow (hifi/sampled_field.h)
+  /// over the case's output.sampled_window_m, and sampled.pvd, their ParaView time series.
+  void write_sampled(const FlowSystem& fs, long step);
   /// Adds the surface pressure coefficient of `wall` now to the running mean.
   void add_surface_pressure(const FlowSystem& fs, const std::string& wall);
   /// RUN/timeseries/surface_cp.csv, the mean since `from_s` (nothing without samples).
@@ -77,13 +82,15 @@ class Recorder {
   long step0_;
   double t_keep_s_;  ///< rows up to here are kept on a restart (the checkpoint's time + ½Δt)
   std::map<std::string, std::unique_ptr<TimeSeries>> series_;
-  std::vector<std::tuple<double, std::string, int>> pvd_;
-  Json snapshot_index_ = Json::array();
+  std::vector<std::tuple<double, std::string, int>> pvd_, sampled_pvd_;
+  Json snapshot_entries_ = Json::array();
+  std::unique_ptr<SnapshotWriter> snapshots_;
+  // the raster's sampler, and for a single grid the one-component assembly it samples through
+  std::unique_ptr<OversetAssembler> single_grid_;
+  OversetAssembly single_grid_assembly_;
+  std::unique_ptr<FieldSampler> sampler_;
   std::vector<double> cp_sum_;
   long cp_samples_ = 0;
 };
-
-/// Vorticity ω_z = ∂v/∂x − ∂u/∂y and Q = ½(|Ω|² − |S|²) per cell from the velocity gradient.
-void derived_fields(const std::vector<Eigen::Matrix2d>& grad_U, std::vector<double>& vorticity, std::vector<double>& Q);
 
 }  // namespace panto::hifi

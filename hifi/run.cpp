@@ -205,6 +205,7 @@ FlowRunSummary run_flow(const HifiCase& c, const fs::path& dir, const FlowRunOpt
     if (t >= c.spin_up_s - 1e-12 && !walls.empty()) rec.add_surface_pressure(system, walls.front());
     if (c.fields_every > 0 && step % c.fields_every == 0) rec.write_fields(system, step);
     if (c.snapshots_every > 0 && step % c.snapshots_every == 0) rec.write_snapshot(system, step);
+    if (c.sampled_every > 0 && step % c.sampled_every == 0) rec.write_sampled(system, step);
     if (c.checkpoint_every > 0 && step % c.checkpoint_every == 0) checkpoint(step);
     progress.update(double(step));
   }

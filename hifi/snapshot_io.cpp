@@ -70,6 +70,24 @@ SnapshotWriter::SnapshotWriter(fs::path dir, const Mesh& mesh, std::vector<int> 
       cells[2 * std::size_t(c) + 1] = b.component;
     }
   write_npy(dir_ / "cells.npy", cells, n, 2);
+  // A continued run picks up the last geometry written before it when that file is there, so
+  // that it writes the geometries an uninterrupted run would have.
+  if (!entries_.empty() && entries_.back().contains("geometry")) {
+    const std::string last = entries_.back().at("geometry").get<std::string>();
+    std::vector<std::size_t> shape;
+    if (fs::exists(dir_ / last)) {
+      const std::vector<double> g = read_npy(dir_ / last, shape);
+      if (shape.size() == 2 && shape[0] == n && shape[1] == 3) {
+        geometry_file_ = last;
+        geometry_centre_.resize(n);
+        geometry_type_.resize(n);
+        for (std::size_t c = 0; c < n; ++c) {
+          geometry_centre_[c] = {g[3 * c], g[3 * c + 1]};
+          geometry_type_[c] = CellType(int(g[3 * c + 2]));
+        }
+      }
+    }
+  }
   write_index();
 }
 

@@ -11,6 +11,8 @@
 #include "core/error.h"
 #include "core/npy.h"
 #include "core/units.h"
+#include "hifi/sampled_field.h"
+#include "hifi/snapshot_io.h"
 
 namespace panto::app {
 namespace {
@@ -249,6 +251,42 @@ TEST(RunHifi, EachBodyOnItsOwnMotionTable) {
       EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
     }
   }
+}
+
+// A moving overset run writes the composite raster (RUN/sampled/*.vti, sampled.pvd) at its own
+// cadence and snapshots with their geometry and poses: the bodies' points are masked where
+// the bodies stand at that step, the flow points hold finite values, and the snapshot index
+// lists each component's pose as the motion table put it.
+TEST(RunHifi, WritesCompositeSampledFieldsAndSnapshotGeometry) {
+  const fs::path file = fs::path(PANTO_SOURCE_DIR) / "tests/data/two_cylinders_overset.toml";
+  const fs::path dir = out("sampled");
+  const Json j = run_case_file(file, dir,
+                               {.overrides = {"solver.end_time_s=0.5", "solver.spin_up_s=0.25", "motion.type=\"harmonic\"",
+                                              "motion.body=\"upper\"", "motion.amplitude_m=[0.0, 0.2]", "motion.frequency_Hz=1.0",
+                                              "output.sampled_every=5", "output.sampled_window_m=[-2.0, 4.0, -3.0, 3.0]",
+                                              "output.sampled_points=[60, 60]", "output.snapshots_every=5"},
+                                .quiet = true});
+  ASSERT_EQ(j["status"], "ok");
+  EXPECT_TRUE(fs::exists(dir / "sampled" / "sampled.pvd"));
+  const hifi::SampledFrame f = hifi::read_sampled_frame(dir / "sampled" / "sampled_00000010.vti");
+  EXPECT_EQ(f.step, 10);
+  EXPECT_NEAR(f.time_s, 0.5, 1e-12);
+  ASSERT_EQ(f.mask.size(), 3600u);
+  // the upper cylinder's centre at t = 0.5 s: (0, 1.2 + 0.2 sin(π)) = (0, 1.2)
+  const hifi::RasterSpec& r = f.spec;
+  auto at = [&](double x, double y) { return r.index(int((x - r.x0_m) / r.dx_m()), int((y - r.y0_m) / r.dy_m())); };
+  EXPECT_EQ(f.mask[std::size_t(at(0.0, 1.2))], hifi::SampleMask::body);
+  EXPECT_EQ(f.mask[std::size_t(at(0.0, -1.2))], hifi::SampleMask::body);
+  EXPECT_EQ(f.mask[std::size_t(at(3.0, 0.0))], hifi::SampleMask::flow);
+  const hifi::SampledField* u = f.field("u_mps");
+  ASSERT_NE(u, nullptr);
+  EXPECT_GT(u->values[std::size_t(at(3.0, 0.0))], 0.1);  // the wake still flows downstream
+  const hifi::SnapshotIndex s = hifi::read_snapshot_index(dir / "snapshots");
+  ASSERT_EQ(s.snapshots.size(), 2u);
+  ASSERT_EQ(s.components.size(), 3u);  // background, upper, lower
+  EXPECT_NEAR(s.snapshots[0].poses[1].translation_m.y(), 0.2 * std::sin(2 * kPi * 0.25), 1e-12);
+  EXPECT_EQ(s.snapshots[0].poses[2].translation_m.y(), 0.0);
+  EXPECT_EQ(s.n_cells, j["grid"]["cells"].get<int>());
 }
 
 // Each (override, message): running `file` with the override is refused with an InputError
