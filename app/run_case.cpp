@@ -114,57 +114,27 @@ Json run_single(Config& config, const fs::path& dir, bool quiet, const Json& par
 }
 
 std::string point_dir_name(std::size_t i) {
-  char b[16];
+  char b[32];
   std::snprintf(b, sizeof b, "%03zu", i);
   return b;
 }
 
-}  // namespace
-
-Json run_case_file(const fs::path& case_file, const fs::path& out_dir, const RunOptions& opt) {
-  Config base = Config::from_file(case_file);
-  for (const auto& o : opt.overrides) base.apply_override(o);
-  const Config pristine = base.clone();  // before any default is written into `base`
-  // Everything the case says is checked before any file is written: a bad case leaves no run
-  // directory behind (the sweep's points are checked one by one below, also before any run).
-  ConfigSection root = base.root();
-  const std::optional<CompareSpec> spec = read_compare_spec(root, base);
-  if (!root.has("sweep")) validate_case_in_place(base);
-  fs::create_directories(out_dir);
-  // A fresh log per run: what the terminal showed.
-  std::error_code ec;
-  fs::remove(out_dir / "log.txt", ec);
-  Log log(out_dir / "log.txt");
-  log.set_quiet(opt.quiet);
-  log.info("panto run " + case_file.string() + " -> " + out_dir.string());
-
-  if (!root.has("sweep")) {
-    const Json j = run_single(base, out_dir, opt.quiet, Json::object(), log);
-    const std::string table = CaseKinds::instance().of(base).report(j);
-    if (!table.empty()) log.info(table);
-    log.info("wrote " + (out_dir / "summary.json").string() + " (" +
-             fmt(j["timing"]["wall_s"].get<double>(), 3) + " s wall for " +
-             fmt(j["timing"]["simulated_s"].get<double>(), 2) + " s simulated)");
-    if (spec) {
-      const Json cmp = compare_with_reference(*spec, out_dir, {Json::object()}, {j}, log);
-      Json with = j;
-      with["comparison"] = cmp;
-      write_json_atomic(out_dir / "summary.json", with);
-      return with;
-    }
-    return j;
-  }
-
-  // ---- a sweep: validate every point before running any
-  std::string mode;
-  const std::vector<SweepParameter> params = read_sweep(root.section("sweep"), mode);
-  const std::vector<SweepPoint> points = expand(params, mode);
-  validate_case_in_place(base);  // with [sweep] and [compare] read above
-  write_text_atomic(out_dir / "case.resolved.toml", base.resolved_toml() + "\n");
-
+/// A sweep's points, each one's config checked (a bad point stops the sweep before any run).
+struct SweepPlan {
+  std::vector<SweepParameter> params;
+  std::vector<SweepPoint> points;
   std::vector<Config> configs;
   std::vector<Json> parameters;
-  for (const auto& p : points) {
+};
+
+SweepPlan plan_sweep(Config& base, const Config& pristine) {
+  SweepPlan plan;
+  std::string mode;
+  ConfigSection root = base.root();
+  plan.params = read_sweep(root.section("sweep"), mode);
+  plan.points = expand(plan.params, mode);
+  validate_case_in_place(base);  // with [sweep] and [compare] read before
+  for (const auto& p : plan.points) {
     Config c = pristine.clone();
     c.erase("sweep");
     c.erase("compare");
@@ -173,10 +143,64 @@ Json run_case_file(const fs::path& case_file, const fs::path& out_dir, const Run
       c.set(sp->key, format_value(v));
       pj[sp->name] = v;
     }
-    validate_case(c);  // a bad point stops the sweep before any run
-    configs.push_back(std::move(c));
-    parameters.push_back(pj);
+    validate_case(c);
+    plan.configs.push_back(std::move(c));
+    plan.parameters.push_back(pj);
   }
+  return plan;
+}
+
+Json run_sweep(const fs::path& case_file, const fs::path& out_dir, const RunOptions& opt, Config& base,
+               SweepPlan& plan, const std::optional<CompareSpec>& spec, Log& log);
+
+}  // namespace
+
+Json run_case_file(const fs::path& case_file, const fs::path& out_dir, const RunOptions& opt) {
+  Config base = Config::from_file(case_file);
+  for (const auto& o : opt.overrides) base.apply_override(o);
+  const Config pristine = base.clone();  // before any default is written into `base`
+  // Everything the case says is checked before any file is written: a bad case, or a bad
+  // point of a sweep, leaves no run directory behind.
+  ConfigSection root = base.root();
+  const std::optional<CompareSpec> spec = read_compare_spec(root, base);
+  const bool sweep = root.has("sweep");
+  SweepPlan plan;
+  if (sweep)
+    plan = plan_sweep(base, pristine);
+  else
+    validate_case_in_place(base);
+  fs::create_directories(out_dir);
+  // A fresh log per run: what the terminal showed.
+  std::error_code ec;
+  fs::remove(out_dir / "log.txt", ec);
+  Log log(out_dir / "log.txt");
+  log.set_quiet(opt.quiet);
+  log.info("panto run " + case_file.string() + " -> " + out_dir.string());
+  if (sweep) return run_sweep(case_file, out_dir, opt, base, plan, spec, log);
+
+  const Json j = run_single(base, out_dir, opt.quiet, Json::object(), log);
+  const std::string table = CaseKinds::instance().of(base).report(j);
+  if (!table.empty()) log.info(table);
+  log.info("wrote " + (out_dir / "summary.json").string() + " (" + fmt(j["timing"]["wall_s"].get<double>(), 3) +
+           " s wall for " + fmt(j["timing"]["simulated_s"].get<double>(), 2) + " s simulated)");
+  if (!spec) return j;
+  Json with = j;
+  with["comparison"] = compare_with_reference(*spec, out_dir, {Json::object()}, {j}, log);
+  write_json_atomic(out_dir / "summary.json", with);
+  return with;
+}
+
+namespace {
+
+Json run_sweep(const fs::path& case_file, const fs::path& out_dir, const RunOptions& opt, Config& base,
+               SweepPlan& plan, const std::optional<CompareSpec>& spec, Log& log) {
+  std::error_code ec;
+  ConfigSection root = base.root();
+  const std::vector<SweepParameter>& params = plan.params;
+  const std::vector<SweepPoint>& points = plan.points;
+  std::vector<Config>& configs = plan.configs;
+  const std::vector<Json>& parameters = plan.parameters;
+  write_text_atomic(out_dir / "case.resolved.toml", base.resolved_toml() + "\n");
 
   const int hw = int(std::max(1u, std::thread::hardware_concurrency()));
   const int jobs = std::max(1, std::min(opt.jobs > 0 ? opt.jobs : hw, int(points.size())));
@@ -274,4 +298,5 @@ Json run_case_file(const fs::path& case_file, const fs::path& out_dir, const Run
   return summary;
 }
 
+}  // namespace
 }  // namespace panto::app

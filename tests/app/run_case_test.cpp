@@ -106,6 +106,12 @@ TEST(RunCase, BadCaseWritesNothing) {
     }
     EXPECT_FALSE(fs::exists(dir)) << override;
   }
+  // a sweep with a bad point
+  const fs::path dir = out("bad_sweep_writes_nothing");
+  const std::string sweep = std::string(kShortCase) +
+                            "[sweep]\n[[sweep.parameter]]\nkey = \"pantograph.pan_head_mass_kg\"\nvalues = [6.5, -1]\n";
+  EXPECT_THROW(run_case_file(write_case("bad_sweep_writes_nothing", sweep), dir, {.quiet = true}), InputError);
+  EXPECT_FALSE(fs::exists(dir));
 }
 
 TEST(RunCase, DivergingRunStopsWithAMessageAndKeepsItsFiles) {
