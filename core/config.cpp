@@ -117,24 +117,6 @@ toml::table parse_text(const std::string& text, const std::string& source) {
 
 }  // namespace
 
-// ---------------------------------------------------------------- Range
-
-bool Range::contains(double v) const {
-  if (!std::isfinite(v)) return false;
-  if (min_open ? !(v > min) : !(v >= min)) return false;
-  if (max_open ? !(v < max) : !(v <= max)) return false;
-  return true;
-}
-
-std::string Range::describe() const {
-  const bool has_min = std::isfinite(min), has_max = std::isfinite(max);
-  if (!has_min && !has_max) return "must be a finite number";
-  if (has_min && !has_max) return std::string("must be ") + (min_open ? "> " : ">= ") + format_value(min);
-  if (!has_min) return std::string("must be ") + (max_open ? "< " : "<= ") + format_value(max);
-  return std::string("must be in ") + (min_open ? "(" : "[") + format_value(min) + ", " +
-         format_value(max) + (max_open ? ")" : "]");
-}
-
 std::string format_value(double v) {
   char buf[40];
   std::snprintf(buf, sizeof buf, "%.10g", v);

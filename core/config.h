@@ -15,23 +15,9 @@
 #include <string>
 #include <vector>
 
+#include "core/case_keys.h"
+
 namespace panto {
-
-/// Allowed interval for a number, with the wording used in error messages.
-struct Range {
-  double min = -std::numeric_limits<double>::infinity();
-  double max = std::numeric_limits<double>::infinity();
-  bool min_open = false;  ///< true: value must be > min (not >=)
-  bool max_open = false;
-
-  static Range any() { return {}; }
-  static Range positive() { return {0.0, std::numeric_limits<double>::infinity(), true, false}; }
-  static Range non_negative() { return {0.0, std::numeric_limits<double>::infinity(), false, false}; }
-  static Range at_least(double lo) { return {lo, std::numeric_limits<double>::infinity(), false, false}; }
-  static Range between(double lo, double hi) { return {lo, hi, false, false}; }
-  bool contains(double v) const;
-  std::string describe() const;  ///< "must be > 0", "must be in [0, 1]"
-};
 
 class Config;
 
