@@ -15,7 +15,7 @@ std::optional<CompareSpec> read_compare_spec(ConfigSection root, const Config& c
   ConfigSection s = root.section("compare");
   CompareSpec spec;
   spec.reference_csv = config.resolve_path(s.string("reference_csv"));
-  spec.title = s.string("title", "reference");
+  spec.title = s.string("title");
   spec.table = read_csv(spec.reference_csv);
   for (const auto& name : spec.table.names) {
     const auto slash = name.find('/');

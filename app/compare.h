@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "app/case_keys.h"
 #include "core/config.h"
 #include "core/csv.h"
 #include "core/json.h"

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "app/case_keys.h"
 #include "core/json.h"
 
 namespace panto::app {

@@ -11,7 +11,7 @@ namespace fs = std::filesystem;
 Json run_hifi(Config& config, const fs::path& dir, bool quiet, const Json& parameters, Log& log) {
   ConfigSection root = config.root();
   const hifi::HifiCase c = hifi::HifiCase::from_config(root, config);
-  root.section("case").string("kind", "hifi", {"pcs", "hifi"});
+  root.section("case").string("kind");
   config.check_all_keys_used();
   fs::create_directories(dir / "timeseries");
   write_text_atomic(dir / "case.resolved.toml", config.resolved_toml() + "\n");

@@ -1,10 +1,13 @@
 #include "core/config.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <functional>
 #include <sstream>
+#include <type_traits>
+#include <variant>
 
 #include <toml++/toml.h>
 
@@ -142,89 +145,171 @@ void ConfigSection::fail(const std::string& key, const std::string& expected) co
 }
 
 bool ConfigSection::has(const std::string& key) const {
-  return find_node(config_->doc_->table, key_path(key)) != nullptr;
+  const std::string kp = key_path(key);
+  PANTO_CHECK(config_->keys_->find(kp) || config_->keys_->find(kp + "[]"),
+              "case key " + kp + " is looked for but the key table has no entry " + key_pattern(kp));
+  return find_node(config_->doc_->table, kp) != nullptr;
 }
 
 void ConfigSection::mark_used(const std::string& key) const { config_->used_.insert(key_path(key)); }
 
-double ConfigSection::number(const std::string& key, double default_value, Range range) const {
-  if (!has(key)) {
-    toml::table* t = find_node(config_->doc_->table, path_)->as_table();
-    PANTO_CHECK(t, "section " + path_ + " is not a table");
-    t->insert(key, default_value);
+const KeySpec& ConfigSection::spec(const std::string& key, std::initializer_list<KeyType> types) const {
+  const std::string kp = key_path(key);
+  const KeySpec* k = config_->keys_->find(kp);
+  PANTO_CHECK(k, "case key " + kp + " is read but the key table has no entry " + key_pattern(kp) +
+                     " (declare it beside its reader)");
+  PANTO_CHECK(std::find(types.begin(), types.end(), k->type) != types.end(),
+              "case key " + kp + " is read as another type than its table entry's, " + k->type_text());
+  return *k;
+}
+
+const void* ConfigSection::value_node(const std::string& key, const KeySpec& k, const KeyValue* derived,
+                                      const std::string& required_expected) const {
+  const std::string kp = key_path(key);
+  PANTO_CHECK(!derived || k.default_kind == KeySpec::Default::kDerived,
+              "case key " + kp + ": the reader passes a default, but the table's is " + k.default_text());
+  if (const toml::node* n = find_node(config_->doc_->table, kp)) return n;
+  const KeyValue* v = derived;
+  if (!v) {
+    if (k.default_kind == KeySpec::Default::kRequired) fail(key, required_expected);
+    PANTO_CHECK(k.default_kind == KeySpec::Default::kValue,
+                "case key " + kp + " has a derived default (" + k.words + "): its reader must pass it");
+    v = &k.value;
   }
-  return number(key, range);
+  toml::table* t = find_node(config_->doc_->table, path_)->as_table();
+  PANTO_CHECK(t, "section " + path_ + " is not a table");
+  std::visit(
+      [&](const auto& x) {
+        using T = std::decay_t<decltype(x)>;
+        if constexpr (std::is_same_v<T, std::monostate>) {
+          PANTO_CHECK(false, "case key " + kp + ": no default value");
+        } else if constexpr (std::is_same_v<T, long long>) {
+          t->insert(key, int64_t{x});
+        } else if constexpr (std::is_same_v<T, std::vector<double>> || std::is_same_v<T, std::vector<std::string>>) {
+          toml::array arr;
+          for (const auto& e : x) arr.push_back(e);
+          t->insert(key, std::move(arr));
+        } else {
+          t->insert(key, x);
+        }
+      },
+      *v);
+  return find_node(config_->doc_->table, kp);
 }
 
-double ConfigSection::number(const std::string& key, Range range) const {
-  auto v = optional_number(key, range);
-  if (!v) fail(key, "required, expected a number (" + range.describe() + ")");
-  return *v;
-}
-
-std::optional<double> ConfigSection::optional_number(const std::string& key, Range range) const {
-  const toml::node* n = find_node(config_->doc_->table, key_path(key));
-  if (!n) return std::nullopt;
+double ConfigSection::read_number(const std::string& key, const KeySpec& k, const KeyValue* derived) const {
+  const auto* n = static_cast<const toml::node*>(
+      value_node(key, k, derived, "required, expected a number (" + k.range.describe() + ")"));
   mark_used(key);
   auto v = as_number(*n);
   if (!v) fail(key, "expected a number, got " + type_name(*n));
-  if (!range.contains(*v)) fail(key, range.describe());
-  return v;
+  if (!k.range.contains(*v)) fail(key, k.range.describe());
+  return *v;
+}
+
+double ConfigSection::number(const std::string& key) const {
+  return read_number(key, spec(key, {KeyType::kNumber}), nullptr);
+}
+
+double ConfigSection::number(const std::string& key, double derived_default) const {
+  const KeyValue d = derived_default;
+  return read_number(key, spec(key, {KeyType::kNumber}), &d);
+}
+
+std::optional<double> ConfigSection::optional_number(const std::string& key) const {
+  const KeySpec& k = spec(key, {KeyType::kNumber});
+  PANTO_CHECK(k.default_kind != KeySpec::Default::kValue,
+              "case key " + key_path(key) + " has a default value: read it with number()");
+  if (!has(key)) return std::nullopt;
+  return read_number(key, k, nullptr);
+}
+
+long long ConfigSection::read_integer(const std::string& key, const KeySpec& k, const KeyValue* derived) const {
+  const std::string bounds = "[" + std::to_string(k.min_integer) + ", " + std::to_string(k.max_integer) + "]";
+  const auto* n =
+      static_cast<const toml::node*>(value_node(key, k, derived, "required, expected an integer in " + bounds));
+  mark_used(key);
+  auto v = n->value_exact<int64_t>();
+  if (!v) fail(key, "expected an integer, got " + type_name(*n));
+  if (*v < k.min_integer || *v > k.max_integer) fail(key, "must be an integer in " + bounds);
+  return *v;
+}
+
+long long ConfigSection::integer(const std::string& key) const {
+  return read_integer(key, spec(key, {KeyType::kInteger}), nullptr);
+}
+
+long long ConfigSection::integer(const std::string& key, long long derived_default) const {
+  const KeyValue d = derived_default;
+  return read_integer(key, spec(key, {KeyType::kInteger}), &d);
 }
 
 long long ConfigSection::integer(const std::string& key, long long default_value, long long min,
                                  long long max) const {
-  if (!has(key)) find_node(config_->doc_->table, path_)->as_table()->insert(key, int64_t{default_value});
-  const toml::node* n = find_node(config_->doc_->table, key_path(key));
-  mark_used(key);
-  auto v = n->value_exact<int64_t>();
-  if (!v) fail(key, "expected an integer, got " + type_name(*n));
-  if (*v < min || *v > max)
-    fail(key, "must be an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "]");
-  return *v;
+  const KeySpec& k = spec(key, {KeyType::kInteger});
+  PANTO_CHECK(min == k.min_integer && max == k.max_integer,
+              "case key " + key_path(key) + ": the reader's bounds differ from the table's " + k.range_text());
+  if (k.default_kind == KeySpec::Default::kDerived) return integer(key, default_value);
+  PANTO_CHECK(k.default_kind == KeySpec::Default::kValue && std::get<long long>(k.value) == default_value,
+              "case key " + key_path(key) + ": the reader's default differs from the table's " + k.default_text());
+  return integer(key);
 }
 
-bool ConfigSection::boolean(const std::string& key, bool default_value) const {
-  if (!has(key)) find_node(config_->doc_->table, path_)->as_table()->insert(key, default_value);
-  const toml::node* n = find_node(config_->doc_->table, key_path(key));
+bool ConfigSection::boolean(const std::string& key) const {
+  const KeySpec& k = spec(key, {KeyType::kBoolean});
+  const auto* n = static_cast<const toml::node*>(value_node(key, k, nullptr, "required, expected true or false"));
   mark_used(key);
   auto v = n->value_exact<bool>();
   if (!v) fail(key, "expected true or false, got " + type_name(*n));
   return *v;
 }
 
-std::string ConfigSection::string(const std::string& key, const std::string& default_value,
-                                  const std::vector<std::string>& allowed) const {
-  if (!has(key)) find_node(config_->doc_->table, path_)->as_table()->insert(key, default_value);
-  const toml::node* n = find_node(config_->doc_->table, key_path(key));
+std::string ConfigSection::read_string(const std::string& key, const KeySpec& k, const KeyValue* derived) const {
+  const auto* n = static_cast<const toml::node*>(value_node(key, k, derived, "required, expected a string"));
   mark_used(key);
   auto v = n->value_exact<std::string>();
   if (!v) fail(key, "expected a string, got " + type_name(*n));
-  if (!allowed.empty()) {
-    bool ok = false;
+  if (k.type == KeyType::kChoice && std::find(k.choices.begin(), k.choices.end(), *v) == k.choices.end()) {
     std::string list;
-    for (const auto& a : allowed) {
-      ok = ok || a == *v;
-      list += (list.empty() ? "" : ", ") + ("\"" + a + "\"");
-    }
-    if (!ok) fail(key, "expected one of " + list);
+    for (const auto& a : k.choices) list += (list.empty() ? "" : ", ") + ("\"" + a + "\"");
+    fail(key, "expected one of " + list);
   }
   return *v;
 }
 
 std::string ConfigSection::string(const std::string& key) const {
-  if (!has(key)) fail(key, "required, expected a string");
-  return string(key, "");
+  return read_string(key, spec(key, {KeyType::kString, KeyType::kChoice}), nullptr);
 }
 
-std::vector<std::string> ConfigSection::strings(const std::string& key,
-                                               const std::vector<std::string>& default_value) const {
-  if (!has(key)) {
-    toml::array arr;
-    for (const auto& d : default_value) arr.push_back(d);
-    find_node(config_->doc_->table, path_)->as_table()->insert(key, std::move(arr));
-  }
-  const toml::node* n = find_node(config_->doc_->table, key_path(key));
+std::string ConfigSection::string(const std::string& key, const std::string& derived_default) const {
+  const KeyValue d = derived_default;
+  return read_string(key, spec(key, {KeyType::kString, KeyType::kChoice}), &d);
+}
+
+std::string ConfigSection::string(const std::string& key, const std::string& default_value,
+                                  const std::vector<std::string>& allowed) const {
+  const KeySpec& k = spec(key, {KeyType::kString, KeyType::kChoice});
+  PANTO_CHECK(allowed == k.choices,
+              "case key " + key_path(key) + ": the reader's choices differ from the table's " + k.range_text());
+  if (k.default_kind == KeySpec::Default::kDerived) return string(key, default_value);
+  PANTO_CHECK(k.default_kind == KeySpec::Default::kValue && std::get<std::string>(k.value) == default_value,
+              "case key " + key_path(key) + ": the reader's default differs from the table's " + k.default_text());
+  return string(key);
+}
+
+std::size_t ConfigSection::choice_index(const std::string& key, const std::vector<std::string>& names,
+                                        const std::string* derived_default) const {
+  const KeySpec& k = spec(key, {KeyType::kChoice});
+  PANTO_CHECK(k.choices == names, "case key " + key_path(key) + ": the table's choices " + k.range_text() +
+                                      " are not the names of the enum it is read as");
+  const KeyValue d = derived_default ? KeyValue(*derived_default) : KeyValue();
+  const std::string v = read_string(key, k, derived_default ? &d : nullptr);
+  return std::size_t(std::find(names.begin(), names.end(), v) - names.begin());
+}
+
+std::vector<std::string> ConfigSection::strings(const std::string& key) const {
+  const KeySpec& k = spec(key, {KeyType::kStrings});
+  const auto* n = static_cast<const toml::node*>(value_node(key, k, nullptr, "required, expected an array of strings"));
   mark_used(key);
   const toml::array* arr = n->as_array();
   if (!arr) fail(key, "expected an array of strings, got " + type_name(*n));
@@ -234,6 +319,8 @@ std::vector<std::string> ConfigSection::strings(const std::string& key,
     if (!v) fail(key + "[" + std::to_string(i) + "]", "expected a string, got " + type_name(*arr->get(i)));
     out.push_back(*v);
   }
+  if (k.length && out.size() != k.length)
+    fail(key, k.length_expected.empty() ? "expected " + std::to_string(k.length) + " strings" : k.length_expected);
   return out;
 }
 
@@ -245,10 +332,9 @@ std::vector<std::string> ConfigSection::keys() const {
   return out;
 }
 
-std::optional<std::vector<double>> ConfigSection::optional_numbers(const std::string& key,
-                                                                   Range range) const {
-  const toml::node* n = find_node(config_->doc_->table, key_path(key));
-  if (!n) return std::nullopt;
+std::vector<double> ConfigSection::read_numbers(const std::string& key, const KeySpec& k,
+                                                const KeyValue* derived) const {
+  const auto* n = static_cast<const toml::node*>(value_node(key, k, derived, "required, expected an array of numbers"));
   mark_used(key);
   const toml::array* arr = n->as_array();
   if (!arr) fail(key, "expected an array of numbers, got " + type_name(*n));
@@ -257,30 +343,33 @@ std::optional<std::vector<double>> ConfigSection::optional_numbers(const std::st
     auto v = as_number(*arr->get(i));
     const std::string ik = key + "[" + std::to_string(i) + "]";
     if (!v) fail(ik, "expected a number, got " + type_name(*arr->get(i)));
-    if (!range.contains(*v)) fail(ik, range.describe());
+    if (!k.range.contains(*v)) fail(ik, k.range.describe());
     out.push_back(*v);
   }
+  if (k.length && out.size() != k.length)
+    fail(key, k.length_expected.empty() ? "expected " + std::to_string(k.length) + " values" : k.length_expected);
   return out;
 }
 
-std::vector<double> ConfigSection::numbers(const std::string& key, Range range) const {
-  auto v = optional_numbers(key, range);
-  if (!v) fail(key, "required, expected an array of numbers");
-  return *v;
+std::vector<double> ConfigSection::numbers(const std::string& key) const {
+  return read_numbers(key, spec(key, {KeyType::kNumbers}), nullptr);
 }
 
-std::vector<double> ConfigSection::numbers(const std::string& key,
-                                           const std::vector<double>& default_value,
-                                           Range range) const {
-  if (!has(key)) {
-    toml::array arr;
-    for (double d : default_value) arr.push_back(d);
-    find_node(config_->doc_->table, path_)->as_table()->insert(key, std::move(arr));
-  }
-  return numbers(key, range);
+std::vector<double> ConfigSection::numbers(const std::string& key, const std::vector<double>& derived_default) const {
+  const KeyValue d = derived_default;
+  return read_numbers(key, spec(key, {KeyType::kNumbers}), &d);
+}
+
+std::optional<std::vector<double>> ConfigSection::optional_numbers(const std::string& key) const {
+  const KeySpec& k = spec(key, {KeyType::kNumbers});
+  PANTO_CHECK(k.default_kind != KeySpec::Default::kValue,
+              "case key " + key_path(key) + " has a default value: read it with numbers()");
+  if (!has(key)) return std::nullopt;
+  return read_numbers(key, k, nullptr);
 }
 
 ConfigSection ConfigSection::section(const std::string& key) const {
+  spec(key, {KeyType::kTable});
   toml::node* n = find_node(config_->doc_->table, key_path(key));
   if (!n) {
     find_node(config_->doc_->table, path_)->as_table()->insert(key, toml::table{});
@@ -292,6 +381,7 @@ ConfigSection ConfigSection::section(const std::string& key) const {
 }
 
 std::vector<ConfigSection> ConfigSection::sections(const std::string& key) const {
+  spec(key + "[]", {KeyType::kTables});
   std::vector<ConfigSection> out;
   toml::node* n = find_node(config_->doc_->table, key_path(key));
   if (!n) return out;
@@ -311,18 +401,19 @@ Config::Config(Config&&) noexcept = default;
 Config& Config::operator=(Config&&) noexcept = default;
 Config::~Config() = default;
 
-Config Config::from_file(const std::filesystem::path& path) {
+Config Config::from_file(const std::filesystem::path& path, const KeyTable& keys) {
   std::ifstream in(path);
   if (!in) throw IoError("cannot open case file '" + path.string() + "'");
   std::stringstream ss;
   ss << in.rdbuf();
-  Config c = from_string(ss.str(), path.string());
+  Config c = from_string(ss.str(), path.string(), keys);
   c.base_dir_ = std::filesystem::absolute(path).parent_path();
   return c;
 }
 
-Config Config::from_string(const std::string& text, const std::string& source_name) {
+Config Config::from_string(const std::string& text, const std::string& source_name, const KeyTable& keys) {
   Config c;
+  c.keys_ = &keys;
   c.doc_->table = parse_text(text, source_name);
   c.source_ = source_name;
   c.base_dir_ = std::filesystem::current_path();
@@ -332,6 +423,7 @@ Config Config::from_string(const std::string& text, const std::string& source_na
 Config Config::clone() const {
   Config c;
   c.doc_->table = doc_->table;  // toml++ copies deeply, keeping source positions
+  c.keys_ = keys_;
   c.source_ = source_;
   c.base_dir_ = base_dir_;
   return c;

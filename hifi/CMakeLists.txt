@@ -4,7 +4,7 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_library(HYPRE_LIBRARY NAMES HYPRE REQUIRED)
 find_path(HYPRE_INCLUDE_DIR NAMES HYPRE.h PATH_SUFFIXES hypre REQUIRED)
 
-set(PANTO_HIFI_SOURCES csr_matrix.cpp face_matrix_solve.cpp mesh.cpp overset.cpp multigrid.cpp pressure_solver.cpp flow_solver.cpp scalar_transport.cpp sst.cpp forces.cpp hifi_case.cpp
+set(PANTO_HIFI_SOURCES csr_matrix.cpp face_matrix_solve.cpp mesh.cpp overset.cpp multigrid.cpp pressure_solver.cpp flow_solver.cpp scalar_transport.cpp sst.cpp forces.cpp hifi_case.cpp case_keys.cpp
     case_grid.cpp checkpoint.cpp flow_system.cpp recorder.cpp motion_driver.cpp run.cpp)
 foreach(optional grid_gen.cpp polygon.cpp coupling.cpp)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${optional})

@@ -94,8 +94,8 @@ SpringMassDamperConfig SpringMassDamperConfig::from_body(double mass_kg, double 
 
 SpringMassDamperConfig SpringMassDamperConfig::from_config(ConfigSection s, double time_step_s) {
   SpringMassDamperConfig c;
-  c.name = s.string("name", c.name);
-  const auto dofs = s.strings("dofs", {"y"});
+  c.name = s.string("name");
+  const auto dofs = s.strings("dofs");
   c.free = {false, false};
   for (const auto& d : dofs) {
     if (d == "x") c.free[0] = true;
@@ -103,11 +103,11 @@ SpringMassDamperConfig SpringMassDamperConfig::from_config(ConfigSection s, doub
     else s.fail("dofs", "expected a list of \"x\" and/or \"y\"");
   }
   if (!c.free[0] && !c.free[1]) s.fail("dofs", "expected at least one of \"x\", \"y\"");
-  c.mass_kg_per_m = s.number("mass_kg_per_m", Range::positive());
-  c.stiffness_N_per_m2 = vec2(s.numbers("stiffness_N_per_m2", Range::non_negative()), "stiffness_N_per_m2", s);
-  c.damping_Ns_per_m2 = vec2(s.numbers("damping_Ns_per_m2", std::vector<double>{0.0, 0.0}, Range::non_negative()), "damping_Ns_per_m2", s);
-  c.initial_displacement_m = vec2(s.numbers("initial_displacement_m", std::vector<double>{0.0, 0.0}), "initial_displacement_m", s);
-  c.initial_velocity_mps = vec2(s.numbers("initial_velocity_mps", std::vector<double>{0.0, 0.0}), "initial_velocity_mps", s);
+  c.mass_kg_per_m = s.number("mass_kg_per_m");
+  c.stiffness_N_per_m2 = vec2(s.numbers("stiffness_N_per_m2"), "stiffness_N_per_m2", s);
+  c.damping_Ns_per_m2 = vec2(s.numbers("damping_Ns_per_m2"), "damping_Ns_per_m2", s);
+  c.initial_displacement_m = vec2(s.numbers("initial_displacement_m"), "initial_displacement_m", s);
+  c.initial_velocity_mps = vec2(s.numbers("initial_velocity_mps"), "initial_velocity_mps", s);
   c.time_step_s = time_step_s;
   c.validate();
   return c;
@@ -333,15 +333,14 @@ ComponentMotion TableMotion::at(double t) const {
 
 CouplingConfig CouplingConfig::from_config(ConfigSection s) {
   CouplingConfig c;
-  c.max_iterations = int(s.integer("max_iterations", c.max_iterations, 1, 1000));
-  c.tolerance_m = s.number("tolerance_m", c.tolerance_m, Range::non_negative());
-  c.relative_tolerance = s.number("relative_tolerance", c.relative_tolerance, Range::non_negative());
-  c.acceleration_tolerance_mps2 =
-      s.number("acceleration_tolerance_mps2", c.acceleration_tolerance_mps2, Range::non_negative());
-  c.aitken = s.string("relaxation", "aitken", {"aitken", "constant"}) == "aitken";
-  c.initial_omega = s.number("initial_omega", c.initial_omega, Range{0, 2, true, false});
-  c.max_first_omega = s.number("max_first_omega", c.max_first_omega, Range{0, 2, true, false});
-  c.max_omega = s.number("max_omega", c.max_omega, Range{0, 10, true, false});
+  c.max_iterations = int(s.integer("max_iterations"));
+  c.tolerance_m = s.number("tolerance_m");
+  c.relative_tolerance = s.number("relative_tolerance");
+  c.acceleration_tolerance_mps2 = s.number("acceleration_tolerance_mps2");
+  c.aitken = s.string("relaxation") == "aitken";
+  c.initial_omega = s.number("initial_omega");
+  c.max_first_omega = s.number("max_first_omega");
+  c.max_omega = s.number("max_omega");
   c.validate();
   return c;
 }
@@ -446,11 +445,11 @@ CouplingStepSummary coupled_step(StructureModel& s, const FlowStep& flow, Aitken
 
 PantographStructureConfig PantographStructureConfig::from_config(ConfigSection s) {
   PantographStructureConfig c;
-  c.contact_strip_span_m = s.number("contact_strip_span_m", c.contact_strip_span_m, Range::positive());
-  c.pan_head_span_m = s.number("pan_head_span_m", c.pan_head_span_m, Range::positive());
-  c.contact_strip_mass = s.string("contact_strip_mass", c.contact_strip_mass);
-  c.pan_head_mass = s.string("pan_head_mass", c.pan_head_mass);
-  c.other_forces_N = s.numbers("other_forces_N", std::vector<double>{});
+  c.contact_strip_span_m = s.number("contact_strip_span_m");
+  c.pan_head_span_m = s.number("pan_head_span_m");
+  c.contact_strip_mass = s.string("contact_strip_mass");
+  c.pan_head_mass = s.string("pan_head_mass");
+  c.other_forces_N = s.numbers("other_forces_N");
   return c;
 }
 

@@ -23,6 +23,7 @@
 #include <Eigen/Dense>
 
 #include "core/config.h"
+#include "hifi/case_keys.h"
 #include "pcs/aero_load.h"
 #include "pcs/kinematics.h"
 #include "pcs/newmark.h"

@@ -20,32 +20,32 @@ BodyGrid read_body(ConfigSection g, const Config& config, const HifiCase& c, con
                    const Eigen::Vector2d& centre) {
   BodyGrid b;
   b.name = name;
-  b.shape = g.string("body", "square", {"square", "circle", "rounded_rectangle", "polygon"});
-  const double D = g.number("size_m", 1.0, Range::positive());
-  const double angle = g.number("angle_deg", 0.0, Range::between(-180, 180)) * kPi / 180;
+  b.shape = g.string("body");
+  const double D = g.number("size_m");
+  const double angle = g.number("angle_deg") * kPi / 180;
   if (b.shape == "square") {
     b.polygon = Polygon::square(D, centre, angle);
   } else if (b.shape == "circle") {
-    b.polygon = Polygon::circle(0.5 * D, centre, int(g.integer("circle_points", 256, 16, 100000)));
+    b.polygon = Polygon::circle(0.5 * D, centre, int(g.integer("circle_points")));
   } else if (b.shape == "rounded_rectangle") {
-    const double w = g.number("width_m", D, Range::positive()), h = g.number("height_m", D, Range::positive());
-    const double r = g.number("corner_radius_m", 0.1 * std::min(w, h), Range::non_negative());
+    const double w = g.number("width_m", D), h = g.number("height_m", D);
+    const double r = g.number("corner_radius_m", 0.1 * std::min(w, h));
     if (2 * r > std::min(w, h)) g.fail("corner_radius_m", "must be at most half the smaller of width_m and height_m");
-    b.polygon = Polygon::rounded_rectangle(w, h, r, centre, int(g.integer("points_per_corner", 8, 2, 1000)));
+    b.polygon = Polygon::rounded_rectangle(w, h, r, centre, int(g.integer("points_per_corner")));
   } else {
     b.polygon = Polygon::from_csv(config.resolve_path(g.string("polygon_csv")));
   }
-  b.cells_around = int(g.integer("cells_around", 160, 8, 100000));
-  b.cells_radial = int(g.integer("cells_radial", 100, 4, 100000));
+  b.cells_around = int(g.integer("cells_around"));
+  b.cells_radial = int(g.integer("cells_radial"));
   if (g.has("first_cell_yplus")) {
     if (g.has("first_cell_height_m"))
       g.fail("first_cell_height_m", "give either first_cell_height_m or first_cell_yplus, not both");
-    b.first_cell_height_m = first_cell_height_for_yplus(g.number("first_cell_yplus", Range::positive()), c.speed_mps,
+    b.first_cell_height_m = first_cell_height_for_yplus(g.number("first_cell_yplus"), c.speed_mps,
                                                         D, c.nu_m2ps);
   } else {
-    b.first_cell_height_m = g.number("first_cell_height_m", 1e-3 * D, Range::positive());
+    b.first_cell_height_m = g.number("first_cell_height_m", 1e-3 * D);
   }
-  b.outer_radius_m = g.number("outer_radius_m", 20 * D, Range::positive());
+  b.outer_radius_m = g.number("outer_radius_m", 20 * D);
   if (b.outer_radius_m <= D) g.fail("outer_radius_m", "must exceed the body size size_m");
   return b;
 }
@@ -60,14 +60,13 @@ void read_o_grid(ConfigSection g, const Config& config, HifiCase& c) {
         g.fail(k, "with [[grid.component]] sections each body's grid is given in its own section, not in [grid]");
     for (std::size_t i = 0; i < comps.size(); ++i) {
       ConfigSection s = comps[i];
-      const auto x = s.numbers("centre_m", std::vector<double>{0.0, 0.0});
-      if (x.size() != 2) s.fail("centre_m", "expected [x, y] in m");
+      const auto x = s.numbers("centre_m");
       BodyGrid b = read_body(s, config, c, s.string("name"), Eigen::Vector2d(x[0], x[1]));
       if (b.name.empty() || b.name == "overset" || b.name == "background")
         s.fail("name", "expected a patch name other than \"\", \"overset\" and \"background\"");
       for (const auto& o : c.bodies)
         if (o.name == b.name) s.fail("name", "another [[grid.component]] has the name \"" + b.name + "\"");
-      b.priority = int(s.integer("priority", long(i) + 1, 1, 1000));
+      b.priority = int(s.integer("priority", (long long)i + 1));
       c.bodies.push_back(std::move(b));
     }
   }
@@ -75,19 +74,16 @@ void read_o_grid(ConfigSection g, const Config& config, HifiCase& c) {
 
 AxisSpacing read_spacing(ConfigSection b, const std::string& axis) {
   if (!b.has(axis + "_cluster_m")) return AxisSpacing::uniform();
-  return AxisSpacing::clustered(b.number(axis + "_cluster_m"), b.number(axis + "_min_spacing_m", Range::positive()));
+  return AxisSpacing::clustered(b.number(axis + "_cluster_m"), b.number(axis + "_min_spacing_m"));
 }
 
 void read_blocks(ConfigSection g, HifiCase& c) {
   for (ConfigSection b : g.sections("block")) {
     const auto x = b.numbers("x_m"), y = b.numbers("y_m");
-    if (x.size() != 2 || !(x[1] > x[0])) b.fail("x_m", "expected [x0, x1] with x1 > x0");
-    if (y.size() != 2 || !(y[1] > y[0])) b.fail("y_m", "expected [y0, y1] with y1 > y0");
-    const auto n = b.numbers("cells", Range::at_least(1));
-    if (n.size() != 2) b.fail("cells", "expected [ni, nj]");
-    const auto p = b.strings("patches", {"inlet", "outlet", "slip", "slip"});
-    if (p.size() != 4)
-      b.fail("patches", "expected 4 names: i-min, i-max, j-min, j-max (\"\" joins a coincident block side)");
+    if (!(x[1] > x[0])) b.fail("x_m", "expected [x0, x1] with x1 > x0");
+    if (!(y[1] > y[0])) b.fail("y_m", "expected [y0, y1] with y1 > y0");
+    const auto n = b.numbers("cells");
+    const auto p = b.strings("patches");
     StructuredBlock blk = cartesian_block(x[0], x[1], y[0], y[1], int(n[0]), int(n[1]), read_spacing(b, "x"),
                                           read_spacing(b, "y"), {p[0], p[1], p[2], p[3]});
     blk.name = b.string("name", "block" + std::to_string(c.blocks.size()));
@@ -145,21 +141,18 @@ PrescribedComponentMotion read_prescribed(ConfigSection m, const Config& config,
   if (type == "fixed") return pc;
   if (type == "harmonic") {
     pc.kind = Kind::kHarmonic;
-    const auto A = m.numbers("amplitude_m", std::vector<double>{0.0, 0.0});
-    if (A.size() != 2) m.fail("amplitude_m", "expected [A_x, A_y] in m");
+    const auto A = m.numbers("amplitude_m");
     pc.harmonic.name = body;
     pc.harmonic.amplitude_m = Eigen::Vector2d(A[0], A[1]);
-    pc.harmonic.frequency_Hz = m.number("frequency_Hz", Range::positive());
+    pc.harmonic.frequency_Hz = m.number("frequency_Hz");
     if (m.has("phase_deg")) {
       const auto ph = m.numbers("phase_deg");
-      if (ph.size() != 2) m.fail("phase_deg", "expected [phase_x, phase_y] in degrees");
       pc.harmonic.phase_rad = Eigen::Vector2d(ph[0], ph[1]) * kPi / 180;
     }
     pc.harmonic.time_step_s = dt_s;
   } else if (type == "constant_velocity") {
     pc.kind = Kind::kConstantVelocity;
     const auto U = m.numbers("velocity_mps");
-    if (U.size() != 2) m.fail("velocity_mps", "expected [u, v] in m/s");
     pc.velocity_mps = Eigen::Vector2d(U[0], U[1]);
   } else {
     pc.kind = Kind::kTable;
@@ -174,17 +167,16 @@ PrescribedComponentMotion read_prescribed(ConfigSection m, const Config& config,
 
 MotionCase read_motion(ConfigSection root, const Config& config, const HifiCase& c) {
   ConfigSection m = root.section("motion");
-  const std::string type = m.string("type", "fixed", {"fixed", "harmonic", "constant_velocity", "table", "prescribed",
-                                                      "spring", "pantograph"});
+  const std::string type = m.string("type");
   auto start_s = [&] {
-    const double s = m.number("start_s", 0.0, Range::non_negative());
+    const double s = m.number("start_s");
     if (s >= c.end_time_s) m.fail("start_s", "must be below solver.end_time_s");
     return s;
   };
   if (type == "pantograph") {
     PantographMotionCase p;
-    p.bodies = m.strings("bodies", std::vector<std::string>{"contact_strip", "pan_head"});
-    if (p.bodies.size() != 2 || p.bodies[0] == p.bodies[1])
+    p.bodies = m.strings("bodies");
+    if (p.bodies[0] == p.bodies[1])
       m.fail("bodies", "expected two different [[grid.component]] names: [contact strip, pan head]");
     for (const auto& name : p.bodies)
       if (!has_body(c, name)) m.fail("bodies", "\"" + name + "\" is not the name of a [[grid.component]]");
@@ -213,7 +205,7 @@ MotionCase read_motion(ConfigSection root, const Config& config, const HifiCase&
       if (!has_body(c, body)) s.fail("body", "expected the name of a [[grid.component]]");
       for (const auto& o : p.components)
         if (o.body == body) s.fail("body", "another [[motion.component]] moves \"" + body + "\"");
-      const std::string t = s.string("type", "fixed", {"fixed", "harmonic", "constant_velocity", "table"});
+      const std::string t = s.string("type");
       PrescribedComponentMotion pc = read_prescribed(s, config, t, body, c.flow.dt_s, c.end_time_s, root.section("solver"));
       if (pc.kind != PrescribedComponentMotion::Kind::kFixed) p.components.push_back(std::move(pc));
     }
@@ -227,7 +219,7 @@ MotionCase read_motion(ConfigSection root, const Config& config, const HifiCase&
     sp.body = body;
     sp.start_s = start_s();
     ConfigSection st = root.section("structure");
-    sp.added_mass_coefficient = st.number("added_mass_coefficient", 1.0, Range::non_negative());
+    sp.added_mass_coefficient = st.number("added_mass_coefficient");
     sp.structure = SpringMassDamperConfig::from_config(st, c.flow.dt_s);
     sp.coupling = CouplingConfig::from_config(root.section("coupling"));
     return sp;
@@ -253,29 +245,29 @@ HifiCase HifiCase::from_config(ConfigSection root, const Config& config) {
   c.name = cs.string("name", "hifi");
 
   ConfigSection f = root.section("flow");
-  c.speed_mps = f.number("speed_mps", 1.0, Range::positive());
-  c.density_kg_per_m3 = f.number("density_kg_per_m3", 1.225, Range::positive());
+  c.speed_mps = f.number("speed_mps");
+  c.density_kg_per_m3 = f.number("density_kg_per_m3");
   ConfigSection g = root.section("grid");
-  c.grid_type = g.string("type", "o_grid", {"o_grid", "blocks", "overset"});
+  c.grid_type = g.string("type");
   // the body size sets the reference length, which sets ν from a Reynolds number, which
   // sets a first cell from a y⁺: read in that order
   const std::vector<ConfigSection> components = c.grid_type == "overset" ? g.sections("component")
                                                                          : std::vector<ConfigSection>{};
   const double D = c.grid_type == "blocks" ? 1.0
-                   : components.empty()    ? g.number("size_m", 1.0, Range::positive())
-                                           : components.front().number("size_m", 1.0, Range::positive());
-  c.reference_length_m = f.number("reference_length_m", D, Range::positive());
+                   : components.empty()    ? g.number("size_m")
+                                           : components.front().number("size_m");
+  c.reference_length_m = f.number("reference_length_m", D);
   if (f.has("reynolds_number")) {
     if (f.has("viscosity_m2ps")) f.fail("viscosity_m2ps", "give either reynolds_number or viscosity_m2ps, not both");
-    c.nu_m2ps = c.speed_mps * c.reference_length_m / f.number("reynolds_number", Range::positive());
+    c.nu_m2ps = c.speed_mps * c.reference_length_m / f.number("reynolds_number");
   } else {
-    c.nu_m2ps = f.number("viscosity_m2ps", 1.5e-5, Range::positive());
+    c.nu_m2ps = f.number("viscosity_m2ps");
   }
-  const std::string turb = f.string("turbulence", "sst", {"sst", "laminar"});
+  const std::string turb = f.string("turbulence");
   c.sst = turb == "sst";
-  c.turbulence_intensity = f.number("turbulence_intensity", 0.01, Range::positive());
-  c.turbulence_length_scale_m = f.number("turbulence_length_scale_m", 0.1 * c.reference_length_m, Range::positive());
-  c.start_cross_flow = f.number("start_cross_flow", 0.0, Range::between(-0.5, 0.5));
+  c.turbulence_intensity = f.number("turbulence_intensity");
+  c.turbulence_length_scale_m = f.number("turbulence_length_scale_m", 0.1 * c.reference_length_m);
+  c.start_cross_flow = f.number("start_cross_flow");
   if (c.grid_type != "o_grid") read_blocks(g, c);
   if (c.grid_type != "blocks") read_o_grid(g, config, c);
 
@@ -294,7 +286,7 @@ HifiCase HifiCase::from_config(ConfigSection root, const Config& config) {
   for (const std::string& name : bs.keys()) {
     ConfigSection b = bs.section(name);
     FlowBoundary fb;
-    const std::string type = b.string("type", "wall", {"inlet", "outlet", "wall", "slip", "farfield"});
+    const std::string type = b.string("type");
     fb.kind = type == "inlet"      ? FlowBoundary::Kind::kVelocityInlet
               : type == "outlet"   ? FlowBoundary::Kind::kPressureOutlet
               : type == "slip"     ? FlowBoundary::Kind::kSlipWall
@@ -303,10 +295,9 @@ HifiCase HifiCase::from_config(ConfigSection root, const Config& config) {
     const auto dflt = type == "wall" ? std::vector<double>{0.0, 0.0} : std::vector<double>{c.speed_mps, 0.0};
     if (type != "outlet" && type != "slip") {
       const auto U = b.numbers("velocity_mps", dflt);
-      if (U.size() != 2) b.fail("velocity_mps", "expected [u, v] in m/s");
       fb.U_mps = Eigen::Vector2d(U[0], U[1]);
     }
-    if (type == "outlet") fb.p_m2ps2 = b.number("pressure_m2ps2", 0.0, Range::any());
+    if (type == "outlet") fb.p_m2ps2 = b.number("pressure_m2ps2");
     c.boundaries[name] = fb;
   }
   std::vector<std::string> patch_names;
@@ -319,41 +310,41 @@ HifiCase HifiCase::from_config(ConfigSection root, const Config& config) {
 
   ConfigSection s = root.section("solver");
   c.flow.nu_m2ps = c.nu_m2ps;
-  c.flow.dt_s = s.number("time_step_s", 1e-3, Range::positive());
-  c.end_time_s = s.number("end_time_s", 1.0, Range::positive());
-  c.spin_up_s = s.number("spin_up_s", 0.0, Range::non_negative());
+  c.flow.dt_s = s.number("time_step_s");
+  c.end_time_s = s.number("end_time_s");
+  c.spin_up_s = s.number("spin_up_s");
   if (c.spin_up_s >= c.end_time_s) s.fail("spin_up_s", "must be below end_time_s (statistics need samples)");
-  c.flow.correctors = int(s.integer("correctors", 2, 1, 20));
-  c.flow.outer_correctors = int(s.integer("outer_correctors", 1, 1, 20));
-  c.flow.momentum_predictor = s.boolean("momentum_predictor", true);
-  c.flow.extrapolate_explicit = s.string("explicit_terms", "extrapolated", {"extrapolated", "lagged"}) == "extrapolated";
-  const std::string conv = s.string("convection", "linear_upwind", {"upwind", "linear_upwind", "central"});
+  c.flow.correctors = int(s.integer("correctors"));
+  c.flow.outer_correctors = int(s.integer("outer_correctors"));
+  c.flow.momentum_predictor = s.boolean("momentum_predictor");
+  c.flow.extrapolate_explicit = s.string("explicit_terms") == "extrapolated";
+  const std::string conv = s.string("convection");
   c.flow.convection = conv == "upwind" ? ConvectionScheme::kUpwind
                       : conv == "central" ? ConvectionScheme::kCentral
                                           : ConvectionScheme::kLinearUpwind;
-  c.flow.pressure.tolerance = s.number("pressure_tolerance", 1e-6, Range{0, 1, true, true});
-  c.flow.pressure_tolerance_nonfinal = s.number("pressure_tolerance_nonfinal", 1e-2, Range{0, 1, true, true});
-  const std::string pre = s.string("pressure_preconditioner", "multigrid", {"multigrid", "hypre_boomeramg"});
+  c.flow.pressure.tolerance = s.number("pressure_tolerance");
+  c.flow.pressure_tolerance_nonfinal = s.number("pressure_tolerance_nonfinal");
+  const std::string pre = s.string("pressure_preconditioner");
   c.flow.pressure.preconditioner = pre == "hypre_boomeramg" ? PressurePreconditioner::kHypreBoomerAmg
                                                             : PressurePreconditioner::kAggregationMultigrid;
-  c.flow.pressure.k_cycle = s.string("pressure_multigrid_cycle", "k", {"k", "v"}) == "k";
+  c.flow.pressure.k_cycle = s.string("pressure_multigrid_cycle") == "k";
   // Compact aggregates take 10 % fewer pressure iterations and 3.5 % less time per step on the
   // single O-grid; on the overset grids 6 % fewer iterations but 5–8 % more time per step (the
   // cycle costs more per iteration there; with the dominant pairs below still 8 % more), so
   // those keep the strongest-coupling matching (docs/PERFORMANCE.md).
   const char* aggregation = c.grid_type == "overset" ? "strongest" : "compact";
   c.flow.pressure.compact_aggregates =
-      s.string("pressure_aggregation", aggregation, {"compact", "strongest"}) == "compact";
+      s.string("pressure_aggregation", aggregation) == "compact";
   // Locally dominant pairs: regular coarse levels on stretched tensor-product grids, 7 % fewer
   // pressure iterations on the single O-grid, 4 % on the overset grids (docs/PERFORMANCE.md);
   // "greedy" is the earlier matching in index order.
   c.flow.pressure.dominant_matching =
-      s.string("pressure_matching", "dominant", {"dominant", "greedy"}) == "dominant";
+      s.string("pressure_matching") == "dominant";
   if (c.grid_type == "overset" && c.flow.pressure.preconditioner == PressurePreconditioner::kHypreBoomerAmg)
     s.fail("pressure_preconditioner", "overset grids need \"multigrid\" (the receptor rows are smoothed inside it)");
-  c.flow.fringe_mass_correction = s.boolean("fringe_mass_correction", true);
-  c.max_courant = s.number("max_courant", 50, Range::positive());
-  c.threads = int(s.integer("threads", 1, 1, 256));
+  c.flow.fringe_mass_correction = s.boolean("fringe_mass_correction");
+  c.max_courant = s.number("max_courant");
+  c.threads = int(s.integer("threads"));
   if (c.grid_type == "overset") {
     c.motion = read_motion(root, config, c);
   } else if (root.has("motion")) {
@@ -361,11 +352,11 @@ HifiCase HifiCase::from_config(ConfigSection root, const Config& config) {
   }
 
   ConfigSection o = root.section("output");
-  c.fields_every = int(o.integer("fields_every", 0, 0, 100000000));
-  c.snapshots_every = int(o.integer("snapshots_every", 0, 0, 100000000));
-  c.checkpoint_every = int(o.integer("checkpoint_every", 0, 0, 100000000));
-  c.keep_checkpoints = int(o.integer("keep_checkpoints", 2, 1, 1000));
-  c.sampled_every = int(o.integer("sampled_every", 0, 0, 100000000));
+  c.fields_every = int(o.integer("fields_every"));
+  c.snapshots_every = int(o.integer("snapshots_every"));
+  c.checkpoint_every = int(o.integer("checkpoint_every"));
+  c.keep_checkpoints = int(o.integer("keep_checkpoints"));
+  c.sampled_every = int(o.integer("sampled_every"));
   {
     // default window: the bodies' bounding box, one reference length upstream, above and below,
     // four downstream (the near wake)
@@ -376,15 +367,15 @@ HifiCase HifiCase::from_config(ConfigSection root, const Config& config) {
     const double L = c.reference_length_m;
     const std::vector<double> dflt = {box.min().x() - L, box.max().x() + 4 * L, box.min().y() - L, box.max().y() + L};
     const auto w = o.numbers("sampled_window_m", dflt);
-    if (w.size() != 4 || !(w[1] > w[0]) || !(w[3] > w[2]))
+    if (!(w[1] > w[0]) || !(w[3] > w[2]))
       o.fail("sampled_window_m", "expected [x0, x1, y0, y1] in m with x1 > x0 and y1 > y0");
     c.sampled_window_m = {w[0], w[1], w[2], w[3]};
-    const auto n = o.numbers("sampled_points", std::vector<double>{400, 200}, Range::between(2, 100000));
-    if (n.size() != 2 || n[0] != std::floor(n[0]) || n[1] != std::floor(n[1]))
+    const auto n = o.numbers("sampled_points");
+    if (n[0] != std::floor(n[0]) || n[1] != std::floor(n[1]))
       o.fail("sampled_points", "expected [nx, ny]: two whole numbers of raster points");
     c.sampled_points = {int(n[0]), int(n[1])};
   }
-  c.restart = o.string("restart", "");
+  c.restart = o.string("restart");
   if (!c.restart.empty() && c.restart != "latest") c.restart = config.resolve_path(c.restart).string();
   return c;
 }

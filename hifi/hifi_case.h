@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/config.h"
+#include "hifi/case_keys.h"
 #include "hifi/coupling.h"
 #include "hifi/flow_solver.h"
 #include "hifi/polygon.h"

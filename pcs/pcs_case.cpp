@@ -44,27 +44,27 @@ namespace {
 
 void read_frame_aero(ConfigSection s, PcsCase& c) {
   auto& f = c.frame_aero;
-  f.model = s.string("model", "none", {"none", "quasi_steady"});
+  f.model = s.string("model");
   if (f.model == "none") return;
-  f.lower_arm_diameter_m = s.number("lower_arm_diameter_m", f.lower_arm_diameter_m, Range::positive());
-  f.upper_frame_diameter_m = s.number("upper_frame_diameter_m", f.upper_frame_diameter_m, Range::positive());
-  f.normal_drag_coefficient = s.number("normal_drag_coefficient", f.normal_drag_coefficient, Range::positive());
-  f.density_kg_per_m3 = s.number("density_kg_per_m3", f.density_kg_per_m3, Range::positive());
+  f.lower_arm_diameter_m = s.number("lower_arm_diameter_m");
+  f.upper_frame_diameter_m = s.number("upper_frame_diameter_m");
+  f.normal_drag_coefficient = s.number("normal_drag_coefficient");
+  f.density_kg_per_m3 = s.number("density_kg_per_m3");
   c.frame_mass("lower_arm");  // fail now, naming the key
   c.frame_mass("upper_frame");
 }
 
 void read_pantograph(ConfigSection s, PcsCase& c) {
-  const std::string preset = s.string("preset", "li2025_table1", LumpedPantograph::preset_names());
+  const std::string preset = s.string("preset");
   if (preset == "custom") {
     c.pantograph = LumpedPantograph{};
   } else {
     c.pantograph = LumpedPantograph::preset(preset);
   }
   auto& p = c.pantograph;
-  if (auto m = s.optional_numbers("masses_kg", Range::positive())) p.mass_kg = *m;
-  if (auto k = s.optional_numbers("stiffness_N_per_m", Range::non_negative())) p.stiffness_N_per_m = *k;
-  if (auto d = s.optional_numbers("damping_Ns_per_m", Range::non_negative())) p.damping_Ns_per_m = *d;
+  if (auto m = s.optional_numbers("masses_kg")) p.mass_kg = *m;
+  if (auto k = s.optional_numbers("stiffness_N_per_m")) p.stiffness_N_per_m = *k;
+  if (auto d = s.optional_numbers("damping_Ns_per_m")) p.damping_Ns_per_m = *d;
   if (p.mass_kg.empty()) s.fail("masses_kg", "required with preset = \"custom\" (bottom to top)");
   const std::size_t n = p.mass_kg.size();
   if (p.stiffness_N_per_m.size() != n)
@@ -84,14 +84,14 @@ void read_pantograph(ConfigSection s, PcsCase& c) {
   int head = p.top();
   for (int i = 0; i < p.dof(); ++i)
     if (p.names[std::size_t(i)] == "pan_head") head = i;
-  if (auto m = s.optional_number("pan_head_mass_kg", Range::positive())) p.mass_kg[std::size_t(head)] = *m;
-  if (auto k = s.optional_number("pan_head_stiffness_N_per_m", Range::positive()))
+  if (auto m = s.optional_number("pan_head_mass_kg")) p.mass_kg[std::size_t(head)] = *m;
+  if (auto k = s.optional_number("pan_head_stiffness_N_per_m"))
     p.stiffness_N_per_m[std::size_t(head)] = *k;
 
-  const std::string mode = s.string("uplift", "target", {"target", "given"});
+  const std::string mode = s.string("uplift");
   c.uplift_mode = mode == "target" ? UpliftMode::kTarget : UpliftMode::kGiven;
   if (c.uplift_mode == UpliftMode::kGiven)
-    c.uplift_N = s.number("uplift_N", Range::positive());
+    c.uplift_N = s.number("uplift_N");
   else if (s.has("uplift_N"))
     s.fail("uplift_N", "only with uplift = \"given\"; with uplift = \"target\" the uplift is computed");
 }
@@ -99,42 +99,41 @@ void read_pantograph(ConfigSection s, PcsCase& c) {
 void read_catenary(ConfigSection s, PcsCase& c) {
   auto& k = c.stiffness;
   if (s.has("k0_N_per_m") || !s.has("k0_from"))
-    k.k0_N_per_m = s.number("k0_N_per_m", 82300, Range::positive());
-  const auto coeff = s.numbers("k_coefficients", {0.467, 0.083, 0.260, -0.280, -0.336});
-  if (coeff.size() != 5) s.fail("k_coefficients", "expected 5 values k1…k5 of Eq. 8");
+    k.k0_N_per_m = s.number("k0_N_per_m");
+  const auto coeff = s.numbers("k_coefficients");
   for (int i = 0; i < 5; ++i) k.k[std::size_t(i)] = coeff[std::size_t(i)];
   auto& w = c.wire;
-  w.span_m = s.number("span_m", 50, Range::positive());
-  k.L_m = s.number("stiffness_span_m", w.span_m, Range::positive());
-  if (auto pos = s.optional_numbers("dropper_positions_m", Range::positive())) {
+  w.span_m = s.number("span_m");
+  k.L_m = s.number("stiffness_span_m", w.span_m);
+  if (auto pos = s.optional_numbers("dropper_positions_m")) {
     w.dropper_positions_m = *pos;
     for (std::size_t i = 0; i < pos->size(); ++i)
       if ((*pos)[i] >= w.span_m || (i > 0 && (*pos)[i] <= (*pos)[i - 1]))
         s.fail("dropper_positions_m[" + std::to_string(i) + "]",
                "droppers must increase strictly and lie inside the span (0, span_m)");
     const double spacing = w.span_m / double(pos->size() + 1);
-    k.L1_m = s.number("stiffness_dropper_spacing_m", spacing, Range::positive());
+    k.L1_m = s.number("stiffness_dropper_spacing_m", spacing);
   } else {
-    const double spacing = s.number("dropper_spacing_m", 8, Range::positive());
+    const double spacing = s.number("dropper_spacing_m");
     if (spacing > w.span_m) s.fail("dropper_spacing_m", "must not exceed span_m");
     w.dropper_positions_m = ContactWireShape::uniform_droppers(w.span_m, spacing);
-    k.L1_m = s.number("stiffness_dropper_spacing_m", spacing, Range::positive());
+    k.L1_m = s.number("stiffness_dropper_spacing_m", spacing);
   }
-  w.linear_density_kg_per_m = s.number("wire_density_kg_per_m", 1.33, Range::non_negative());
-  w.tension_N = s.number("wire_tension_N", 20000, Range::positive());
+  w.linear_density_kg_per_m = s.number("wire_density_kg_per_m");
+  w.tension_N = s.number("wire_tension_N");
   // k0 as given (Eq. 8), or scaled so that k at mid-span equals the static stiffness of the
   // contact and messenger wires as taut strings loaded at mid-span, 4 (T_cw + T_mw) / L_s.
-  const std::string k0_from = s.string("k0_from", "value", {"value", "midspan_string"});
+  const std::string k0_from = s.string("k0_from");
   if (k0_from == "midspan_string") {
     if (s.has("k0_N_per_m"))
       s.fail("k0_N_per_m", "not with k0_from = \"midspan_string\" (k0 is derived); remove one");
-    const double t_mw = s.number("messenger_tension_N", 16000, Range::positive());
+    const double t_mw = s.number("messenger_tension_N");
     k.k0_N_per_m = 1.0;
     const double shape_mid = k.at(0.5 * w.span_m);
     if (shape_mid <= 0) s.fail("k_coefficients", "k at mid-span must be > 0 for k0_from = \"midspan_string\"");
     k.k0_N_per_m = 4 * (w.tension_N + t_mw) / w.span_m / shape_mid;
   }
-  c.start_position_m = s.number("start_position_m", 0.0, Range::any());
+  c.start_position_m = s.number("start_position_m");
   const double k_min = k.min_over_period();
   if (k_min <= 0)
     s.fail("k_coefficients", "k(t) of Eq. 8 drops to " + format_value(k_min) +
@@ -142,42 +141,42 @@ void read_catenary(ConfigSection s, PcsCase& c) {
 }
 
 void read_run(ConfigSection s, PcsCase& c) {
-  c.speed_kmh = s.number("speed_kmh", 300, Range{0, 1000, true, false});
-  c.time_step_s = s.number("time_step_s", 1e-4, Range{0, 0.01, true, false});
-  c.substeps = int(s.integer("substeps", 1, 1, 1000));
-  c.newmark.beta = s.number("newmark_beta", 0.25, Range{0, 0.5, true, false});
-  c.newmark.gamma = s.number("newmark_gamma", 0.5, Range::between(0.5, 1.0));
-  c.output_stride = int(s.integer("output_stride", 10, 1, 1000000));
+  c.speed_kmh = s.number("speed_kmh");
+  c.time_step_s = s.number("time_step_s");
+  c.substeps = int(s.integer("substeps"));
+  c.newmark.beta = s.number("newmark_beta");
+  c.newmark.gamma = s.number("newmark_gamma");
+  c.output_stride = int(s.integer("output_stride"));
   c.period_m = common_period_m({c.stiffness.L_m, c.stiffness.L1_m, c.wire.span_m});
   c.mean_stiffness_N_per_m = c.stiffness.mean_over_period();
   c.mean_wire_height_m = c.wire.mean_height_m();
-  const std::string unit = s.string("window_unit", "period", {"period", "span"});
+  const std::string unit = s.string("window_unit");
   const double unit_m = unit == "period" ? c.period_m : c.wire.span_m;
-  c.run_in_m = s.number("run_in", 1, Range::non_negative()) * unit_m;
-  c.evaluation_m = s.number("evaluation", 2, Range::positive()) * unit_m;
+  c.run_in_m = s.number("run_in") * unit_m;
+  c.evaluation_m = s.number("evaluation") * unit_m;
 }
 
-void read_band(ConfigSection s, const std::string& key, double out[2], std::vector<double> dflt) {
-  const auto b = s.numbers(key, dflt, Range::non_negative());
-  if (b.size() != 2 || !(b[1] > b[0])) s.fail(key, "expected [f_min_Hz, f_max_Hz] with f_max > f_min");
+void read_band(ConfigSection s, const std::string& key, double out[2]) {
+  const auto b = s.numbers(key);
+  if (!(b[1] > b[0])) s.fail(key, "expected [f_min_Hz, f_max_Hz] with f_max > f_min");
   out[0] = b[0];
   out[1] = b[1];
 }
 
 void read_statistics(ConfigSection s, PcsCase& c) {
-  c.lowpass_Hz = s.number("lowpass_Hz", 20, Range::positive());
+  c.lowpass_Hz = s.number("lowpass_Hz");
   if (c.lowpass_Hz >= 0.5 / (c.time_step_s * c.output_stride) && c.lowpass_Hz >= 0.5 / c.time_step_s)
     s.fail("lowpass_Hz", "must be below the Nyquist frequency 1/(2 time_step_s)");
-  read_band(s, "contact_force_band_Hz", c.force_band_Hz, {0.5, 50});
-  read_band(s, "contact_point_band_Hz", c.contact_point_band_Hz, {0.5, 20});
-  read_band(s, "lower_arm_band_Hz", c.lower_arm_band_Hz, {0.1, 5});
+  read_band(s, "contact_force_band_Hz", c.force_band_Hz);
+  read_band(s, "contact_point_band_Hz", c.contact_point_band_Hz);
+  read_band(s, "lower_arm_band_Hz", c.lower_arm_band_Hz);
   const double target = en50367_target_mean_force_N(c.speed_kmh);
-  c.target_mean_force_N = s.number("target_mean_force_N", target, Range::positive());
+  c.target_mean_force_N = s.number("target_mean_force_N", target);
 }
 
 void read_aero(ConfigSection s, const Config& config, PcsCase& c) {
   auto& a = c.aero;
-  a.model = s.string("model", "none", {"none", "constant", "table"});
+  a.model = s.string("model");
   const int n = c.pantograph.dof();
   if (a.model == "constant") {
     a.forces_N = s.numbers("forces_N");
@@ -185,10 +184,10 @@ void read_aero(ConfigSection s, const Config& config, PcsCase& c) {
       s.fail("forces_N", "expected " + std::to_string(n) + " values, one per mass (bottom to top)");
   } else if (a.model == "table") {
     a.file = config.resolve_path(s.string("file")).string();
-    a.time_column = s.string("time_column", "time_s");
-    a.scale = s.number("scale", 1.0, Range::any());
-    a.time_offset_s = s.number("time_offset_s", 0.0, Range::any());
-    a.repeat = s.boolean("repeat", true);
+    a.time_column = s.string("time_column");
+    a.scale = s.number("scale");
+    a.time_offset_s = s.number("time_offset_s");
+    a.repeat = s.boolean("repeat");
     // Column per mass: a table { pan_head = "lift_head_N", ... } keyed by mass name.
     ConfigSection cols = s.section("columns");
     a.columns.assign(std::size_t(n), "");

@@ -7,6 +7,7 @@
 
 #include "core/config.h"
 #include "pcs/aero_load.h"
+#include "pcs/case_keys.h"
 #include "pcs/catenary.h"
 #include "pcs/kinematics.h"
 #include "pcs/newmark.h"
