@@ -3,9 +3,11 @@
 // surrogate (rom) and the live CFD (hifi) behind the same interface.
 #pragma once
 
+#include <array>
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -106,8 +108,11 @@ class TableAero final : public AeroLoad {
 /// F_y = ½ ρ v² d L C_n |sin θ| sin θ cos θ: upwards on the lower arm (inclined up towards the
 /// knee, which leads), downwards on the upper frame (inclined the other way), and the ẏ term
 /// is the members' aerodynamic damping.
+enum class FrameAeroModel { kNone, kQuasiSteady };
+constexpr std::array<std::string_view, 2> enum_names(FrameAeroModel) { return {"none", "quasi_steady"}; }
+
 struct FrameAeroSettings {
-  std::string model = "none";            ///< none | quasi_steady
+  FrameAeroModel model = FrameAeroModel::kNone;
   double lower_arm_diameter_m = 0.08;    ///< assumed (the paper gives no member sizes)
   double upper_frame_diameter_m = 0.06;  ///< assumed: one equivalent tube for the frame
   double normal_drag_coefficient = 1.2;  ///< C_n of a circular cylinder in cross-flow, subcritical

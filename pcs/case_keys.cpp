@@ -45,8 +45,8 @@ const std::vector<KeySpec>& case_keys() {
           .in(Range::positive())
           .doc("overrides the pan head's spring K_i")
           .source("the preset"),
-      K::choice("pantograph.uplift", {"target", "given"})
-          .def("target")
+      K::choice<UpliftMode>("pantograph.uplift")
+          .def(UpliftMode::kTarget)
           .doc("static uplift F_t on the lowest mass: \"target\" finds the one whose mean contact force is "
                "target_mean_force_N; \"given\" takes uplift_N")
           .source("EN 50367 (mean contact force)"),
@@ -104,8 +104,8 @@ const std::vector<KeySpec>& case_keys() {
           .in(Range::positive())
           .doc("contact wire tension T_cw, for its sag (Eq. 7) and k0_from = \"midspan_string\"")
           .source("paper §4.2.3.1 (T_cw = 20 kN)"),
-      K::choice("catenary.k0_from", {"value", "midspan_string"})
-          .def("value")
+      K::choice<K0From>("catenary.k0_from")
+          .def(K0From::kValue)
           .doc("\"value\": k0_N_per_m; \"midspan_string\": k0 such that k(L_s/2) = 4 (T_cw + T_mw) / L_s, the "
                "wires as taut strings loaded at mid-span")
           .source("paper Eq. 8; taut-string statics"),
@@ -151,8 +151,8 @@ const std::vector<KeySpec>& case_keys() {
           .in(1, 1000000)
           .doc("every n-th step goes to timeseries/pcs.csv")
           .source("convention"),
-      K::choice("run.window_unit", {"period", "span"})
-          .def("period")
+      K::choice<WindowUnit>("run.window_unit")
+          .def(WindowUnit::kPeriod)
           .doc("unit of run_in and evaluation: the common period of k(x) and the sag, or a span")
           .source("convention"),
       K::number("run.run_in", "window_unit")
@@ -196,8 +196,8 @@ const std::vector<KeySpec>& case_keys() {
 
       // ---- [aero]
       K::table("aero").doc("Aerodynamic loads on the masses, added to the contact dynamics."),
-      K::choice("aero.model", {"none", "constant", "table"})
-          .def("none")
+      K::choice<AeroModel>("aero.model")
+          .def(AeroModel::kNone)
           .doc("\"constant\": forces_N; \"table\": columns of a CSV file against time")
           .source("convention"),
       K::numbers("aero.forces_N", "N")
@@ -234,8 +234,8 @@ const std::vector<KeySpec>& case_keys() {
       K::table("frame_aero")
           .doc("Quasi-steady lift of the lower arm and upper frame as tubes in cross-flow (pcs/aero_load.h), "
                "added to [aero] and, with motion \"pantograph\", to the CFD loads."),
-      K::choice("frame_aero.model", {"none", "quasi_steady"})
-          .def("none")
+      K::choice<FrameAeroModel>("frame_aero.model")
+          .def(FrameAeroModel::kNone)
           .doc("\"quasi_steady\": F = 1/2 rho d L C_n |U_n| U_n on each member at its working-pose angle")
           .source("Hoerner 1965 §3-11 (cross-flow principle)"),
       K::number("frame_aero.lower_arm_diameter_m", "m")

@@ -11,8 +11,8 @@ double PcsCase::speed_mps() const { return kmh_to_mps(speed_kmh); }
 double PcsCase::duration_s() const { return (run_in_m + evaluation_m) / speed_mps(); }
 
 std::unique_ptr<AeroLoad> AeroConfig::make(int dof) const {
-  if (model == "none") return std::make_unique<NoAero>();
-  if (model == "constant") {
+  if (model == AeroModel::kNone) return std::make_unique<NoAero>();
+  if (model == AeroModel::kConstant) {
     Eigen::VectorXd f = Eigen::VectorXd::Zero(dof);
     for (int i = 0; i < dof; ++i) f(i) = forces_N[std::size_t(i)];
     return std::make_unique<ConstantAero>(f);
@@ -24,7 +24,7 @@ std::unique_ptr<AeroLoad> AeroConfig::make(int dof) const {
 }
 
 std::unique_ptr<AeroLoad> PcsCase::make_frame_aero(AeroLoad& inner) const {
-  if (frame_aero.model != "quasi_steady") return nullptr;
+  if (frame_aero.model != FrameAeroModel::kQuasiSteady) return nullptr;
   const FourBarKinematics kin(kinematics);
   const FourBarPose& w = kin.working_pose();
   const Eigen::Vector2d upper = w.F_m - w.D_m;
@@ -44,8 +44,8 @@ namespace {
 
 void read_frame_aero(ConfigSection s, PcsCase& c) {
   auto& f = c.frame_aero;
-  f.model = s.string("model");
-  if (f.model == "none") return;
+  f.model = s.choice<FrameAeroModel>("model");
+  if (f.model == FrameAeroModel::kNone) return;
   f.lower_arm_diameter_m = s.number("lower_arm_diameter_m");
   f.upper_frame_diameter_m = s.number("upper_frame_diameter_m");
   f.normal_drag_coefficient = s.number("normal_drag_coefficient");
@@ -88,8 +88,7 @@ void read_pantograph(ConfigSection s, PcsCase& c) {
   if (auto k = s.optional_number("pan_head_stiffness_N_per_m"))
     p.stiffness_N_per_m[std::size_t(head)] = *k;
 
-  const std::string mode = s.string("uplift");
-  c.uplift_mode = mode == "target" ? UpliftMode::kTarget : UpliftMode::kGiven;
+  c.uplift_mode = s.choice<UpliftMode>("uplift");
   if (c.uplift_mode == UpliftMode::kGiven)
     c.uplift_N = s.number("uplift_N");
   else if (s.has("uplift_N"))
@@ -123,8 +122,7 @@ void read_catenary(ConfigSection s, PcsCase& c) {
   w.tension_N = s.number("wire_tension_N");
   // k0 as given (Eq. 8), or scaled so that k at mid-span equals the static stiffness of the
   // contact and messenger wires as taut strings loaded at mid-span, 4 (T_cw + T_mw) / L_s.
-  const std::string k0_from = s.string("k0_from");
-  if (k0_from == "midspan_string") {
+  if (s.choice<K0From>("k0_from") == K0From::kMidspanString) {
     if (s.has("k0_N_per_m"))
       s.fail("k0_N_per_m", "not with k0_from = \"midspan_string\" (k0 is derived); remove one");
     const double t_mw = s.number("messenger_tension_N");
@@ -150,8 +148,7 @@ void read_run(ConfigSection s, PcsCase& c) {
   c.period_m = common_period_m({c.stiffness.L_m, c.stiffness.L1_m, c.wire.span_m});
   c.mean_stiffness_N_per_m = c.stiffness.mean_over_period();
   c.mean_wire_height_m = c.wire.mean_height_m();
-  const std::string unit = s.string("window_unit");
-  const double unit_m = unit == "period" ? c.period_m : c.wire.span_m;
+  const double unit_m = s.choice<WindowUnit>("window_unit") == WindowUnit::kPeriod ? c.period_m : c.wire.span_m;
   c.run_in_m = s.number("run_in") * unit_m;
   c.evaluation_m = s.number("evaluation") * unit_m;
 }
@@ -176,13 +173,13 @@ void read_statistics(ConfigSection s, PcsCase& c) {
 
 void read_aero(ConfigSection s, const Config& config, PcsCase& c) {
   auto& a = c.aero;
-  a.model = s.string("model");
+  a.model = s.choice<AeroModel>("model");
   const int n = c.pantograph.dof();
-  if (a.model == "constant") {
+  if (a.model == AeroModel::kConstant) {
     a.forces_N = s.numbers("forces_N");
     if (int(a.forces_N.size()) != n)
       s.fail("forces_N", "expected " + std::to_string(n) + " values, one per mass (bottom to top)");
-  } else if (a.model == "table") {
+  } else if (a.model == AeroModel::kTable) {
     a.file = config.resolve_path(s.string("file")).string();
     a.time_column = s.string("time_column");
     a.scale = s.number("scale");

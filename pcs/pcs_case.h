@@ -1,8 +1,10 @@
 // The typed configuration of a pantograph–catenary run, read once from the case file.
 #pragma once
 
+#include <array>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/config.h"
@@ -17,9 +19,21 @@ namespace panto::pcs {
 
 /// How the static uplift F_t on the lowest mass is found.
 enum class UpliftMode { kTarget, kGiven };
+constexpr std::array<std::string_view, 2> enum_names(UpliftMode) { return {"target", "given"}; }
+
+/// Where k0 of Eq. 8 comes from: catenary.k0_N_per_m, or the wires as taut strings at mid-span.
+enum class K0From { kValue, kMidspanString };
+constexpr std::array<std::string_view, 2> enum_names(K0From) { return {"value", "midspan_string"}; }
+
+/// The unit of run.run_in and run.evaluation.
+enum class WindowUnit { kPeriod, kSpan };
+constexpr std::array<std::string_view, 2> enum_names(WindowUnit) { return {"period", "span"}; }
+
+enum class AeroModel { kNone, kConstant, kTable };
+constexpr std::array<std::string_view, 3> enum_names(AeroModel) { return {"none", "constant", "table"}; }
 
 struct AeroConfig {
-  std::string model = "none";  ///< none | constant | table
+  AeroModel model = AeroModel::kNone;
   std::vector<double> forces_N;  ///< constant: one per mass
   std::string file;              ///< table: CSV path (resolved)
   std::string time_column = "time_s";
