@@ -10,12 +10,12 @@ namespace panto::hifi {
 CaseGrid build_case_grid(const HifiCase& c) {
   CaseGrid g;
   g.blocks = c.blocks;
-  const bool overset = c.grid_type == "overset";
+  const bool overset = c.grid_type == GridType::kOverset;
   char line[256];
   double growth = 0;
   if (overset) g.block_component.assign(g.blocks.size(), 0);
-  if (c.grid_type == "o_grid") g.blocks.clear();
-  for (std::size_t k = 0; k < c.bodies.size() && c.grid_type != "blocks"; ++k) {
+  if (c.grid_type == GridType::kOGrid) g.blocks.clear();
+  for (std::size_t k = 0; k < c.bodies.size() && c.grid_type != GridType::kBlocks; ++k) {
     const BodyGrid& b = c.bodies[k];
     OGridOptions opt;
     opt.name = overset ? b.name : "o_grid";
@@ -35,16 +35,16 @@ CaseGrid build_case_grid(const HifiCase& c) {
   }
   g.quality.max_growth_ratio = growth;
   g.reference_mesh = assemble_mesh(g.blocks);
-  for (std::size_t k = 0; k < c.bodies.size() && c.grid_type != "blocks"; ++k) {
+  for (std::size_t k = 0; k < c.bodies.size() && c.grid_type != GridType::kBlocks; ++k) {
     const BodyGrid& b = c.bodies[k];
     std::snprintf(line, sizeof line,
                   "grid: O-grid %d x %d = %d cells around the %s '%s', first cell %.3g m, outer radius %.3g m, growth %.3f, "
                   "max skew %.1f deg",
-                  b.cells_around, b.cells_radial, b.cells_around * b.cells_radial, b.shape.c_str(), b.name.c_str(),
+                  b.cells_around, b.cells_radial, b.cells_around * b.cells_radial, to_string(b.shape).c_str(), b.name.c_str(),
                   b.first_cell_height_m, b.outer_radius_m, g.body_growth[k], g.quality.max_skew_deg);
     g.log_lines.push_back(line);
   }
-  if (c.grid_type != "o_grid") {
+  if (c.grid_type != GridType::kOGrid) {
     std::snprintf(line, sizeof line, "grid: %zu Cartesian blocks%s, %d cells in all, %zu patches, growth %.3f",
                   g.blocks.size() - (overset ? c.bodies.size() : 0), overset ? " under them" : "",
                   g.reference_mesh.n_cells, g.reference_mesh.patches.size(), growth);

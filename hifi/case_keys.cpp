@@ -15,8 +15,8 @@ using K = KeySpec;
 // One body and its O-grid: the keys of [grid] (a single body) and of each [[grid.component]].
 void add_body_keys(std::vector<KeySpec>& keys, const std::string& at) {
   const BodyGrid b;
-  keys.push_back(K::choice(at + ".body", {"square", "circle", "rounded_rectangle", "polygon"})
-                     .def("square")
+  keys.push_back(K::choice<BodyShape>(at + ".body")
+                     .def(BodyShape::kSquare)
                      .doc("the body's outline (\"polygon\": polygon_csv)")
                      .source("convention"));
   keys.push_back(K::number(at + ".size_m", "m")
@@ -140,8 +140,8 @@ std::vector<KeySpec> make_keys() {
           .in(Range::positive())
           .doc("kinematic viscosity nu (without reynolds_number)")
           .source("air at 15 °C"),
-      K::choice("flow.turbulence", {"sst", "laminar"})
-          .def("sst")
+      K::choice<TurbulenceModel>("flow.turbulence")
+          .def(TurbulenceModel::kSst)
           .doc("\"sst\": URANS with Menter's SST k-omega; \"laminar\": no turbulence model")
           .source("Menter 1994"),
       K::number("flow.turbulence_intensity")
@@ -163,8 +163,8 @@ std::vector<KeySpec> make_keys() {
       // ---- [grid]
       K::table("grid").doc("The grid: one body-fitted O-grid, Cartesian blocks, or body O-grids over a Cartesian "
                            "background (overset)."),
-      K::choice("grid.type", {"o_grid", "blocks", "overset"})
-          .def("o_grid")
+      K::choice<GridType>("grid.type")
+          .def(GridType::kOGrid)
           .doc("\"o_grid\": the [grid] body's O-grid to a far field; \"blocks\": the [[grid.block]]s; \"overset\": "
                "the body grids ([grid] or [[grid.component]]) over the [[grid.block]] background")
           .source("convention"),
@@ -224,8 +224,8 @@ std::vector<KeySpec> make_keys() {
       K::table("boundary").doc("Boundary conditions per patch. Defaults: an O-grid's body is a wall and its "
                                "farfield a far field; an overset body a wall."),
       K::table("boundary.<patch>").doc("the condition of the patch of that name"),
-      K::choice("boundary.<patch>.type", {"inlet", "outlet", "wall", "slip", "farfield"})
-          .def("wall")
+      K::choice<BoundaryType>("boundary.<patch>.type")
+          .def(BoundaryType::kWall)
           .doc("\"inlet\": U fixed; \"outlet\": p fixed; \"wall\": no slip; \"slip\": U.n = 0; \"farfield\": inflow "
                "faces as an inlet, outflow faces as an outlet")
           .source("convention"),
@@ -240,9 +240,8 @@ std::vector<KeySpec> make_keys() {
 
       // ---- [motion]
       K::table("motion").doc("How the body grids move (grid.type = \"overset\" only)."),
-      K::choice("motion.type",
-                {"fixed", "harmonic", "constant_velocity", "table", "prescribed", "spring", "pantograph"})
-          .def("fixed")
+      K::choice<MotionType>("motion.type")
+          .def(MotionType::kFixed)
           .doc("one body: \"harmonic\", \"constant_velocity\", \"table\" or \"spring\" ([structure], [coupling]); "
                "\"prescribed\": a [[motion.component]] per body; \"pantograph\": the pcs pantograph moves two bodies")
           .source("convention"),
@@ -266,8 +265,8 @@ std::vector<KeySpec> make_keys() {
                      .doc("type = \"prescribed\": one body's motion per table; bodies not listed stay"));
   keys.push_back(K::string("motion.component[].body").required().doc("the [[grid.component]] it moves").source(
       "the case"));
-  keys.push_back(K::choice("motion.component[].type", {"fixed", "harmonic", "constant_velocity", "table"})
-                     .def("fixed")
+  keys.push_back(K::choice<PrescribedComponentMotion::Kind>("motion.component[].type")
+                     .def(PrescribedComponentMotion::Kind::kFixed)
                      .doc("the body's motion, with the keys of [motion] for that type")
                      .source("convention"));
   add_prescribed_keys(keys, "motion.component[]");
@@ -332,8 +331,8 @@ std::vector<KeySpec> make_keys() {
           .in(Range::non_negative())
           .doc("part that bounds the acceleration error, × dt^2/4 (hifi/coupling.h)")
           .source("numerical choice"),
-      K::choice("coupling.relaxation", {"aitken", "constant"})
-          .def("aitken")
+      K::choice<CouplingRelaxation>("coupling.relaxation")
+          .def(CouplingRelaxation::kAitken)
           .doc("\"aitken\": dynamic relaxation; \"constant\": under-relaxation with initial_omega")
           .source("Irons & Tuck 1969; Küttler & Wall 2008"),
       K::number("coupling.initial_omega")
@@ -403,12 +402,12 @@ std::vector<KeySpec> make_keys() {
           .def(hc.flow.momentum_predictor)
           .doc("solve the momentum equation before the pressure correctors")
           .source("numerical choice"),
-      K::choice("solver.explicit_terms", {"extrapolated", "lagged"})
-          .def("extrapolated")
+      K::choice<ExplicitTerms>("solver.explicit_terms")
+          .def(ExplicitTerms::kExtrapolated)
           .doc("the convecting flux and explicit terms: second-order extrapolated in time, or lagged a step")
           .source("numerical choice"),
-      K::choice("solver.convection", {"upwind", "linear_upwind", "central"})
-          .def("linear_upwind")
+      K::choice<ConvectionScheme>("solver.convection")
+          .def(ConvectionScheme::kLinearUpwind)
           .doc("convection scheme")
           .source("numerical choice (second-order, bounded enough)"),
       K::number("solver.pressure_tolerance")
@@ -421,20 +420,20 @@ std::vector<KeySpec> make_keys() {
           .in({0, 1, true, true})
           .doc("relative residual of the other pressure solves")
           .source("numerical choice"),
-      K::choice("solver.pressure_preconditioner", {"multigrid", "hypre_boomeramg"})
-          .def("multigrid")
+      K::choice<PressurePreconditioner>("solver.pressure_preconditioner")
+          .def(PressurePreconditioner::kAggregationMultigrid)
           .doc("the pressure solver's preconditioner (overset grids need \"multigrid\")")
           .source("numerical choice"),
-      K::choice("solver.pressure_multigrid_cycle", {"k", "v"})
-          .def("k")
+      K::choice<MultigridCycle>("solver.pressure_multigrid_cycle")
+          .def(MultigridCycle::kK)
           .doc("the multigrid's cycle")
           .source("docs/PERFORMANCE.md"),
-      K::choice("solver.pressure_aggregation", {"compact", "strongest"})
+      K::choice<MultigridAggregation>("solver.pressure_aggregation")
           .derived("\"strongest\" with grid.type = \"overset\", else \"compact\"")
           .doc("the multigrid's aggregates")
           .source("docs/PERFORMANCE.md (measured per grid type)"),
-      K::choice("solver.pressure_matching", {"dominant", "greedy"})
-          .def("dominant")
+      K::choice<MultigridMatching>("solver.pressure_matching")
+          .def(MultigridMatching::kDominant)
           .doc("the multigrid's pairing: locally dominant pairs, or greedy in index order")
           .source("docs/PERFORMANCE.md (7 % fewer iterations)"),
       K::boolean("solver.fringe_mass_correction")

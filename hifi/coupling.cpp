@@ -337,7 +337,7 @@ CouplingConfig CouplingConfig::from_config(ConfigSection s) {
   c.tolerance_m = s.number("tolerance_m");
   c.relative_tolerance = s.number("relative_tolerance");
   c.acceleration_tolerance_mps2 = s.number("acceleration_tolerance_mps2");
-  c.aitken = s.string("relaxation") == "aitken";
+  c.aitken = s.choice<CouplingRelaxation>("relaxation") == CouplingRelaxation::kAitken;
   c.initial_omega = s.number("initial_omega");
   c.max_first_omega = s.number("max_first_omega");
   c.max_omega = s.number("max_omega");

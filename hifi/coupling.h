@@ -18,6 +18,7 @@
 #include <optional>
 #include <ostream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -234,6 +235,10 @@ class TableMotion final : public PrescribedMotion {
 };
 
 // ---------------------------------------------------------------------------------------------
+
+/// coupling.relaxation: Aitken's dynamic relaxation, or a constant one (CouplingConfig::aitken).
+enum class CouplingRelaxation { kAitken, kConstant };
+constexpr std::array<std::string_view, 2> enum_names(CouplingRelaxation) { return {"aitken", "constant"}; }
 
 /// Settings of the coupling sub-iterations of one step.
 struct CouplingConfig {

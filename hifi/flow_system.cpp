@@ -26,7 +26,7 @@ FlowSystem::FlowSystem(const HifiCase& c, CaseGrid grid) : c_(c), grid_(std::mov
     flow_->set_eddy_viscosity(sst_->nu_t());
   }
   X_WG_.assign(c.bodies.size() + 1, Eigen::Isometry2d::Identity());
-  if (c.grid_type == "overset") {
+  if (c.grid_type == GridType::kOverset) {
     std::vector<OversetComponent> components = {{"background", 0}};
     for (const auto& b : c.bodies) components.push_back({b.name, b.priority});
     assembler_ = std::make_unique<OversetAssembler>(mesh_, grid_.block_component, components);

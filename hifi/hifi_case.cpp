@@ -20,14 +20,14 @@ BodyGrid read_body(ConfigSection g, const Config& config, const HifiCase& c, con
                    const Eigen::Vector2d& centre) {
   BodyGrid b;
   b.name = name;
-  b.shape = g.string("body");
+  b.shape = g.choice<BodyShape>("body");
   const double D = g.number("size_m");
   const double angle = g.number("angle_deg") * kPi / 180;
-  if (b.shape == "square") {
+  if (b.shape == BodyShape::kSquare) {
     b.polygon = Polygon::square(D, centre, angle);
-  } else if (b.shape == "circle") {
+  } else if (b.shape == BodyShape::kCircle) {
     b.polygon = Polygon::circle(0.5 * D, centre, int(g.integer("circle_points")));
-  } else if (b.shape == "rounded_rectangle") {
+  } else if (b.shape == BodyShape::kRoundedRectangle) {
     const double w = g.number("width_m", D), h = g.number("height_m", D);
     const double r = g.number("corner_radius_m", 0.1 * std::min(w, h));
     if (2 * r > std::min(w, h)) g.fail("corner_radius_m", "must be at most half the smaller of width_m and height_m");
@@ -51,7 +51,8 @@ BodyGrid read_body(ConfigSection g, const Config& config, const HifiCase& c, con
 }
 
 void read_o_grid(ConfigSection g, const Config& config, HifiCase& c) {
-  const std::vector<ConfigSection> comps = c.grid_type == "overset" ? g.sections("component") : std::vector<ConfigSection>{};
+  const std::vector<ConfigSection> comps =
+      c.grid_type == GridType::kOverset ? g.sections("component") : std::vector<ConfigSection>{};
   if (comps.empty()) {
     c.bodies = {read_body(g, config, c, "body", Eigen::Vector2d::Zero())};
   } else {
@@ -132,15 +133,15 @@ TableMotionConfig read_motion_table(ConfigSection m, const Config& config, const
 }
 
 // One body's prescribed motion from a [motion] table or a [[motion.component]] section.
-PrescribedComponentMotion read_prescribed(ConfigSection m, const Config& config, const std::string& type,
+PrescribedComponentMotion read_prescribed(ConfigSection m, const Config& config, PrescribedComponentMotion::Kind kind,
                                           const std::string& body, double dt_s, double end_time_s,
                                           ConfigSection solver) {
   using Kind = PrescribedComponentMotion::Kind;
   PrescribedComponentMotion pc;
   pc.body = body;
-  if (type == "fixed") return pc;
-  if (type == "harmonic") {
-    pc.kind = Kind::kHarmonic;
+  pc.kind = kind;
+  if (kind == Kind::kFixed) return pc;
+  if (kind == Kind::kHarmonic) {
     const auto A = m.numbers("amplitude_m");
     pc.harmonic.name = body;
     pc.harmonic.amplitude_m = Eigen::Vector2d(A[0], A[1]);
@@ -150,12 +151,10 @@ PrescribedComponentMotion read_prescribed(ConfigSection m, const Config& config,
       pc.harmonic.phase_rad = Eigen::Vector2d(ph[0], ph[1]) * kPi / 180;
     }
     pc.harmonic.time_step_s = dt_s;
-  } else if (type == "constant_velocity") {
-    pc.kind = Kind::kConstantVelocity;
+  } else if (kind == Kind::kConstantVelocity) {
     const auto U = m.numbers("velocity_mps");
     pc.velocity_mps = Eigen::Vector2d(U[0], U[1]);
   } else {
-    pc.kind = Kind::kTable;
     pc.table = read_motion_table(m, config, body);
     pc.table.time_step_s = dt_s;
     if (end_time_s > pc.table.time_s.back() + 1e-9 * std::max(1.0, end_time_s))
@@ -167,13 +166,13 @@ PrescribedComponentMotion read_prescribed(ConfigSection m, const Config& config,
 
 MotionCase read_motion(ConfigSection root, const Config& config, const HifiCase& c) {
   ConfigSection m = root.section("motion");
-  const std::string type = m.string("type");
+  const MotionType type = m.choice<MotionType>("type");
   auto start_s = [&] {
     const double s = m.number("start_s");
     if (s >= c.end_time_s) m.fail("start_s", "must be below solver.end_time_s");
     return s;
   };
-  if (type == "pantograph") {
+  if (type == MotionType::kPantograph) {
     PantographMotionCase p;
     p.bodies = m.strings("bodies");
     if (p.bodies[0] == p.bodies[1])
@@ -195,7 +194,7 @@ MotionCase read_motion(ConfigSection root, const Config& config, const HifiCase&
     p.coupling = CouplingConfig::from_config(root.section("coupling"));
     return p;
   }
-  if (type == "prescribed") {
+  if (type == MotionType::kPrescribed) {
     if (m.has("body")) m.fail("body", "with type = \"prescribed\" each body's motion is a [[motion.component]] section");
     PrescribedMotionCase p;
     const std::vector<ConfigSection> comps = m.sections("component");
@@ -205,28 +204,38 @@ MotionCase read_motion(ConfigSection root, const Config& config, const HifiCase&
       if (!has_body(c, body)) s.fail("body", "expected the name of a [[grid.component]]");
       for (const auto& o : p.components)
         if (o.body == body) s.fail("body", "another [[motion.component]] moves \"" + body + "\"");
-      const std::string t = s.string("type");
-      PrescribedComponentMotion pc = read_prescribed(s, config, t, body, c.flow.dt_s, c.end_time_s, root.section("solver"));
+      const auto kind = s.choice<PrescribedComponentMotion::Kind>("type");
+      PrescribedComponentMotion pc =
+          read_prescribed(s, config, kind, body, c.flow.dt_s, c.end_time_s, root.section("solver"));
       if (pc.kind != PrescribedComponentMotion::Kind::kFixed) p.components.push_back(std::move(pc));
     }
     return p;
   }
   const std::string body = m.string("body", c.bodies.front().name);
   if (!has_body(c, body)) m.fail("body", "expected the name of a [[grid.component]]");
-  if (type == "fixed") return FixedMotion{};
-  if (type == "spring") {
-    SpringMotionCase sp;
-    sp.body = body;
-    sp.start_s = start_s();
-    ConfigSection st = root.section("structure");
-    sp.added_mass_coefficient = st.number("added_mass_coefficient");
-    sp.structure = SpringMassDamperConfig::from_config(st, c.flow.dt_s);
-    sp.coupling = CouplingConfig::from_config(root.section("coupling"));
-    return sp;
+  using Kind = PrescribedComponentMotion::Kind;
+  Kind kind = Kind::kFixed;
+  switch (type) {
+    case MotionType::kFixed: return FixedMotion{};
+    case MotionType::kSpring: {
+      SpringMotionCase sp;
+      sp.body = body;
+      sp.start_s = start_s();
+      ConfigSection st = root.section("structure");
+      sp.added_mass_coefficient = st.number("added_mass_coefficient");
+      sp.structure = SpringMassDamperConfig::from_config(st, c.flow.dt_s);
+      sp.coupling = CouplingConfig::from_config(root.section("coupling"));
+      return sp;
+    }
+    case MotionType::kHarmonic: kind = Kind::kHarmonic; break;
+    case MotionType::kConstantVelocity: kind = Kind::kConstantVelocity; break;
+    case MotionType::kTable: kind = Kind::kTable; break;
+    case MotionType::kPrescribed:
+    case MotionType::kPantograph: PANTO_CHECK(false, "read above");
   }
   PrescribedMotionCase p;
-  p.type = type;
-  p.components.push_back(read_prescribed(m, config, type, body, c.flow.dt_s, c.end_time_s, root.section("solver")));
+  p.type = to_string(type);
+  p.components.push_back(read_prescribed(m, config, kind, body, c.flow.dt_s, c.end_time_s, root.section("solver")));
   return p;
 }
 
@@ -248,12 +257,12 @@ HifiCase HifiCase::from_config(ConfigSection root, const Config& config) {
   c.speed_mps = f.number("speed_mps");
   c.density_kg_per_m3 = f.number("density_kg_per_m3");
   ConfigSection g = root.section("grid");
-  c.grid_type = g.string("type");
+  c.grid_type = g.choice<GridType>("type");
   // the body size sets the reference length, which sets ν from a Reynolds number, which
   // sets a first cell from a y⁺: read in that order
-  const std::vector<ConfigSection> components = c.grid_type == "overset" ? g.sections("component")
-                                                                         : std::vector<ConfigSection>{};
-  const double D = c.grid_type == "blocks" ? 1.0
+  const std::vector<ConfigSection> components =
+      c.grid_type == GridType::kOverset ? g.sections("component") : std::vector<ConfigSection>{};
+  const double D = c.grid_type == GridType::kBlocks ? 1.0
                    : components.empty()    ? g.number("size_m")
                                            : components.front().number("size_m");
   c.reference_length_m = f.number("reference_length_m", D);
@@ -263,20 +272,19 @@ HifiCase HifiCase::from_config(ConfigSection root, const Config& config) {
   } else {
     c.nu_m2ps = f.number("viscosity_m2ps");
   }
-  const std::string turb = f.string("turbulence");
-  c.sst = turb == "sst";
+  c.sst = f.choice<TurbulenceModel>("turbulence") == TurbulenceModel::kSst;
   c.turbulence_intensity = f.number("turbulence_intensity");
   c.turbulence_length_scale_m = f.number("turbulence_length_scale_m", 0.1 * c.reference_length_m);
   c.start_cross_flow = f.number("start_cross_flow");
-  if (c.grid_type != "o_grid") read_blocks(g, c);
-  if (c.grid_type != "blocks") read_o_grid(g, config, c);
+  if (c.grid_type != GridType::kOGrid) read_blocks(g, c);
+  if (c.grid_type != GridType::kBlocks) read_o_grid(g, config, c);
 
 
   // boundary conditions per patch
-  if (c.grid_type == "overset") {
+  if (c.grid_type == GridType::kOverset) {
     c.boundaries = {{"overset", FlowBoundary{FlowBoundary::Kind::kOverset, Eigen::Vector2d::Zero(), 0}}};
     for (const auto& b : c.bodies) c.boundaries[b.name] = FlowBoundary{};
-  } else if (c.grid_type == "o_grid") {
+  } else if (c.grid_type == GridType::kOGrid) {
     FlowBoundary far;
     far.kind = FlowBoundary::Kind::kFarfield;
     far.U_mps = Eigen::Vector2d(c.speed_mps, 0);
@@ -286,22 +294,25 @@ HifiCase HifiCase::from_config(ConfigSection root, const Config& config) {
   for (const std::string& name : bs.keys()) {
     ConfigSection b = bs.section(name);
     FlowBoundary fb;
-    const std::string type = b.string("type");
-    fb.kind = type == "inlet"      ? FlowBoundary::Kind::kVelocityInlet
-              : type == "outlet"   ? FlowBoundary::Kind::kPressureOutlet
-              : type == "slip"     ? FlowBoundary::Kind::kSlipWall
-              : type == "farfield" ? FlowBoundary::Kind::kFarfield
-                                   : FlowBoundary::Kind::kWall;
-    const auto dflt = type == "wall" ? std::vector<double>{0.0, 0.0} : std::vector<double>{c.speed_mps, 0.0};
-    if (type != "outlet" && type != "slip") {
+    const BoundaryType type = b.choice<BoundaryType>("type");
+    switch (type) {
+      case BoundaryType::kInlet: fb.kind = FlowBoundary::Kind::kVelocityInlet; break;
+      case BoundaryType::kOutlet: fb.kind = FlowBoundary::Kind::kPressureOutlet; break;
+      case BoundaryType::kWall: fb.kind = FlowBoundary::Kind::kWall; break;
+      case BoundaryType::kSlip: fb.kind = FlowBoundary::Kind::kSlipWall; break;
+      case BoundaryType::kFarfield: fb.kind = FlowBoundary::Kind::kFarfield; break;
+    }
+    const auto dflt =
+        type == BoundaryType::kWall ? std::vector<double>{0.0, 0.0} : std::vector<double>{c.speed_mps, 0.0};
+    if (type != BoundaryType::kOutlet && type != BoundaryType::kSlip) {
       const auto U = b.numbers("velocity_mps", dflt);
       fb.U_mps = Eigen::Vector2d(U[0], U[1]);
     }
-    if (type == "outlet") fb.p_m2ps2 = b.number("pressure_m2ps2");
+    if (type == BoundaryType::kOutlet) fb.p_m2ps2 = b.number("pressure_m2ps2");
     c.boundaries[name] = fb;
   }
   std::vector<std::string> patch_names;
-  if (c.grid_type != "o_grid") {
+  if (c.grid_type != GridType::kOGrid) {
     for (const auto& blk : c.blocks)
       for (const auto& p : blk.side_patch)
         if (!p.empty() && p != "periodic" && !c.boundaries.count(p))
@@ -317,35 +328,31 @@ HifiCase HifiCase::from_config(ConfigSection root, const Config& config) {
   c.flow.correctors = int(s.integer("correctors"));
   c.flow.outer_correctors = int(s.integer("outer_correctors"));
   c.flow.momentum_predictor = s.boolean("momentum_predictor");
-  c.flow.extrapolate_explicit = s.string("explicit_terms") == "extrapolated";
-  const std::string conv = s.string("convection");
-  c.flow.convection = conv == "upwind" ? ConvectionScheme::kUpwind
-                      : conv == "central" ? ConvectionScheme::kCentral
-                                          : ConvectionScheme::kLinearUpwind;
+  c.flow.extrapolate_explicit = s.choice<ExplicitTerms>("explicit_terms") == ExplicitTerms::kExtrapolated;
+  c.flow.convection = s.choice<ConvectionScheme>("convection");
   c.flow.pressure.tolerance = s.number("pressure_tolerance");
   c.flow.pressure_tolerance_nonfinal = s.number("pressure_tolerance_nonfinal");
-  const std::string pre = s.string("pressure_preconditioner");
-  c.flow.pressure.preconditioner = pre == "hypre_boomeramg" ? PressurePreconditioner::kHypreBoomerAmg
-                                                            : PressurePreconditioner::kAggregationMultigrid;
-  c.flow.pressure.k_cycle = s.string("pressure_multigrid_cycle") == "k";
+  c.flow.pressure.preconditioner = s.choice<PressurePreconditioner>("pressure_preconditioner");
+  c.flow.pressure.k_cycle = s.choice<MultigridCycle>("pressure_multigrid_cycle") == MultigridCycle::kK;
   // Compact aggregates take 10 % fewer pressure iterations and 3.5 % less time per step on the
   // single O-grid; on the overset grids 6 % fewer iterations but 5–8 % more time per step (the
   // cycle costs more per iteration there; with the dominant pairs below still 8 % more), so
   // those keep the strongest-coupling matching (docs/PERFORMANCE.md).
-  const char* aggregation = c.grid_type == "overset" ? "strongest" : "compact";
+  const MultigridAggregation aggregation =
+      c.grid_type == GridType::kOverset ? MultigridAggregation::kStrongest : MultigridAggregation::kCompact;
   c.flow.pressure.compact_aggregates =
-      s.string("pressure_aggregation", aggregation) == "compact";
+      s.choice<MultigridAggregation>("pressure_aggregation", aggregation) == MultigridAggregation::kCompact;
   // Locally dominant pairs: regular coarse levels on stretched tensor-product grids, 7 % fewer
   // pressure iterations on the single O-grid, 4 % on the overset grids (docs/PERFORMANCE.md);
   // "greedy" is the earlier matching in index order.
   c.flow.pressure.dominant_matching =
-      s.string("pressure_matching") == "dominant";
-  if (c.grid_type == "overset" && c.flow.pressure.preconditioner == PressurePreconditioner::kHypreBoomerAmg)
+      s.choice<MultigridMatching>("pressure_matching") == MultigridMatching::kDominant;
+  if (c.grid_type == GridType::kOverset && c.flow.pressure.preconditioner == PressurePreconditioner::kHypreBoomerAmg)
     s.fail("pressure_preconditioner", "overset grids need \"multigrid\" (the receptor rows are smoothed inside it)");
   c.flow.fringe_mass_correction = s.boolean("fringe_mass_correction");
   c.max_courant = s.number("max_courant");
   c.threads = int(s.integer("threads"));
-  if (c.grid_type == "overset") {
+  if (c.grid_type == GridType::kOverset) {
     c.motion = read_motion(root, config, c);
   } else if (root.has("motion")) {
     root.section("motion").fail("type", "motion needs grid.type = \"overset\" (the body grids move over a background)");

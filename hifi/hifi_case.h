@@ -6,6 +6,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <variant>
 #include <vector>
 
@@ -19,11 +20,52 @@
 
 namespace panto::hifi {
 
+/// grid.type: one body-fitted O-grid to a far field, Cartesian blocks, or body O-grids (their
+/// outer sides the "overset" patch) over a Cartesian [[grid.block]] background.
+enum class GridType { kOGrid, kBlocks, kOverset };
+constexpr std::array<std::string_view, 3> enum_names(GridType) { return {"o_grid", "blocks", "overset"}; }
+
+/// A body's outline (grid.body, grid.component[].body).
+enum class BodyShape { kSquare, kCircle, kRoundedRectangle, kPolygon };
+constexpr std::array<std::string_view, 4> enum_names(BodyShape) {
+  return {"square", "circle", "rounded_rectangle", "polygon"};
+}
+
+/// boundary.<patch>.type, the conditions a case gives a patch (FlowBoundary::Kind).
+enum class BoundaryType { kInlet, kOutlet, kWall, kSlip, kFarfield };
+constexpr std::array<std::string_view, 5> enum_names(BoundaryType) {
+  return {"inlet", "outlet", "wall", "slip", "farfield"};
+}
+
+/// motion.type: the kinds of MotionCase, the one-body prescribed ones among them.
+enum class MotionType { kFixed, kHarmonic, kConstantVelocity, kTable, kPrescribed, kSpring, kPantograph };
+constexpr std::array<std::string_view, 7> enum_names(MotionType) {
+  return {"fixed", "harmonic", "constant_velocity", "table", "prescribed", "spring", "pantograph"};
+}
+
+// The [flow] and [solver] options that set a flag or scheme of FlowSettings.
+enum class TurbulenceModel { kSst, kLaminar };
+constexpr std::array<std::string_view, 2> enum_names(TurbulenceModel) { return {"sst", "laminar"}; }
+enum class ExplicitTerms { kExtrapolated, kLagged };
+constexpr std::array<std::string_view, 2> enum_names(ExplicitTerms) { return {"extrapolated", "lagged"}; }
+constexpr std::array<std::string_view, 3> enum_names(ConvectionScheme) { return {"upwind", "linear_upwind", "central"}; }
+constexpr std::array<std::string_view, 2> enum_names(PressurePreconditioner) {
+  return {"multigrid", "hypre_boomeramg"};
+}
+enum class MultigridCycle { kK, kV };
+constexpr std::array<std::string_view, 2> enum_names(MultigridCycle) { return {"k", "v"}; }
+enum class MultigridAggregation { kCompact, kStrongest };
+constexpr std::array<std::string_view, 2> enum_names(MultigridAggregation) { return {"compact", "strongest"}; }
+enum class MultigridMatching { kDominant, kGreedy };
+constexpr std::array<std::string_view, 2> enum_names(MultigridMatching) { return {"dominant", "greedy"}; }
+
+using panto::to_string;
+
 /// One body-fitted O-grid: the body outline and its grid. Its wall patch is named after the
 /// body; its outer side is "farfield" (grid.type = o_grid) or "overset".
 struct BodyGrid {
   std::string name = "body";
-  std::string shape = "square";      ///< square | circle | rounded_rectangle | polygon
+  BodyShape shape = BodyShape::kSquare;
   Polygon polygon;                   ///< where it stands at t = 0
   int cells_around = 160, cells_radial = 100;
   double first_cell_height_m = 1e-3;
@@ -36,13 +78,17 @@ struct FixedMotion {};
 
 /// One component's prescribed motion: a translation given as a function of time.
 struct PrescribedComponentMotion {
-  enum class Kind { kFixed, kHarmonic, kConstantVelocity, kTable };
+  enum class Kind { kFixed, kHarmonic, kConstantVelocity, kTable };  ///< motion.component[].type
   std::string body;                  ///< the [[grid.component]] it moves
   Kind kind = Kind::kFixed;
   HarmonicMotionConfig harmonic;     ///< kHarmonic
   Eigen::Vector2d velocity_mps = Eigen::Vector2d::Zero();  ///< kConstantVelocity
   TableMotionConfig table;           ///< kTable: the samples of its file
 };
+
+constexpr std::array<std::string_view, 4> enum_names(PrescribedComponentMotion::Kind) {
+  return {"fixed", "harmonic", "constant_velocity", "table"};
+}
 
 /// [motion] type = "harmonic" | "constant_velocity" | "table" (one body, [motion] body), or
 /// type = "prescribed" with a [[motion.component]] section per body, each on its own motion:
@@ -96,9 +142,7 @@ struct HifiCase {
   /// start, so that shedding from a symmetric body does not wait on round-off to set in.
   double start_cross_flow = 0;
   // grid: a body-fitted O-grid, or Cartesian blocks joined where their sides coincide
-  /// o_grid | blocks | overset (the body's O-grid, its outer side the "overset" patch, over the
-  /// Cartesian [[grid.block]] background)
-  std::string grid_type = "o_grid";
+  GridType grid_type = GridType::kOGrid;
   std::vector<StructuredBlock> blocks;  ///< grid_type = blocks, or the background of overset
   /// Boundary condition per patch. O-grid defaults: "body" no-slip wall, "farfield" U∞.
   std::map<std::string, FlowBoundary> boundaries;

@@ -92,9 +92,9 @@ FlowRunSummary run_flow(const HifiCase& c, const fs::path& dir, const FlowRunOpt
       force_columns.push_back("Fy_" + w + "_N_per_m");
     }
   std::string body_names;
-  for (const auto& b : c.bodies) body_names += (body_names.empty() ? "" : ", ") + b.name + " (" + b.shape + ")";
+  for (const auto& b : c.bodies) body_names += (body_names.empty() ? "" : ", ") + b.name + " (" + to_string(b.shape) + ")";
   TimeSeries& forces = rec.open("forces", force_columns,
-                                {{"body", c.bodies.size() == 1 ? c.bodies.front().shape : body_names},
+                                {{"body", c.bodies.size() == 1 ? to_string(c.bodies.front().shape) : body_names},
                                  {"reference_length_m", format_value(c.reference_length_m)},
                                  {"dynamic_pressure_times_length_N_per_m", format_value(qdyn)}});
   // motion.csv: per moving component (names suffixed when there are several), then the coupling
@@ -229,16 +229,16 @@ FlowRunSummary run_flow(const HifiCase& c, const fs::path& dir, const FlowRunOpt
                  {"us_per_cell_step", 1e6 * solve_s / std::max(1.0, double(out.steps) * mesh.n_cells)},
                  {"pressure_iterations_per_step", double(pressure_iterations) / std::max(1L, out.steps)}};
   const BlockQuality& q = system.grid().quality;
-  j["grid"] = {{"type", c.grid_type}, {"blocks", system.grid().blocks.size()}, {"cells", mesh.n_cells},
+  j["grid"] = {{"type", to_string(c.grid_type)}, {"blocks", system.grid().blocks.size()}, {"cells", mesh.n_cells},
                {"max_growth_ratio", q.max_growth_ratio}, {"max_skew_deg", q.max_skew_deg},
                {"max_aspect_ratio", q.max_aspect_ratio}};
-  if (c.grid_type == "overset") {
+  if (c.grid_type == GridType::kOverset) {
     j["grid"]["components"] = Json::array();
     for (const auto& b : c.bodies)
-      j["grid"]["components"].push_back({{"name", b.name}, {"body", b.shape}, {"cells", b.cells_around * b.cells_radial},
+      j["grid"]["components"].push_back({{"name", b.name}, {"body", to_string(b.shape)}, {"cells", b.cells_around * b.cells_radial},
                                          {"first_cell_height_m", b.first_cell_height_m}, {"priority", b.priority}});
   }
-  if (c.grid_type == "o_grid") {
+  if (c.grid_type == GridType::kOGrid) {
     j["grid"]["cells_around"] = c.bodies.front().cells_around;
     j["grid"]["cells_radial"] = c.bodies.front().cells_radial;
     j["grid"]["first_cell_height_m"] = c.bodies.front().first_cell_height_m;
