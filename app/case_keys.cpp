@@ -22,7 +22,7 @@ const std::vector<KeySpec>& case_keys() {
           .doc("its column in sweep.csv and its name in the points' parameters")
           .source("convention"),
       K::numbers("sweep.parameter[].values")
-          .derived("none: start, stop and count")
+          .optional("start, stop and count")
           .doc("the values it takes; or start, stop, count")
           .source("the case"),
       K::number("sweep.parameter[].start")

@@ -17,55 +17,18 @@ A case is a TOML file. `panto run CASE --out RUN` runs it and writes the run dir
   RUN/log.txt              what the terminal showed
   RUN/timeseries/pcs.csv   time histories, units in the header
   RUN/points/NNN/, RUN/sweep.csv   one full run per point of a sweep
-`panto render RUN` writes RUN/images/*.png; `panto report RUN` writes RUN/report.html.
+`panto render RUN` writes RUN/images/*.png; `panto report RUN` writes RUN/report.html;
+`panto keys` lists every key a case file may hold (`panto run --help` too).
 Exit code 0 on success; otherwise one line saying why, and what was written is kept.)";
 
 constexpr const char* kRunHelp = R"(Run a case file into a run directory.
 
-Case file sections (every key has a default except where noted; unknown keys are errors):
-  [case]        name = "my_case", kind = "pcs"
-  [pantograph]  preset = "li2025_table1" | "pombo2012" | "en50318" | "custom"
-                masses_kg, stiffness_N_per_m, damping_Ns_per_m = [...]  (bottom to top)
-                pan_head_mass_kg, pan_head_stiffness_N_per_m             (override the head)
-                uplift = "target" (mean contact force 0.00097 v^2 + 70 N) | "given" (uplift_N)
-  [catenary]    k0_N_per_m = 82300, k_coefficients = [k1..k5] (paper Eq. 8),
-                span_m, dropper_spacing_m or dropper_positions_m, stiffness_span_m (L),
-                stiffness_dropper_spacing_m (L1), wire_density_kg_per_m, wire_tension_N
-  [run]         speed_kmh, time_step_s = 1e-4, substeps, newmark_beta = 0.25,
-                newmark_gamma = 0.5, window_unit = "period" | "span", run_in = 1,
-                evaluation = 2, output_stride = 10
-  [statistics]  lowpass_Hz = 20, contact_force_band_Hz = [0.5, 50], contact_point_band_Hz
-  [aero]        model = "none" | "constant" (forces_N = [...]) |
-                "table" (file = "forces.csv", time_column = "time_s",
-                         columns = { pan_head = "lift_head_N" }, scale, repeat)
-  [frame_aero]  model = "none" | "quasi_steady": lower-arm and upper-frame lift of tubes in
-                cross-flow (lower_arm_diameter_m = 0.08, upper_frame_diameter_m = 0.06,
-                normal_drag_coefficient = 1.2, density_kg_per_m3 = 1.225), added to [aero]
-                and, in a CFD case with motion "pantograph", to the CFD loads
-  [sweep]       mode = "grid" | "zip";  [[sweep.parameter]] key = "pantograph.pan_head_mass_kg",
-                values = [6.5, 7.5] or start/stop/count; points run in parallel
-  [compare]     reference_csv = "reference.csv"  (columns "<source>/<summary key>")
+A case file is TOML: [sections] of keys, every one listed below after the options, with its
+default, unit and range or choices (a key without a default is required, or derived from other
+keys as described; unknown keys are errors). `panto keys --markdown` writes the same list as
+docs/case_reference.md; the studies/*/case.toml files are worked examples.)";
 
-CFD cases (kind = "hifi"; the studies/*/case.toml files are worked examples):
-  [flow]        speed_mps, density_kg_per_m3, reynolds_number or viscosity_m2ps,
-                turbulence = "laminar" | "sst", turbulence_intensity, start_cross_flow
-  [grid]        type = "o_grid" | "blocks" | "overset", body = "square" | "circle" |
-                "rounded_rectangle" | "polygon" (polygon_csv),
-                size_m, cells_around, cells_radial, first_cell_height_m, outer_radius_m;
-                [[grid.block]] backgrounds, [[grid.component]] several bodies;
-                [boundary.<patch>] type = "inlet" | "outlet" | "wall" | "slip" | "farfield"
-  [motion]      (overset) type = "fixed" | "harmonic" (amplitude_m = [Ax, Ay], frequency_Hz)
-                | "constant_velocity" (velocity_mps) | "table" (file = a CSV of time_s, y_m
-                [, x_m, u_mps, v_mps], e.g. a run's timeseries/motion.csv)
-                | "spring" ([structure], [coupling]) | "pantograph" ([pantograph_coupling]:
-                contact_strip_span_m, pan_head_span_m; and the pcs sections above)
-  [solver]      time_step_s, end_time_s, spin_up_s, correctors, outer_correctors,
-                explicit_terms = "extrapolated" | "lagged", convection, max_courant,
-                pressure_aggregation = "compact" (single grids' default) | "strongest"
-                (overset grids' default), pressure_matching = "dominant" (default) |
-                "greedy" (the multigrid's pairs; docs/PERFORMANCE.md)
-  [output]      fields_every, checkpoint_every, restart = "latest" | path
-
+constexpr const char* kExample = R"(
 Example (the Table 1 pantograph at 250 km/h):
   [case]
   name = "table1_250"
@@ -80,6 +43,12 @@ Example (the Table 1 pantograph at 250 km/h):
 
   panto run case.toml --out runs/table1_250 --set run.speed_kmh=300)";
 
+/// The case keys by section, from the key table the readers validate with.
+std::string case_keys_help() {
+  return std::string("\nCase file keys ([section] (case kinds) what it holds; key = default [unit; range] doc):\n") +
+         panto::case_key_table().help_text() + kExample;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -88,6 +57,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "panto 0.1.0");
 
   auto* run = app.add_subcommand("run", kRunHelp);
+  run->footer(case_keys_help());
   std::string case_file, out_dir;
   panto::app::RunOptions opt;
   run->add_option("case", case_file, "case file (TOML)")->required()->check(CLI::ExistingFile);
@@ -97,6 +67,11 @@ int main(int argc, char** argv) {
   run->add_option("--jobs,-j", opt.jobs, "parallel sweep points (default: all cores)")
       ->check(CLI::NonNegativeNumber);
   run->add_flag("--quiet,-q", opt.quiet, "no terminal output (log.txt is still written)");
+
+  auto* keys = app.add_subcommand("keys", "List every case-file key: section, type, unit, default, range or choices, "
+                                          "doc, source and case kinds.");
+  bool markdown = false;
+  keys->add_flag("--markdown", markdown, "as Markdown tables, the text of docs/case_reference.md");
 
   auto* render = app.add_subcommand(
       "render", "Write the images a run calls for into RUN/images/ (off-screen, no display needed).");
@@ -117,6 +92,7 @@ int main(int argc, char** argv) {
 
   try {
     if (*run) panto::app::run_case_file(case_file, out_dir, opt);
+    if (*keys) std::cout << (markdown ? panto::case_key_table().markdown() : panto::case_key_table().help_text());
     if (*render)
       for (const auto& image : panto::render::render_run(render_dir)) std::cout << image.string() << "\n";
     if (*report) std::cout << panto::render::write_report(report_dir).string() << "\n";

@@ -83,6 +83,22 @@ std::string table_heading(const KeySpec& k) {
   return "[" + k.path + "]";
 }
 
+// `text` as lines of at most 96 characters, each indented by `indent` spaces.
+std::string wrap(const std::string& text, std::size_t indent) {
+  constexpr std::size_t kWidth = 96;
+  std::string out, line, word;
+  std::istringstream in(text);
+  while (in >> word) {
+    if (!line.empty() && indent + line.size() + 1 + word.size() > kWidth) {
+      out += std::string(indent, ' ') + line + "\n";
+      line.clear();
+    }
+    line += (line.empty() ? "" : " ") + word;
+  }
+  if (!line.empty()) out += std::string(indent, ' ') + line + "\n";
+  return out;
+}
+
 std::string escape_cell(std::string s) {
   std::string out;
   for (char c : s) {
@@ -200,6 +216,11 @@ KeySpec&& KeySpec::derived(std::string how) && {
   words = std::move(how);
   return std::move(*this);
 }
+KeySpec&& KeySpec::optional(std::string when_absent) && {
+  default_kind = Default::kOptional;
+  words = std::move(when_absent);
+  return std::move(*this);
+}
 KeySpec&& KeySpec::in(Range r) && {
   range = r;
   return std::move(*this);
@@ -244,6 +265,7 @@ std::string KeySpec::default_text() const {
     case Default::kValue: return value_text(value);
     case Default::kRequired: return words.empty() ? "required" : "required " + words;
     case Default::kDerived: return "derived: " + words;
+    case Default::kOptional: return "none: " + words;
   }
   return "";
 }
@@ -373,24 +395,24 @@ std::string KeyTable::help_text() const {
   std::ostringstream s;
   for (const KeySpec* k : entries()) {
     if (k->path.find('.') == std::string::npos) {  // a top-level section
-      s << "\n" << table_heading(*k) << "  (" << k->kinds_text() << ") " << k->doc_text << "\n";
+      s << "\n" << table_heading(*k) << "  (" << k->kinds_text() << ")\n" << wrap(k->doc_text, 2);
       continue;
     }
     if (k->is_table()) {
-      s << "  " << table_heading(*k) << "  " << k->doc_text << "\n";
+      s << "  " << table_heading(*k) << "\n" << wrap(k->doc_text, 6);
       continue;
     }
-    std::string head = "  " + relative(k->path);
     const std::string d = k->default_text();
-    head += k->default_kind == KeySpec::Default::kValue ? " = " + d : " (" + d + ")";
+    std::string line = "  " + relative(k->path) + (k->default_kind == KeySpec::Default::kValue ? " = " + d : "  (" + d + ")");
     std::vector<std::string> what;
     if (!k->unit.empty()) what.push_back(k->unit);
-    if (!k->range_text().empty()) what.push_back(k->range_text());
-    std::string line = head;
-    if (line.size() < 34) line.resize(34, ' ');
-    else line += "  ";
-    if (!what.empty()) line += std::string("[") + join(what, "; ") + "] ";
-    s << line << k->doc_text << "\n";
+    const std::string r = k->range_text();
+    if (!r.empty())
+      what.push_back(k->type == KeyType::kChoice          ? "one of " + r
+                     : r.front() == '[' || r.front() == '(' ? "in " + r
+                                                           : r);
+    if (!what.empty()) line += "   " + join(what, ", ");
+    s << line << "\n" << wrap(k->doc_text, 6);
   }
   return s.str();
 }
@@ -404,8 +426,9 @@ std::string KeyTable::markdown() const {
        "`cli.case_reference` fails when this file differs from what the binary writes.\n\n"
        "- `a[].b` is the key `b` of every `[[a]]` table; `<patch>` stands for a name the case\n"
        "  chooses.\n"
-       "- default: a value (written into `RUN/case.resolved.toml` when the key is absent),\n"
-       "  `required` (absent is an error), or `derived:` from other keys as described.\n"
+       "- default: a value (written into `RUN/case.resolved.toml` when the key is absent);\n"
+       "  `required` (absent is an error; \"with ...\" says when); `derived:` computed from other\n"
+       "  keys as described; or `none:` optional, its absence meaning what is said.\n"
        "- kinds: the `[case] kind`s that read the key.\n"
        "- Unknown keys are errors.\n";
   std::string section;

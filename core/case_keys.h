@@ -91,6 +91,7 @@ struct KeySpec {
     kValue,     ///< `value`, written into the resolved file when the key is absent
     kRequired,  ///< absent is an error (`words`: when, e.g. "with model = \"table\"")
     kDerived,   ///< the reader computes it from other keys (`words` say how)
+    kOptional,  ///< read only when present; `words` say what its absence means
   };
 
   std::string path;
@@ -98,7 +99,7 @@ struct KeySpec {
   std::string unit;                  ///< "" for none
   Default default_kind = Default::kRequired;
   KeyValue value;                    ///< Default::kValue
-  std::string words;                 ///< Default::kRequired / kDerived
+  std::string words;                 ///< Default::kRequired / kDerived / kOptional
   Range range;                       ///< kNumber, and each element of kNumbers
   long long min_integer = LLONG_MIN, max_integer = LLONG_MAX;  ///< kInteger
   std::vector<std::string> choices;  ///< kChoice
@@ -134,6 +135,7 @@ struct KeySpec {
   KeySpec&& def(E v) && { return std::move(*this).def(to_string(v)); }
   KeySpec&& required(std::string when = "") &&;
   KeySpec&& derived(std::string how) &&;
+  KeySpec&& optional(std::string when_absent) &&;
   KeySpec&& in(Range r) &&;
   KeySpec&& in(long long min, long long max) &&;  ///< integer keys
   KeySpec&& doc(std::string text) &&;
@@ -143,8 +145,8 @@ struct KeySpec {
   bool is_table() const { return type == KeyType::kTable || type == KeyType::kTables; }
   /// "number", "integer", "number[2]", "string array", "table", ...
   std::string type_text() const;
-  /// The default as written in a case file ("300", "\"period\"", "[0.5, 50]"), "required ..."
-  /// or "derived: ..."; "" for tables.
+  /// The default as written in a case file ("300", "\"period\"", "[0.5, 50]"), "required ...",
+  /// "derived: ..." or "none: ..."; "" for tables.
   std::string default_text() const;
   /// "> 0", "[1, 1000]", "\"none\", \"table\"", "" when anything of the type goes.
   std::string range_text() const;

@@ -172,8 +172,10 @@ const void* ConfigSection::value_node(const std::string& key, const KeySpec& k, 
   const KeyValue* v = derived;
   if (!v) {
     if (k.default_kind == KeySpec::Default::kRequired) fail(key, required_expected);
-    PANTO_CHECK(k.default_kind == KeySpec::Default::kValue,
+    PANTO_CHECK(k.default_kind != KeySpec::Default::kDerived,
                 "case key " + kp + " has a derived default (" + k.words + "): its reader must pass it");
+    PANTO_CHECK(k.default_kind != KeySpec::Default::kOptional,
+                "case key " + kp + " is optional (" + k.words + "): its reader reads it only when present");
     v = &k.value;
   }
   toml::table* t = find_node(config_->doc_->table, path_)->as_table();

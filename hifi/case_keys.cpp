@@ -69,7 +69,7 @@ void add_body_keys(std::vector<KeySpec>& keys, const std::string& at) {
                      .doc("O-grid cells from the wall outwards")
                      .source("numerical choice"));
   keys.push_back(K::number(at + ".first_cell_yplus")
-                     .derived("none: first_cell_height_m sets the first cell")
+                     .optional("first_cell_height_m sets the first cell")
                      .in(Range::positive())
                      .doc("the first cell's y+ estimated from a flat-plate skin friction; not with first_cell_height_m")
                      .source("turbulent flat plate, C_f = 0.026 Re^(-1/7) (White, Fluid Mechanics)"));
@@ -131,7 +131,7 @@ std::vector<KeySpec> make_keys() {
           .doc("D of the force coefficients and of the Reynolds and Strouhal numbers")
           .source("convention"),
       K::number("flow.reynolds_number")
-          .derived("none: viscosity_m2ps sets nu")
+          .optional("viscosity_m2ps sets nu")
           .in(Range::positive())
           .doc("Re = U D / nu, which sets nu; not with viscosity_m2ps")
           .source("the case"),
@@ -202,7 +202,7 @@ std::vector<KeySpec> make_keys() {
           .source("convention"),
       K::string("grid.block[].name").derived("block0, block1, ...").doc("the block's name").source("convention"),
       K::number("grid.block[].x_cluster_m", "m")
-          .derived("none: uniform spacing in x")
+          .optional("uniform spacing in x")
           .doc("x where the x spacing is finest")
           .source("the case"),
       K::number("grid.block[].x_min_spacing_m", "m")
@@ -211,7 +211,7 @@ std::vector<KeySpec> make_keys() {
           .doc("the finest x spacing, at x_cluster_m")
           .source("numerical choice"),
       K::number("grid.block[].y_cluster_m", "m")
-          .derived("none: uniform spacing in y")
+          .optional("uniform spacing in y")
           .doc("y where the y spacing is finest")
           .source("the case"),
       K::number("grid.block[].y_min_spacing_m", "m")
@@ -277,7 +277,8 @@ std::vector<KeySpec> make_keys() {
       K::number("structure.added_mass_coefficient")
           .def(1.0)
           .in(Range::non_negative())
-          .doc("C_a of the added mass C_a rho pi D^2/4 in the natural frequency response.frequency_ratio divides by")
+          .doc("C_a of the added mass C_a rho pi D^2/4 in the natural frequency that the summary's "
+               "response.frequency_ratio divides by")
           .source("potential flow, circular cylinder (C_a = 1; Chang 2010 reports f_n in water)"),
       K::string("structure.name").def(SpringMassDamperConfig{}.name).doc("the structure's name").source("convention"),
       K::strings("structure.dofs")

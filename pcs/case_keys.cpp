@@ -226,7 +226,7 @@ const std::vector<KeySpec>& case_keys() {
           .source("convention"),
       K::table("aero.columns").doc("with model = \"table\": mass name = CSV column, e.g. { pan_head = \"lift_N\" }"),
       K::string("aero.columns.<mass>")
-          .derived("none: no load on that mass")
+          .optional("no load on that mass")
           .doc("the CSV column of the force on the mass of that name")
           .source("the case"),
 

@@ -24,6 +24,14 @@ panto_test(app_tests LABEL app LIBS panto::app panto::render
 add_test(NAME cli.help COMMAND panto --help)
 add_test(NAME cli.run_help COMMAND panto run --help)
 set_tests_properties(cli.help cli.run_help PROPERTIES PASS_REGULAR_EXPRESSION "panto run")
+# `panto run --help` lists the key table: a key of each layer's sections is in it.
+add_test(NAME cli.run_help_lists_keys COMMAND panto run --help)
+set_tests_properties(cli.run_help_lists_keys PROPERTIES
+  PASS_REGULAR_EXPRESSION "pan_head_mass_kg.*turbulence_length_scale_m.*parameter\\[\\]\\.count")
+# docs/case_reference.md is what the binary generates from the key table.
+add_test(NAME cli.case_reference
+         COMMAND ${CMAKE_COMMAND} -DPANTO=$<TARGET_FILE:panto> -DREFERENCE=${PROJECT_SOURCE_DIR}/docs/case_reference.md
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_case_reference.cmake)
 add_test(NAME cli.bad_case COMMAND panto run ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_negative_mass.toml
          --out ${CMAKE_CURRENT_BINARY_DIR}/cli_bad)
 set_tests_properties(cli.bad_case PROPERTIES WILL_FAIL FALSE
