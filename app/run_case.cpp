@@ -349,4 +349,26 @@ Json run_case_file(const fs::path& case_file, const fs::path& out_dir, const Run
   return summary;
 }
 
+void validate_case_file(const fs::path& case_file, const std::vector<std::string>& overrides) {
+  Config base = Config::from_file(case_file);
+  for (const auto& o : overrides) base.apply_override(o);
+  const Config pristine = base.clone();
+  ConfigSection root = base.root();
+  read_compare_spec(root, base);
+  if (!root.has("sweep")) {
+    validate_case_in_place(base);
+    return;
+  }
+  std::string mode;
+  const std::vector<SweepParameter> params = read_sweep(root.section("sweep"), mode);
+  validate_case_in_place(base);
+  for (const auto& p : expand(params, mode)) {
+    Config c = pristine.clone();
+    c.erase("sweep");
+    c.erase("compare");
+    for (const auto& [sp, v] : p.values) c.set(sp->key, format_value(v));
+    validate_case(c);
+  }
+}
+
 }  // namespace panto::app

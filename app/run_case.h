@@ -22,4 +22,9 @@ struct RunOptions {
 Json run_case_file(const std::filesystem::path& case_file, const std::filesystem::path& out_dir,
                    const RunOptions& options);
 
+/// Reads a case file as `run_case_file` does before it runs anything ([compare], [sweep] and
+/// every point of a sweep, each section of the case's kind) and checks for unknown keys;
+/// runs nothing and writes nothing. Throws InputError for bad input.
+void validate_case_file(const std::filesystem::path& case_file, const std::vector<std::string>& overrides = {});
+
 }  // namespace panto::app

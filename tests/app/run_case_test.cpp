@@ -4,6 +4,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <string>
+#include <vector>
 
 #include "core/csv.h"
 #include "core/error.h"
@@ -86,6 +89,37 @@ TEST(RunCase, OverrideOfUnknownKeyIsAnError) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("unknown key 'run.sped_kmh'"), std::string::npos) << e.what();
   }
+}
+
+// Every case file of the studies and of tests/data reads as a run reads it, without running
+// (validate_case_file): a key of it missing from the key table would fail its read (an
+// InternalError) or stay unread (an unknown-key InputError).
+TEST(RunCase, EveryStudyAndTestCaseFileValidatesAgainstTheKeyTable) {
+  // replay.toml replays a run's motion.csv, which is not in the repository: a table as long
+  const fs::path motion = fs::temp_directory_path() / "panto_app_test_replay_motion.csv";
+  std::ofstream(motion) << "time_s,y_m\n0,0\n6,0\n";
+  const std::map<std::string, std::vector<std::string>> overrides = {{"replay.toml", {"motion.file=" + motion.string()}}};
+  int validated = 0;
+  for (const char* dir : {"studies", "tests/data"})
+    for (const auto& e : fs::recursive_directory_iterator(fs::path(PANTO_SOURCE_DIR) / dir)) {
+      if (e.path().extension() != ".toml") continue;
+      const std::string name = e.path().filename().string();
+      const auto it = overrides.find(name);
+      try {
+        validate_case_file(e.path(), it == overrides.end() ? std::vector<std::string>{} : it->second);
+        EXPECT_NE(name, "bad_negative_mass.toml") << "validates, but its mass is negative";
+        ++validated;
+      } catch (const InputError& err) {
+        const std::string what = err.what();
+        if (name == "bad_negative_mass.toml")
+          EXPECT_NE(what.find("pantograph.masses_kg[2] = -1: must be > 0"), std::string::npos) << what;
+        else
+          ADD_FAILURE() << e.path() << ": " << what;
+      } catch (const std::exception& err) {
+        ADD_FAILURE() << e.path() << ": " << err.what();
+      }
+    }
+  EXPECT_GE(validated, 18);
 }
 
 TEST(RunCase, DivergingRunStopsWithAMessageAndKeepsItsFiles) {
