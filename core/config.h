@@ -10,9 +10,8 @@
 #pragma once
 
 #include <filesystem>
-#include <limits>
-#include <memory>
 #include <initializer_list>
+#include <memory>
 #include <optional>
 #include <set>
 #include <string>
@@ -31,11 +30,12 @@ class ConfigSection {
   // does not hold, or holds as another type, is an InternalError: a bug, caught by the tests.
   // When the key is absent, a value default is used and written into the document; a
   // required key is an InputError; a derived default is computed by the reader, which passes
-  // it (the two-argument forms, which only keys with a derived default take).
+  // it (the two-argument forms, which only keys with a derived default take); an optional key
+  // is read only when present (`optional_*`, or after `has`).
 
   double number(const std::string& key) const;
   double number(const std::string& key, double derived_default) const;
-  /// A key without a value default (required or derived): nullopt when absent.
+  /// A key without a value default (required, derived or optional): nullopt when absent.
   std::optional<double> optional_number(const std::string& key) const;
   long long integer(const std::string& key) const;
   long long integer(const std::string& key, long long derived_default) const;
@@ -60,8 +60,9 @@ class ConfigSection {
   std::optional<std::vector<double>> optional_numbers(const std::string& key) const;
   std::vector<std::string> strings(const std::string& key) const;
 
-  /// Forms that repeat the table's default and choices or bounds at the call site; they must
-  /// agree with the table (InternalError otherwise). Prefer the forms above.
+  /// Forms that repeat the table's default and choices or bounds at the call site (the [case]
+  /// and [sweep] reads of app/run_case.cpp); they must agree with the table (InternalError
+  /// otherwise). Prefer the forms above.
   std::string string(const std::string& key, const std::string& default_value,
                      const std::vector<std::string>& allowed) const;
   long long integer(const std::string& key, long long default_value, long long min, long long max) const;
