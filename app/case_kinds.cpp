@@ -55,18 +55,15 @@ std::string contact_table(const Json& j) {
   return s.str();
 }
 
-/// Reads the [case] kind key with the registered kinds as its choices.
-void read_kind(Config& config, const std::string& kind) {
-  config.root().section("case").string("kind", "pcs", CaseKinds::instance().names());
-  (void)kind;
-}
+/// Reads the [case] kind key (its choices are the key table's, core/case_keys.cpp).
+void read_kind(Config& config) { config.root().section("case").string("kind"); }
 
 // ---- kind "pcs": the pantograph–catenary model alone (paper §3), any AeroLoad
 
 void validate_pcs(Config& config) {
   ConfigSection root = config.root();
   pcs::PcsCase::from_config(root, config);
-  read_kind(config, "pcs");
+  read_kind(config);
 }
 
 Json run_pcs_point(Config& config, const RunPoint& point) {
@@ -75,7 +72,7 @@ Json run_pcs_point(Config& config, const RunPoint& point) {
   fs::create_directories(dir / "timeseries");
   ConfigSection root = config.root();
   const pcs::PcsCase c = pcs::PcsCase::from_config(root, config);
-  read_kind(config, "pcs");
+  read_kind(config);
   config.check_all_keys_used();
   write_text_atomic(dir / "case.resolved.toml", config.resolved_toml() + "\n");
 
@@ -115,7 +112,7 @@ Json run_pcs_point(Config& config, const RunPoint& point) {
 void validate_hifi(Config& config) {
   ConfigSection root = config.root();
   hifi::HifiCase::from_config(root, config);
-  read_kind(config, "hifi");
+  read_kind(config);
 }
 
 Json run_hifi_point(Config& config, const RunPoint& point) {
@@ -157,7 +154,10 @@ std::vector<std::string> CaseKinds::names() const {
 
 const CaseKind& CaseKinds::of(Config& config) const {
   Config probe = config.clone();
-  return *find(probe.root().section("case").string("kind", "pcs", names()));
+  const std::string name = probe.root().section("case").string("kind");
+  const CaseKind* kind = find(name);
+  if (!kind) throw InputError("case.kind", "\"" + name + "\"", "a kind a run can be made of (this build registers none of that name)");
+  return *kind;
 }
 
 }  // namespace panto::app

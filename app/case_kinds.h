@@ -38,7 +38,9 @@ struct CaseKind {
   std::function<std::string(const Json& summary)> report;
 };
 
-/// The registry; the built-in kinds ("pcs", "hifi") are registered on first use.
+/// The registry; the built-in kinds ("pcs", "hifi") are registered on first use. A kind's
+/// name must also be a choice of the key table's `case.kind` (core/case_keys.cpp), which
+/// validates the key before the registry is asked.
 class CaseKinds {
  public:
   static CaseKinds& instance();

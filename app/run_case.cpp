@@ -299,4 +299,17 @@ Json run_sweep(const fs::path& case_file, const fs::path& out_dir, const RunOpti
 }
 
 }  // namespace
+
+void validate_case_file(const fs::path& case_file, const std::vector<std::string>& overrides) {
+  Config base = Config::from_file(case_file);
+  for (const auto& o : overrides) base.apply_override(o);
+  const Config pristine = base.clone();
+  ConfigSection root = base.root();
+  read_compare_spec(root, base);
+  if (root.has("sweep"))
+    plan_sweep(base, pristine);
+  else
+    validate_case_in_place(base);
+}
+
 }  // namespace panto::app

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "app/case_keys.h"
 #include "core/json.h"
 
 namespace panto::app {
@@ -20,5 +21,10 @@ struct RunOptions {
 /// input, std::runtime_error for a run that fails (after writing what it had).
 Json run_case_file(const std::filesystem::path& case_file, const std::filesystem::path& out_dir,
                    const RunOptions& options);
+
+/// Reads a case file as `run_case_file` does before it runs anything ([compare], [sweep] and
+/// every point of a sweep, each section of the case's kind) and checks for unknown keys;
+/// runs nothing and writes nothing. Throws InputError for bad input.
+void validate_case_file(const std::filesystem::path& case_file, const std::vector<std::string>& overrides = {});
 
 }  // namespace panto::app

@@ -18,11 +18,13 @@
 #include <optional>
 #include <ostream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <Eigen/Dense>
 
 #include "core/config.h"
+#include "hifi/case_keys.h"
 #include "pcs/aero_load.h"
 #include "pcs/kinematics.h"
 #include "pcs/newmark.h"
@@ -233,6 +235,10 @@ class TableMotion final : public PrescribedMotion {
 };
 
 // ---------------------------------------------------------------------------------------------
+
+/// coupling.relaxation: Aitken's dynamic relaxation, or a constant one (CouplingConfig::aitken).
+enum class CouplingRelaxation { kAitken, kConstant };
+constexpr std::array<std::string_view, 2> enum_names(CouplingRelaxation) { return {"aitken", "constant"}; }
 
 /// Settings of the coupling sub-iterations of one step.
 struct CouplingConfig {

@@ -13,7 +13,7 @@ function(panto_test name)
 endfunction()
 
 panto_test(core_tests LABEL core LIBS panto::core
-  SOURCES core/config_test.cpp core/csv_test.cpp core/signal_test.cpp core/vtk_test.cpp)
+  SOURCES core/case_keys_test.cpp core/config_test.cpp core/csv_test.cpp core/signal_test.cpp core/vtk_test.cpp)
 panto_test(pcs_tests LABEL pcs LIBS panto::pcs
   SOURCES pcs/newmark_test.cpp pcs/catenary_test.cpp pcs/contact_test.cpp pcs/kinematics_test.cpp
           pcs/pcs_case_test.cpp pcs/statistics_test.cpp pcs/aero_load_test.cpp pcs/simulation_test.cpp)
@@ -24,6 +24,14 @@ panto_test(app_tests LABEL app LIBS panto::app panto::render
 add_test(NAME cli.help COMMAND panto --help)
 add_test(NAME cli.run_help COMMAND panto run --help)
 set_tests_properties(cli.help cli.run_help PROPERTIES PASS_REGULAR_EXPRESSION "panto run")
+# `panto run --help` lists the key table: a key of each layer's sections is in it.
+add_test(NAME cli.run_help_lists_keys COMMAND panto run --help)
+set_tests_properties(cli.run_help_lists_keys PROPERTIES
+  PASS_REGULAR_EXPRESSION "pan_head_mass_kg.*turbulence_length_scale_m.*parameter\\[\\]\\.count")
+# docs/case_reference.md is what the binary generates from the key table.
+add_test(NAME cli.case_reference
+         COMMAND ${CMAKE_COMMAND} -DPANTO=$<TARGET_FILE:panto> -DREFERENCE=${PROJECT_SOURCE_DIR}/docs/case_reference.md
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_case_reference.cmake)
 add_test(NAME cli.bad_case COMMAND panto run ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_negative_mass.toml
          --out ${CMAKE_CURRENT_BINARY_DIR}/cli_bad)
 set_tests_properties(cli.bad_case PROPERTIES WILL_FAIL FALSE
