@@ -104,6 +104,11 @@ void add_prescribed_keys(std::vector<KeySpec>& keys, const std::string& at) {
                      .required("with type = \"constant_velocity\"")
                      .doc("type = \"constant_velocity\": the body's velocity")
                      .source("the case"));
+  keys.push_back(K::number(at + ".time_offset_s", "s")
+                     .def(0.0)
+                     .in(Range::non_negative())
+                     .doc("type = \"table\": the table's time at the run's t = 0 (replays a later part of it)")
+                     .source("the case"));
   keys.push_back(K::string(at + ".file", "path")
                      .required("with type = \"table\"")
                      .doc("type = \"table\": CSV of time_s, y_m [, x_m, u_mps, v_mps] (or y_<body>_m, ...), e.g. a "
@@ -470,9 +475,10 @@ std::vector<KeySpec> make_keys() {
           .doc("the raster's window x0, x1, y0, y1 in the train frame")
           .source("convention (the near wake)"),
       K::numbers("output.sampled_points", "", 2, "expected [nx, ny]: two whole numbers of raster points")
-          .def(std::vector<double>{400, 200})
+          .derived("the window at a spacing of reference_length_m / 10")
           .in(Range::between(2, 100000))
-          .doc("raster points along x and y")
+          .doc("raster points along x and y (finer for images and movies; the default keeps a frame under a "
+               "tenth of a cell snapshot of the studies' grids)")
           .source("convention"),
       K::string("output.restart", "path")
           .def("")

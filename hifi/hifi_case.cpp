@@ -119,6 +119,10 @@ TableMotionConfig read_motion_table(ConfigSection m, const Config& config, const
   tm.name = body;
   tm.source = m.key_path("file") + " " + file;
   tm.time_s = t.column("time_s");
+  // the table's time at the run's t = 0: the run replays it from there
+  const double offset = m.number("time_offset_s");
+  if (offset != 0)
+    for (double& ti : tm.time_s) ti -= offset;
   const std::size_t n = tm.time_s.size();
   const std::vector<double> zero(n, 0.0);
   const auto& x = col("x_m").empty() ? zero : t.column(col("x_m"));
@@ -377,7 +381,9 @@ HifiCase HifiCase::from_config(ConfigSection root, const Config& config) {
     if (!(w[1] > w[0]) || !(w[3] > w[2]))
       o.fail("sampled_window_m", "expected [x0, x1, y0, y1] in m with x1 > x0 and y1 > y0");
     c.sampled_window_m = {w[0], w[1], w[2], w[3]};
-    const auto n = o.numbers("sampled_points");
+    const double h = 0.1 * L;
+    const auto n = o.numbers("sampled_points", std::vector<double>{std::max(2.0, std::ceil((w[1] - w[0]) / h - 1e-9)),
+                                                                  std::max(2.0, std::ceil((w[3] - w[2]) / h - 1e-9))});
     if (n[0] != std::floor(n[0]) || n[1] != std::floor(n[1]))
       o.fail("sampled_points", "expected [nx, ny]: two whole numbers of raster points");
     c.sampled_points = {int(n[0]), int(n[1])};

@@ -380,6 +380,33 @@ TEST(Studies, PantographCoupledRestartContinuesBitIdentically) {
   }
 }
 
+// Short form of studies/panhead_450_forced: 20 steps of the pan-head section with the strip
+// and the support each on its own table, read from 30 ms on (motion.component[].time_offset_s),
+// where both heave. The strip follows its 250 Hz table, the support its 160 Hz one, and the
+// composite raster of a step (the default window and spacing) is a tenth of the cell snapshot
+// of the same step or less.
+TEST(Studies, PanHeadForcedShortForm) {
+  const fs::path dir = out("panhead_forced_short");
+  const Json j = run_case_file(study("panhead_450_forced"), dir,
+                               {.overrides = {"solver.end_time_s=0.00016", "solver.spin_up_s=0.00008",
+                                              "motion.component[0].time_offset_s=0.03",
+                                              "motion.component[1].time_offset_s=0.03", "output.fields_every=0",
+                                              "output.snapshots_every=20", "output.sampled_every=20"},
+                                .quiet = true});
+  ASSERT_EQ(j["status"], "ok");
+  const CsvTable m = read_csv(dir / "timeseries" / "motion.csv");
+  ASSERT_EQ(m.rows(), 20u);
+  for (std::size_t r = 0; r < m.rows(); ++r) {
+    const double t = m.column("time_s")[r] + 0.03 - 0.024;  // past the hold and the 2 ms ramp
+    // the tables sample the sines every 40 µs: linear interpolation is within A ω² h² / 8
+    EXPECT_NEAR(m.column("y_strip_m")[r], 1e-3 * std::sin(2 * kPi * 250 * t), 2e-7);
+    EXPECT_NEAR(m.column("y_support_m")[r], 1e-3 * std::sin(2 * kPi * 160 * t), 2e-7);
+  }
+  const auto raster = fs::file_size(dir / "sampled" / "sampled_00000020.vti");
+  const auto snapshot = fs::file_size(dir / "snapshots" / "snapshot_00000020.npy");
+  EXPECT_LE(10 * raster, snapshot) << raster << " bytes against " << snapshot;
+}
+
 // The dotted keys under `block` of a summary.
 std::set<std::string> keys_under(const Json& j, const std::string& prefix) {
   std::set<std::string> out;
