@@ -76,7 +76,7 @@ Json run_pcs_point(Config& config, const RunPoint& point) {
   config.check_all_keys_used();
   write_text_atomic(dir / "case.resolved.toml", config.resolved_toml() + "\n");
 
-  auto table_aero = c.aero.make(c.pantograph.dof());
+  auto table_aero = c.aero.make(c);
   auto frame_aero = c.make_frame_aero(*table_aero);
   pcs::AeroLoad* aero = frame_aero ? frame_aero.get() : table_aero.get();
   log.detail("case " + c.name + ": " + std::to_string(c.pantograph.dof()) + " masses, " + fmt(c.speed_kmh, 1) +

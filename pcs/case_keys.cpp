@@ -198,7 +198,8 @@ const std::vector<KeySpec>& case_keys() {
       K::table("aero").doc("Aerodynamic loads on the masses, added to the contact dynamics."),
       K::choice<AeroModel>("aero.model")
           .def(AeroModel::kNone)
-          .doc("\"constant\": forces_N; \"table\": columns of a CSV file against time")
+          .doc("\"constant\": forces_N; \"table\": columns of a CSV file against time; \"surrogate\": the "
+               "rom layer's model, registered by the application")
           .source("convention"),
       K::numbers("aero.forces_N", "N")
           .required("with model = \"constant\"")

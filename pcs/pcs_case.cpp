@@ -1,5 +1,7 @@
 #include "pcs/pcs_case.h"
 
+#include <map>
+
 #include <cmath>
 
 #include "core/error.h"
@@ -10,7 +12,24 @@ namespace panto::pcs {
 double PcsCase::speed_mps() const { return kmh_to_mps(speed_kmh); }
 double PcsCase::duration_s() const { return (run_in_m + evaluation_m) / speed_mps(); }
 
-std::unique_ptr<AeroLoad> AeroConfig::make(int dof) const {
+namespace {
+
+std::map<AeroModel, ExternalAeroReader>& external_aero_readers() {
+  static std::map<AeroModel, ExternalAeroReader> readers;
+  return readers;
+}
+
+}  // namespace
+
+void register_external_aero(AeroModel model, ExternalAeroReader reader) {
+  PANTO_CHECK(model != AeroModel::kNone && model != AeroModel::kConstant && model != AeroModel::kTable,
+              "only models implemented above pcs are registered");
+  external_aero_readers()[model] = std::move(reader);
+}
+
+std::unique_ptr<AeroLoad> AeroConfig::make(const PcsCase& c) const {
+  if (external) return external->make(c);
+  const int dof = c.pantograph.dof();
   if (model == AeroModel::kNone) return std::make_unique<NoAero>();
   if (model == AeroModel::kConstant) {
     Eigen::VectorXd f = Eigen::VectorXd::Zero(dof);
@@ -179,6 +198,12 @@ void read_aero(ConfigSection s, const Config& config, PcsCase& c) {
     a.forces_N = s.numbers("forces_N");
     if (int(a.forces_N.size()) != n)
       s.fail("forces_N", "expected " + std::to_string(n) + " values, one per mass (bottom to top)");
+  } else if (a.model == AeroModel::kSurrogate) {
+    const auto it = external_aero_readers().find(a.model);
+    if (it == external_aero_readers().end())
+      s.fail("model", "a model this build can make (\"" + std::string(enum_names(a.model)[std::size_t(a.model)]) +
+                          "\" is implemented above pcs and registered by the panto application; none is here)");
+    a.external = it->second(s, config, c);
   } else if (a.model == AeroModel::kTable) {
     a.file = config.resolve_path(s.string("file")).string();
     a.time_column = s.string("time_column");

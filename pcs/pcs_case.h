@@ -2,6 +2,8 @@
 #pragma once
 
 #include <array>
+#include <functional>
+#include <memory>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -29,8 +31,32 @@ constexpr std::array<std::string_view, 2> enum_names(K0From) { return {"value", 
 enum class WindowUnit { kPeriod, kSpan };
 constexpr std::array<std::string_view, 2> enum_names(WindowUnit) { return {"period", "span"}; }
 
-enum class AeroModel { kNone, kConstant, kTable };
-constexpr std::array<std::string_view, 3> enum_names(AeroModel) { return {"none", "constant", "table"}; }
+/// The [aero] model. "surrogate" is implemented above pcs (the rom layer's surrogate): its
+/// reader and factory are registered from the app layer (register_external_aero), so pcs knows
+/// its name, never its code.
+enum class AeroModel { kNone, kConstant, kTable, kSurrogate };
+constexpr std::array<std::string_view, 4> enum_names(AeroModel) { return {"none", "constant", "table", "surrogate"}; }
+
+struct PcsCase;
+
+/// A load model built above pcs from its own [aero] keys: what its reader read, able to make
+/// the load for the case (a fresh model, its state at rest, per run).
+class ExternalAeroFactory {
+ public:
+  virtual ~ExternalAeroFactory() = default;
+  virtual std::unique_ptr<AeroLoad> make(const PcsCase& c) const = 0;
+};
+
+/// Reads the model's keys of [aero] (each declared in the key table by the layer that
+/// registers it), checks them against the case and returns its factory; throws InputError
+/// naming the field for bad input.
+using ExternalAeroReader =
+    std::function<std::shared_ptr<const ExternalAeroFactory>(ConfigSection aero, const Config& config, const PcsCase& c)>;
+
+/// Registers the reader of an [aero] model implemented above pcs (once per model, before cases
+/// are read: the app layer does it at start). A case naming a model that has none gets an
+/// InputError on aero.model.
+void register_external_aero(AeroModel model, ExternalAeroReader reader);
 
 struct AeroConfig {
   AeroModel model = AeroModel::kNone;
@@ -41,8 +67,9 @@ struct AeroConfig {
   double scale = 1.0;
   double time_offset_s = 0.0;
   bool repeat = true;
-  /// Builds the load for a pantograph of `dof` masses.
-  std::unique_ptr<AeroLoad> make(int dof) const;
+  std::shared_ptr<const ExternalAeroFactory> external;  ///< a model registered from above (surrogate)
+  /// Builds the load for the case's pantograph.
+  std::unique_ptr<AeroLoad> make(const PcsCase& c) const;
 };
 
 struct PcsCase {

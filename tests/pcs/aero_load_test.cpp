@@ -49,7 +49,7 @@ TEST(AeroLoad, UpliftTargetAccountsForAeroLift) {
   auto run = [](const std::string& text) {
     Config c = Config::from_string(text, "case.toml");
     const PcsCase pc = PcsCase::from_config(c.root(), c);
-    auto aero = pc.aero.make(pc.pantograph.dof());
+    auto aero = pc.aero.make(pc);
     return run_pcs(pc, *aero);
   };
   const PcsResult with = run(base + "[aero]\nmodel = \"constant\"\nforces_N = [5.0, 10.0, 20.0, -15.0]\n");
@@ -140,6 +140,51 @@ TEST(SumAero, AddsTheForcesAndCommitsAndSavesBothModels) {
   SumAero loaded(constant, other);
   loaded.load(record);
   EXPECT_EQ(other.lift_N(), lift.lift_N());
+}
+
+}  // namespace
+}  // namespace panto::pcs
+
+namespace panto::pcs {
+namespace {
+
+// A load model implemented above pcs ([aero] model = "surrogate") is built through the reader
+// the application registers: without one, the case is refused on aero.model; with one, the
+// reader sees the case (its masses) and its factory makes a fresh model per run.
+TEST(AeroLoad, ExternalModelIsBuiltThroughItsRegisteredReader) {
+  const std::string text =
+      "[pantograph]\npreset = \"li2025_table1\"\n[catenary]\nk0_from = \"midspan_string\"\n"
+      "[run]\nspeed_kmh = 300\nevaluation = 1\n[aero]\nmodel = \"surrogate\"\n";
+  {
+    Config c = Config::from_string(text, "case.toml");
+    try {
+      PcsCase::from_config(c.root(), c);
+      FAIL() << "no reader registered";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("aero.model = \"surrogate\": a model this build can make"), std::string::npos)
+          << e.what();
+    }
+  }
+  struct Factory final : ExternalAeroFactory {
+    int mass = 0;
+    std::unique_ptr<AeroLoad> make(const PcsCase&) const override {
+      return std::make_unique<test_loads::LaggedLift>(mass, -10.0, 5.0, 0.01);
+    }
+  };
+  int reads = 0;
+  register_external_aero(AeroModel::kSurrogate, [&](ConfigSection, const Config&, const PcsCase& pc) {
+    ++reads;
+    auto f = std::make_shared<Factory>();
+    f->mass = pc.pantograph.top();
+    return f;
+  });
+  Config c = Config::from_string(text, "case.toml");
+  const PcsCase pc = PcsCase::from_config(c.root(), c);
+  EXPECT_EQ(reads, 1);
+  auto a = pc.aero.make(pc), b = pc.aero.make(pc);
+  const PcsResult ra = run_pcs(pc, *a), rb = run_pcs(pc, *b);
+  EXPECT_EQ(ra.contact_force_N, rb.contact_force_N);  // each run starts from a model at rest
+  EXPECT_LT(ra.aero_N[std::size_t(pc.pantograph.top())].back(), -5.0);  // the lag approached its −10 N
 }
 
 }  // namespace
