@@ -81,4 +81,19 @@ inline void read(std::istream& i, Eigen::VectorXd& v, Eigen::Index expected) {
     throw std::runtime_error("checkpoint truncated");
 }
 
+/// A record's tag (a short name of what it holds), written before it so that a reader can
+/// refuse a record of another kind.
+inline void write_tag(std::ostream& o, const std::string& tag) {
+  write(o, std::int64_t(tag.size()));
+  o.write(tag.data(), std::streamsize(tag.size()));
+}
+/// Throws std::runtime_error "<what> (expected <tag>)" unless the next tag is `tag`.
+inline void expect_tag(std::istream& i, const std::string& tag, const std::string& what) {
+  std::int64_t n = 0;
+  read(i, n);
+  std::string got(std::size_t(n < 0 ? 0 : n > 64 ? 64 : n), '\0');
+  if (n < 0 || n > 64 || !i.read(got.data(), std::streamsize(got.size())) || got != tag)
+    throw std::runtime_error(what + " (expected " + tag + ")");
+}
+
 }  // namespace panto::binary

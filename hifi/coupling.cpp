@@ -39,16 +39,9 @@ void check_forces(const SectionForces& f, std::size_t n, const std::string& who)
 }
 
 // Checkpoint records: a tag naming the model, then motions and forces as doubles.
-void write_tag(std::ostream& o, const std::string& tag) {
-  binary::write(o, std::int64_t(tag.size()));
-  o.write(tag.data(), std::streamsize(tag.size()));
-}
+void write_tag(std::ostream& o, const std::string& tag) { binary::write_tag(o, tag); }
 void expect_tag(std::istream& i, const std::string& tag) {
-  std::int64_t n = 0;
-  binary::read(i, n);
-  std::string got(std::size_t(std::clamp<std::int64_t>(n, 0, 64)), '\0');
-  if (n < 0 || n > 64 || !i.read(got.data(), std::streamsize(got.size())) || got != tag)
-    throw std::runtime_error("checkpoint holds the state of another structure model (expected " + tag + ")");
+  binary::expect_tag(i, tag, "checkpoint holds the state of another structure model");
 }
 void write_motions(std::ostream& o, const Motions& m, const SectionForces& f) {
   binary::write(o, std::int64_t(m.size()));

@@ -16,16 +16,9 @@ using Vec = Eigen::Vector2d;
 namespace {
 
 // Driver records start with their kind, so that a checkpoint of another case is refused.
-void write_kind(std::ostream& o, const std::string& kind) {
-  binary::write(o, std::int64_t(kind.size()));
-  o.write(kind.data(), std::streamsize(kind.size()));
-}
+void write_kind(std::ostream& o, const std::string& kind) { binary::write_tag(o, kind); }
 void expect_kind(std::istream& i, const std::string& kind) {
-  std::int64_t n = 0;
-  binary::read(i, n);
-  std::string got(std::size_t(std::clamp<std::int64_t>(n, 0, 64)), '\0');
-  if (n < 0 || n > 64 || !i.read(got.data(), std::streamsize(got.size())) || got != kind)
-    throw std::runtime_error("the checkpoint holds the motion state of another kind (expected \"" + kind + "\")");
+  binary::expect_tag(i, kind, "the checkpoint holds the motion state of another kind");
 }
 
 std::vector<int> components_of(const FlowSystem& fs, const std::vector<std::string>& names) {

@@ -306,34 +306,53 @@ TEST(Studies, VivCylinderChangShortForm) {
 // response covers the whole run. The pressure hierarchy is kept through assemblies that change
 // no cell's type, so a step's preconditioner depends on the stand-in of an earlier step: the
 // checkpoint carries it. Several restart points, so that some fall where it is kept.
+std::string file_bytes(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), {});
+}
+
+// Runs `file` with `o` into `name`_a, then continues it from each step of `from` in a run
+// directory of its own (with a's time series copied, including the rows past the checkpoint,
+// which must go): the checkpoint at `last` and the time series `files` must be the
+// uninterrupted run's byte for byte. Returns (a's summary, each restart's summary).
+std::pair<Json, std::vector<Json>> expect_restarts_bit_identical(const fs::path& file, const std::vector<std::string>& o,
+                                                                 const std::string& name, const std::string& last,
+                                                                 const std::vector<std::string>& from,
+                                                                 const std::vector<std::string>& files) {
+  const fs::path a = out(name + "_a");
+  const Json ja = run_case_file(file, a, {.overrides = o, .quiet = true});
+  EXPECT_EQ(ja["status"], "ok");
+  const std::string sa = file_bytes(a / "checkpoint" / ("state_" + last + ".bin"));
+  EXPECT_FALSE(sa.empty());
+  std::vector<Json> jb;
+  for (const std::string& step : from) {
+    SCOPED_TRACE("restart from step " + step);
+    const fs::path b = out(name + "_b" + step);
+    fs::create_directories(b / "checkpoint");
+    const std::string cp = "state_" + step + ".bin";
+    fs::copy_file(a / "checkpoint" / cp, b / "checkpoint" / cp);
+    fs::copy(a / "timeseries", b / "timeseries");
+    std::vector<std::string> ob = o;
+    ob.push_back("output.restart=\"latest\"");
+    jb.push_back(run_case_file(file, b, {.overrides = ob, .quiet = true}));
+    EXPECT_EQ(jb.back()["status"], "ok");
+    EXPECT_TRUE(sa == file_bytes(b / "checkpoint" / ("state_" + last + ".bin"))) << "restarted state differs";
+    for (const std::string& f : files)
+      EXPECT_TRUE(file_bytes(a / "timeseries" / f) == file_bytes(b / "timeseries" / f)) << f;
+  }
+  return {ja, jb};
+}
+
 TEST(Studies, VivCylinderChangRestartContinuesBitIdentically) {
   const std::vector<std::string> o = coarse_chang({"solver.end_time_s=0.4", "solver.spin_up_s=0.1",
                                                    "motion.start_s=0.1", "output.checkpoint_every=10",
                                                    "output.keep_checkpoints=10"});
-  const fs::path a = out("viv_restart_a");
-  const Json ja = run_case_file(study("viv_cylinder_chang"), a, {.overrides = o, .quiet = true});
-  ASSERT_EQ(ja["status"], "ok");
+  const auto [ja, jbs] =
+      expect_restarts_bit_identical(study("viv_cylinder_chang"), o, "viv_restart", "00000080",
+                                    {"00000030", "00000040", "00000050", "00000060"},
+                                    {"motion.csv", "forces.csv", "overset.csv"});
   EXPECT_LT(ja["overset"]["pressure_hierarchy_setups"].get<long>(), ja["overset"]["assemblies"].get<long>() / 2);
-  auto bytes = [](const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    return std::string((std::istreambuf_iterator<char>(in)), {});
-  };
-  const std::string sa = bytes(a / "checkpoint" / "state_00000080.bin");
-  ASSERT_FALSE(sa.empty());
-  for (const char* from : {"00000030", "00000040", "00000050", "00000060"}) {
-    SCOPED_TRACE(std::string("restart from step ") + from);
-    const fs::path b = out(std::string("viv_restart_b") + from);
-    fs::create_directories(b / "checkpoint");
-    const std::string name = std::string("state_") + from + ".bin";
-    fs::copy_file(a / "checkpoint" / name, b / "checkpoint" / name);
-    fs::copy(a / "timeseries", b / "timeseries");  // with the rows past the checkpoint, which go
-    std::vector<std::string> ob = o;
-    ob.push_back("output.restart=\"latest\"");
-    const Json jb = run_case_file(study("viv_cylinder_chang"), b, {.overrides = ob, .quiet = true});
-    ASSERT_EQ(jb["status"], "ok");
-    EXPECT_TRUE(sa == bytes(b / "checkpoint" / "state_00000080.bin")) << "restarted state differs";
-    for (const char* f : {"motion.csv", "forces.csv", "overset.csv"})
-      EXPECT_TRUE(bytes(a / "timeseries" / f) == bytes(b / "timeseries" / f)) << f;
+  for (const Json& jb : jbs) {
     EXPECT_EQ(ja["response"]["amplitude_ratio"].get<double>(), jb["response"]["amplitude_ratio"].get<double>());
     EXPECT_EQ(ja["response"]["coupling_iterations_per_step"].get<double>(),
               jb["response"]["coupling_iterations_per_step"].get<double>());
@@ -346,32 +365,12 @@ TEST(Studies, VivCylinderChangRestartContinuesBitIdentically) {
 // after it (the pcs model's state: Newmark, catenary, contact, the load's own state, the frame
 // pose, and the grids' origin). The coupling starts at step 20 (motion.start_s = 1 s).
 TEST(Studies, PantographCoupledRestartContinuesBitIdentically) {
-  const fs::path file = fs::path(PANTO_SOURCE_DIR) / "tests/data/pantograph_overset.toml";
   const std::vector<std::string> o = {"solver.end_time_s=2.0", "solver.spin_up_s=1.0", "output.checkpoint_every=5",
                                       "output.keep_checkpoints=20"};
-  const fs::path a = out("pantograph_restart_a");
-  const Json ja = run_case_file(file, a, {.overrides = o, .quiet = true});
-  ASSERT_EQ(ja["status"], "ok");
-  auto bytes = [](const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    return std::string((std::istreambuf_iterator<char>(in)), {});
-  };
-  const std::string sa = bytes(a / "checkpoint" / "state_00000040.bin");
-  ASSERT_FALSE(sa.empty());
-  for (const char* from : {"00000015", "00000020", "00000025", "00000035"}) {
-    SCOPED_TRACE(std::string("restart from step ") + from);
-    const fs::path b = out(std::string("pantograph_restart_b") + from);
-    fs::create_directories(b / "checkpoint");
-    const std::string name = std::string("state_") + from + ".bin";
-    fs::copy_file(a / "checkpoint" / name, b / "checkpoint" / name);
-    fs::copy(a / "timeseries", b / "timeseries");  // with the rows past the checkpoint, which go
-    std::vector<std::string> ob = o;
-    ob.push_back("output.restart=\"latest\"");
-    const Json jb = run_case_file(file, b, {.overrides = ob, .quiet = true});
-    ASSERT_EQ(jb["status"], "ok");
-    EXPECT_TRUE(sa == bytes(b / "checkpoint" / "state_00000040.bin")) << "restarted state differs";
-    for (const char* f : {"motion.csv", "forces.csv", "overset.csv", "pantograph.csv"})
-      EXPECT_TRUE(bytes(a / "timeseries" / f) == bytes(b / "timeseries" / f)) << f;
+  const auto [ja, jbs] = expect_restarts_bit_identical(
+      fs::path(PANTO_SOURCE_DIR) / "tests/data/pantograph_overset.toml", o, "pantograph_restart", "00000040",
+      {"00000015", "00000020", "00000025", "00000035"}, {"motion.csv", "forces.csv", "overset.csv", "pantograph.csv"});
+  for (const Json& jb : jbs) {
     for (const char* key : {"mean_N", "std_N", "max_N"}) {
       EXPECT_EQ(ja["contact_force"][key].get<double>(), jb["contact_force"][key].get<double>()) << key;
       EXPECT_EQ(ja["contact_force_filtered"][key].get<double>(), jb["contact_force_filtered"][key].get<double>()) << key;
