@@ -1,0 +1,135 @@
+// The aerodynamic surrogate as data, and its model file. Each output (a body's lift per
+// unit span, N/m) is
+//   y(t_k) = mean + scale · (G(q) u_k + e_k),   u_k = (motion_k − offset) / scale_in,
+// with G the ARX/OE model of rom/arx_model.h in the normalised inputs u and e the AR residual
+// of rom/ar_noise.h, both at the model's sample time Ts. A model may also carry the POD of
+// field snapshots (rom/pod.h) for reconstructing fields.
+//
+// The file is a directory:
+//   surrogate.json         the schema below (format "panto.surrogate", schema_version)
+//   pod_<field>_mean.npy   float32 (points, 1)   per POD field
+//   pod_<field>_modes.npy  float32 (points, r)
+//   pod_<field>_weights.npy float32 (points, 1)  area weights, 0 at excluded points
+// surrogate.json: sample_time_s; inputs [{name, unit, offset, scale}]; outputs [{name, unit,
+// mean, scale, model {structure, na, nb[], delay[], a[], b[][], c, with_constant},
+// covariance {method, parameters[], matrix[][]}, noise {model, order, coefficients[],
+// innovation_variance, sigma}, fit {termination, message, iterations, initial_cost,
+// final_cost, time_s, usable, loss, loss_scale}, validation {runs[], fit_percent,
+// sigma_ratio, frequency[], bands[]}}]; training_runs [{name, case_hash, samples}]; pod [{field,
+// unit, points, modes, energies[], fluctuating_energy, modes_90_percent, modes_99_percent,
+// mean_file, modes_file, weights_file}]. docs/surrogate.md has every key with its unit.
+#pragma once
+
+#include <filesystem>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "rom/ar_noise.h"
+#include "rom/arx_model.h"
+#include "rom/pod.h"
+
+namespace panto::rom {
+
+inline constexpr double kNotComputed = std::numeric_limits<double>::quiet_NaN();
+
+/// One model input: a motion of the section (a heave, a gap, a velocity), in `unit`.
+struct InputChannel {
+  std::string name;
+  std::string unit;   ///< "m" or "m/s"
+  double offset = 0;  ///< the motion the model's input 0 stands for (unit)
+  double scale = 1;   ///< the motion per unit of model input (unit)
+};
+
+/// What a nonlinear least-squares fit ended with: the essentials of ceres::Solver::Summary
+/// (fit/arx_oe.h fills it; an equation-error fit leaves `termination` = "linear least squares").
+struct SolverRecord {
+  std::string termination;  ///< CONVERGENCE, NO_CONVERGENCE, FAILURE, USER_SUCCESS, USER_FAILURE
+  std::string message;
+  int iterations = 0;
+  double initial_cost = kNotComputed;
+  double final_cost = kNotComputed;
+  double time_s = 0;
+  bool usable = false;
+  std::string loss = "l2";  ///< l2 | huber | cauchy
+  double loss_scale = 0;    ///< model output units (0 for l2)
+  bool operator==(const SolverRecord&) const = default;
+};
+
+/// The model's response to one input against a periodic-response estimate at one frequency.
+struct FrequencyCheck {
+  int input = 0;
+  double frequency_Hz = 0;
+  double measured_gain = 0, model_gain = 0;
+  double gain_ratio = kNotComputed;       ///< model / measured
+  double phase_error_rad = kNotComputed;  ///< model − measured, wrapped to (−π, π]
+};
+
+/// The energy of a frequency band of the measured output and of the model's (deterministic
+/// part plus a noise realisation), from Welch PSDs; `valid` only when the estimate averaged at
+/// least 8 segments and the band holds a bin.
+struct BandEnergy {
+  double f_min_Hz = 0, f_max_Hz = 0;
+  double measured = kNotComputed, model = kNotComputed;  ///< unit²
+  int segments = 0;
+  bool valid = false;
+};
+
+struct ValidationRecord {
+  std::vector<std::string> runs;        ///< the runs the metrics were computed on
+  double fit_percent = kNotComputed;    ///< 100 (1 − ‖y − ŷ‖/‖y − ȳ‖), free-run ŷ
+  double sigma_ratio = kNotComputed;    ///< σ(ŷ + e) / σ(y)
+  std::vector<FrequencyCheck> frequency;
+  std::vector<BandEnergy> bands;
+};
+
+struct OutputModel {
+  std::string name;
+  std::string unit = "N/m";
+  double mean = 0;   ///< output at the model's input 0 with no noise (less scale·G's constant)
+  double scale = 1;  ///< output unit per model output unit
+  ArxModel model;
+  bool with_constant = false;
+  /// Covariance of θ (ArxModel::parameters(with_constant)), model units; empty if not computed.
+  Eigen::MatrixXd covariance;
+  std::string covariance_method;  ///< e.g. "ceres", "window sandwich", "least squares"
+  ArNoise noise;
+  SolverRecord fit;
+  ValidationRecord validation;
+};
+
+struct TrainingRunRecord {
+  std::string name;
+  std::string case_hash;  ///< of the case file that produced the run, as its library gives it
+  long samples = 0;       ///< at the model's sample time
+};
+
+struct PodField {
+  std::string field;  ///< e.g. "p", "u"
+  std::string unit;
+  Pod pod;
+};
+
+struct SurrogateModel {
+  static constexpr int kSchemaVersion = 1;
+  std::string description;
+  double sample_time_s = 0;
+  std::vector<InputChannel> inputs;
+  std::vector<OutputModel> outputs;
+  std::vector<TrainingRunRecord> training_runs;
+  std::vector<PodField> pod;
+  /// InputError naming the field for: Ts ≤ 0, no output, a model whose input count differs,
+  /// a scale ≤ 0, an unstable model, a covariance of another size.
+  void check(const std::string& where = "surrogate") const;
+};
+
+/// Writes the directory (created if needed); surrogate.json goes last, atomically.
+void write_surrogate(const std::filesystem::path& dir, const SurrogateModel& m);
+/// Reads a directory written by write_surrogate. A file that is missing, truncated, not JSON,
+/// of another format, of a newer schema_version, with a missing, unknown or ill-typed key, or
+/// with a .npy that disagrees with it gives one InputError line naming the file and the key.
+SurrogateModel read_surrogate(const std::filesystem::path& dir);
+
+}  // namespace panto::rom
