@@ -1,0 +1,2 @@
+panto_test(fit_tests LABEL fit LIBS panto::fit
+  SOURCES training_set_test.cpp)
