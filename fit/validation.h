@@ -57,7 +57,8 @@ struct ValidationSettings {
   int segment_length = 256;      ///< Welch segment, samples
   std::vector<Band> bands;
   std::uint64_t noise_seed = 1;  ///< of the residual realisation (run r uses noise_seed + r)
-  /// Periodic-response check: the input it concerns (−1: none), its period and transient.
+  /// Periodic-response check on the first validation run (a forced-motion run): the input it
+  /// concerns (−1: none), its period and the periods of transient to skip.
   int periodic_input = -1;
   int period_samples = 0;
   int skip_periods = 1;
