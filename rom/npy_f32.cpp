@@ -3,7 +3,7 @@
 #include <bit>
 #include <cstdint>
 #include <fstream>
-#include <regex>
+#include <sstream>
 #include <string>
 
 #include "core/error.h"
@@ -46,14 +46,32 @@ Eigen::MatrixXd read_npy_f32(const std::filesystem::path& path) {
   std::string header(std::size_t(lo | (hi << 8)), ' ');
   if (!in.read(header.data(), std::streamsize(header.size()))) throw InputError(where + "truncated .npy header");
   // A Python dict literal: numpy writes "'descr': '<f4'", other writers may drop the spaces.
-  static const std::regex descr(R"('descr'\s*:\s*'<f4')"), order(R"('fortran_order'\s*:\s*False)"),
-      shape(R"('shape'\s*:\s*\(\s*(\d+)\s*,\s*(\d*)\s*\))");
-  if (!std::regex_search(header, descr)) throw InputError(where + "dtype: expected float32 ('<f4')");
-  if (!std::regex_search(header, order)) throw InputError(where + "expected C order");
-  std::smatch m;
-  if (!std::regex_search(header, m, shape)) throw InputError(where + "shape: expected 1 or 2 dimensions");
-  const auto rows = Eigen::Index(std::stoll(m[1].str()));
-  const auto cols = m[2].str().empty() ? Eigen::Index(1) : Eigen::Index(std::stoll(m[2].str()));
+  auto value_of = [&](const std::string& key) -> std::string {
+    const auto at = header.find("'" + key + "'");
+    if (at == std::string::npos) return "";
+    auto v = header.find(':', at);
+    if (v == std::string::npos) return "";
+    v = header.find_first_not_of(' ', v + 1);
+    return v == std::string::npos ? "" : header.substr(v);
+  };
+  if (value_of("descr").rfind("'<f4'", 0) != 0) throw InputError(where + "dtype: expected float32 ('<f4')");
+  if (value_of("fortran_order").rfind("False", 0) != 0) throw InputError(where + "expected C order");
+  // 'shape': (rows,) or (rows, cols)
+  const std::string shape = value_of("shape");
+  const auto close = shape.find(')');
+  std::vector<Eigen::Index> dims;
+  bool ok = !shape.empty() && shape[0] == '(' && close != std::string::npos;
+  if (ok) {
+    std::stringstream list(shape.substr(1, close - 1));
+    std::string token;
+    while (ok && std::getline(list, token, ','))
+      if (token.find_first_not_of(' ') != std::string::npos) {
+        ok = token.find_first_not_of(" 0123456789") == std::string::npos;
+        if (ok) dims.push_back(Eigen::Index(std::stoll(token)));
+      }
+  }
+  if (!ok || dims.empty() || dims.size() > 2) throw InputError(where + "shape: expected 1 or 2 dimensions");
+  const Eigen::Index rows = dims[0], cols = dims.size() == 2 ? dims[1] : 1;
   std::vector<float> data(std::size_t(rows * cols));
   if (!in.read(reinterpret_cast<char*>(data.data()), std::streamsize(data.size() * sizeof(float))))
     throw InputError(where + "truncated: the shape (" + std::to_string(rows) + ", " + std::to_string(cols) + ") needs " +
