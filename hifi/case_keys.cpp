@@ -106,8 +106,8 @@ void add_prescribed_keys(std::vector<KeySpec>& keys, const std::string& at) {
                      .source("the case"));
   keys.push_back(K::number(at + ".time_offset_s", "s")
                      .def(0.0)
-                     .in(Range::non_negative())
-                     .doc("type = \"table\": the table's time at the run's t = 0 (replays a later part of it)")
+                     .doc("type = \"table\": the table's time at the run's t = 0 (> 0 replays a later part of it; < 0 "
+                          "starts it later, its first row held until then)")
                      .source("the case"));
   keys.push_back(K::string(at + ".file", "path")
                      .required("with type = \"table\"")
