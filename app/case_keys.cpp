@@ -39,6 +39,57 @@ const std::vector<KeySpec>& case_keys() {
           .doc("number of evenly spaced values from start to stop")
           .source("convention"),
 
+      // ---- [aero] model = "surrogate": the rom layer's model, bound to the pantograph here
+      K::string("aero.surrogate", "path")
+          .required("with model = \"surrogate\"")
+          .doc("model = \"surrogate\": the model directory (surrogate.json + .npy files), relative to the case file")
+          .source("the case")
+          .kinds(kAllCases),
+      K::integer("aero.seed")
+          .def(1)
+          .in(0, 2147483647)
+          .doc("model = \"surrogate\": seed of the residual noise streams (the same seed gives the same run bit for bit)")
+          .source("convention")
+          .kinds(kAllCases),
+      K::boolean("aero.noise")
+          .def(true)
+          .doc("model = \"surrogate\": add the model's stochastic residual (false: its deterministic part only)")
+          .source("convention")
+          .kinds(kAllCases),
+      K::tables("aero.input")
+          .doc("model = \"surrogate\": what each model input is, in the model's input order")
+          .kinds(kAllCases),
+      K::choice("aero.input[].quantity", {"displacement", "velocity"})
+          .def("displacement")
+          .doc("the input is a lumped mass's displacement (m) or velocity (m/s)")
+          .source("the model")
+          .kinds(kAllCases),
+      K::string("aero.input[].mass")
+          .required()
+          .doc("the mass, by its preset name (e.g. \"contact_strip\")")
+          .source("the model")
+          .kinds(kAllCases),
+      K::string("aero.input[].relative_to")
+          .optional("the mass alone")
+          .doc("a second mass subtracted from the first (a gap: contact_strip relative to pan_head)")
+          .source("the model")
+          .kinds(kAllCases),
+      K::number("aero.input[].origin")
+          .def(0.0)
+          .doc("the structural value (m or m/s from the working position) that the training motion's 0 stands for")
+          .source("the training runs")
+          .kinds(kAllCases),
+      K::tables("aero.output")
+          .doc("model = \"surrogate\": where each model output (a body's lift, N/m) acts, in the model's output order")
+          .kinds(kAllCases),
+      K::string("aero.output[].mass").required().doc("the mass that carries it").source("the model").kinds(kAllCases),
+      K::number("aero.output[].span_m", "m")
+          .required()
+          .in(Range::positive())
+          .doc("the span the 2D section stands for: N/m x span = N")
+          .source("the pantograph's geometry (hifi/coupling.h: 1.2 m strip, 1.94 m pan head)")
+          .kinds(kAllCases),
+
       // ---- [compare]
       K::table("compare").doc("A comparison of the run (or of each sweep point) with published values."),
       K::string("compare.reference_csv", "path")

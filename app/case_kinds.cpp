@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "app/run_hifi.h"
+#include "app/surrogate_load.h"
 #include "core/csv.h"
 #include "core/error.h"
 #include "core/progress.h"
@@ -124,6 +125,7 @@ std::string hifi_report(const Json& j) { return j.contains("contact_force") ? co
 }  // namespace
 
 CaseKinds::CaseKinds() {
+  register_surrogate_load();  // [aero] model = "surrogate" in pcs cases
   kinds_.push_back({"pcs", "the pantograph-catenary model alone (paper §3): lumped pantograph, catenary, contact, aero loads",
                     validate_pcs, run_pcs_point, contact_table});
   kinds_.push_back({"hifi", "a flow case (URANS, overset grids), its bodies fixed, prescribed, on springs or on the pantograph",
