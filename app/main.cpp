@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "app/rom_commands.h"
 #include "app/run_case.h"
 #include "core/error.h"
 #include "render/run_products.h"
@@ -73,6 +74,28 @@ int main(int argc, char** argv) {
   bool markdown = false;
   keys->add_flag("--markdown", markdown, "as Markdown tables, the text of docs/case_reference.md");
 
+  auto* rom = app.add_subcommand("rom", "The aerodynamic surrogate: train it from forced-motion hifi runs, show it, "
+                                        "check it against a run.");
+  rom->require_subcommand(1);
+  auto* rom_train = rom->add_subcommand(
+      "train", "Fit the surrogate of a training file (TOML) into a model directory (surrogate.json + .npy files, "
+               "train_summary.json). Keys of the training file:\n\n" + panto::app::rom_train_help());
+  std::string train_file, model_out;
+  bool rom_quiet = false;
+  rom_train->add_option("train", train_file, "training file (TOML)")->required()->check(CLI::ExistingFile);
+  rom_train->add_option("--out,-o", model_out, "model directory to write")->required();
+  rom_train->add_flag("--quiet,-q", rom_quiet, "no progress lines");
+  auto* rom_info = rom->add_subcommand("info", "Show a model directory: inputs, outputs, orders, poles, fit, noise, runs.");
+  std::string info_dir;
+  rom_info->add_option("model", info_dir, "model directory")->required()->check(CLI::ExistingDirectory);
+  auto* rom_check = rom->add_subcommand(
+      "check", "The model's free run against a hifi run's own motion: fit % and sigma ratio per output (JSON).");
+  std::string check_model, check_run, check_train;
+  rom_check->add_option("model", check_model, "model directory")->required()->check(CLI::ExistingDirectory);
+  rom_check->add_option("--against", check_run, "hifi run directory")->required()->check(CLI::ExistingDirectory);
+  rom_check->add_option("--train", check_train, "the training file that names the columns")
+      ->required()->check(CLI::ExistingFile);
+
   auto* render = app.add_subcommand(
       "render", "Write the images a run calls for into RUN/images/ (off-screen, no display needed).");
   std::string render_dir;
@@ -93,6 +116,9 @@ int main(int argc, char** argv) {
   try {
     if (*run) panto::app::run_case_file(case_file, out_dir, opt);
     if (*keys) std::cout << (markdown ? panto::case_key_table().markdown() : panto::case_key_table().help_text());
+    if (*rom_train) panto::app::rom_train(train_file, model_out, rom_quiet);
+    if (*rom_info) std::cout << panto::app::rom_info(info_dir);
+    if (*rom_check) std::cout << panto::app::rom_check(check_model, check_train, check_run).dump(2) << "\n";
     if (*render)
       for (const auto& image : panto::render::render_run(render_dir)) std::cout << image.string() << "\n";
     if (*report) std::cout << panto::render::write_report(report_dir).string() << "\n";

@@ -1,0 +1,27 @@
+// `panto rom train | info | check`: the surrogate's command line (fit/train_case.h,
+// rom/surrogate_model.h). Library code so that tests call it in-process.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "core/json.h"
+
+namespace panto::app {
+
+/// Fits the model of a training file into `model_dir` (surrogate.json + .npy, and
+/// train_summary.json); progress lines unless quiet. Returns the training summary.
+Json rom_train(const std::filesystem::path& train_file, const std::filesystem::path& model_dir, bool quiet);
+
+/// What a model directory holds, as text: inputs, outputs, orders, poles, fit, noise, runs.
+std::string rom_info(const std::filesystem::path& model_dir);
+
+/// The model's free run against a hifi run's own motion (the columns the training file named):
+/// fit %, σ ratio per output. `train_file` says which columns are the inputs and outputs.
+Json rom_check(const std::filesystem::path& model_dir, const std::filesystem::path& train_file,
+               const std::filesystem::path& run_dir);
+
+/// The training file's keys, for `panto rom train --help`.
+std::string rom_train_help();
+
+}  // namespace panto::app

@@ -1,0 +1,67 @@
+// A training file (`panto rom train TRAIN.toml --out MODEL`): which forced-motion hifi runs
+// train the surrogate, which of their columns are its inputs and outputs, the sample time and
+// the model orders to try. Its keys are their own table (train_key_table()), listed by
+// `panto rom train --help`; unknown keys are errors, as in case files.
+//
+//   [train]   name, sample_time_s, runs = ["RUN", ...] (hifi run directories, relative to the
+//             file), validation_runs (held back: checked, never fitted), start_s (samples
+//             from here: the transient before is dropped)
+//   [[input]] name, unit, column (of timeseries/motion.csv), minus (a column subtracted: a gap)
+//   [[output]] name, unit, column (of motion.csv or forces.csv)
+//   [model]   na, nb (grids of orders), delays (one per input), criterion = "aic" |
+//             "validation", loss = "huber" | "cauchy" | "l2", noise_order
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/case_keys.h"
+#include "core/json.h"
+#include "fit/training_set.h"
+#include "rom/surrogate_model.h"
+
+namespace panto::fit {
+
+struct TrainColumn {
+  std::string name, unit;
+  std::string column;  ///< the run's time-series column
+  std::string minus;   ///< "" or a column subtracted from it
+};
+
+struct TrainSpec {
+  std::string name = "surrogate";
+  double sample_time_s = 1e-4;
+  std::vector<std::filesystem::path> runs, validation_runs;
+  double start_s = 0;
+  std::vector<TrainColumn> inputs, outputs;
+  std::vector<int> na{1, 2, 3, 4}, nb{1, 2, 3};
+  std::vector<int> delays;          ///< one per input
+  bool validation_criterion = false;  ///< orders by the validation fit (else AIC)
+  std::string loss = "huber";
+  int noise_order = 20;
+
+  /// Reads and checks a training file (every run directory must hold the columns named).
+  static TrainSpec from_file(const std::filesystem::path& file);
+};
+
+/// The keys of training files.
+const KeyTable& train_key_table();
+
+/// One hifi run directory as a training run at the spec's sample time: the columns of its
+/// timeseries/motion.csv and forces.csv (joined on time) from start_s, decimated
+/// (training_set.h). InputError naming the file for a missing column or an uneven time step.
+TrainingRun load_hifi_run(const std::filesystem::path& run_dir, const TrainSpec& spec);
+
+struct TrainReport {
+  rom::SurrogateModel model;
+  Json summary;  ///< per output: the chosen orders, fit %, σ ratio, solver summary; timings
+};
+
+/// Fits every output (orders by the spec's criterion, least squares then the Ceres output-error
+/// refinement, the AR residual) and assembles the model. `progress(line)` gets one line per
+/// stage.
+TrainReport train_surrogate(const TrainSpec& spec, const std::function<void(const std::string&)>& progress = {});
+
+}  // namespace panto::fit

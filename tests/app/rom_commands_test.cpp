@@ -1,0 +1,72 @@
+// The surrogate's command line end to end on a small forced hifi run: the two Re-40 cylinders
+// of tests/data/two_cylinders_overset.toml, the upper one driven by a periodic multisine, its
+// lift identified from the run (`panto rom train`), shown (`rom info`) and checked against the
+// run (`rom check`).
+#include "app/rom_commands.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include "app/run_case.h"
+#include "core/csv.h"
+#include "core/error.h"
+#include "fit/excitation.h"
+
+namespace panto::app {
+namespace {
+namespace fs = std::filesystem;
+
+fs::path tmp(const std::string& name) { return fs::temp_directory_path() / ("panto_rom_test_" + name); }
+
+TEST(RomCommands, TrainInfoAndCheckOnASmallForcedRun) {
+  // heave of the upper cylinder on lines 1, 3, 5 of 0.1 Hz (0.05 D each), from t = 1 s
+  const fit::Multisine heave = fit::Multisine::schroeder(10.0, {1, 3, 5}, 0.05, 1.0, 0.5);
+  write_csv(tmp("upper.csv"), fit::motion_table({heave}, 0.05, 31.0));
+  std::ifstream in(fs::path(PANTO_SOURCE_DIR) / "tests/data/two_cylinders_overset.toml");
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  text += "\n[motion]\ntype = \"prescribed\"\n[[motion.component]]\nbody = \"upper\"\ntype = \"table\"\nfile = \"" +
+          tmp("upper.csv").string() + "\"\n";
+  std::ofstream(tmp("case.toml")) << text;
+  const fs::path run = tmp("run");
+  fs::remove_all(run);
+  run_case_file(tmp("case.toml"), run, {.overrides = {"solver.end_time_s=31.0", "solver.spin_up_s=1.0"}, .quiet = true});
+
+  const std::string train = "[train]\nname = \"upper cylinder, Re 40\"\nsample_time_s = 0.1\nruns = [\"" + run.string() +
+                            "\"]\nstart_s = 1.0\n"
+                            "[[input]]\nname = \"heave_m\"\nunit = \"m\"\ncolumn = \"y_m\"\n"
+                            "[[input]]\nname = \"heave_rate_mps\"\nunit = \"m/s\"\ncolumn = \"v_mps\"\n"
+                            "[[output]]\nname = \"upper_lift\"\ncolumn = \"Fy_upper_N_per_m\"\n"
+                            "[model]\nna = [1, 2]\nnb = [1, 2]\nnoise_order = 2\n";
+  std::ofstream(tmp("train.toml")) << train;
+  const fs::path model = tmp("model");
+  fs::remove_all(model);
+  const Json s = rom_train(tmp("train.toml"), model, true);
+  EXPECT_TRUE(fs::exists(model / "surrogate.json"));
+  EXPECT_TRUE(fs::exists(model / "train_summary.json"));
+  // a steady Re-40 flow follows the slow heave closely: the free run explains most of the lift
+  EXPECT_GT(s["upper_lift"]["fit_percent"].get<double>(), 80.0) << s.dump();
+  const std::string info = rom_info(model);
+  EXPECT_NE(info.find("output upper_lift (N/m)"), std::string::npos) << info;
+  EXPECT_NE(info.find("fnv1a64:"), std::string::npos) << info;
+  const Json c = rom_check(model, tmp("train.toml"), run);
+  EXPECT_NEAR(c["outputs"]["upper_lift"]["fit_percent"].get<double>(), s["upper_lift"]["fit_percent"].get<double>(), 1e-6);
+
+  // a column the runs do not have is refused before anything is written
+  std::string bad = train;
+  bad.replace(bad.find("Fy_upper_N_per_m"), 16, "Fy_middle_N_per_m");
+  std::ofstream(tmp("bad.toml")) << bad;
+  fs::remove_all(tmp("bad_model"));
+  try {
+    rom_train(tmp("bad.toml"), tmp("bad_model"), true);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("Fy_middle_N_per_m"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(tmp("bad_model")));
+}
+
+}  // namespace
+}  // namespace panto::app
