@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cstdio>
+#include <iterator>
 #include <sstream>
 
 #include "core/error.h"
@@ -57,9 +58,30 @@ void CsvTable::add_column(std::string name, std::vector<double> values) {
   columns.push_back(std::move(values));
 }
 
+namespace {
+
+CsvTable parse_csv(std::istream& in, const std::filesystem::path& path);
+
+}  // namespace
+
 CsvTable read_csv(const std::filesystem::path& path) {
   std::ifstream in(path);
   if (!in) throw IoError("cannot open CSV file '" + path.string() + "'");
+  return parse_csv(in, path);
+}
+
+CsvTable read_csv_whole_lines(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw IoError("cannot open CSV file '" + path.string() + "'");
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  if (!text.empty() && text.back() != '\n') text.erase(text.find_last_of('\n') == std::string::npos ? 0 : text.find_last_of('\n') + 1);
+  std::istringstream lines(text);
+  return parse_csv(lines, path);
+}
+
+namespace {
+
+CsvTable parse_csv(std::istream& in, const std::filesystem::path& path) {
   CsvTable t;
   std::string line;
   int lineno = 0;
@@ -98,6 +120,8 @@ CsvTable read_csv(const std::filesystem::path& path) {
   if (t.names.empty()) throw InputError(path.string() + ": no header row: expected a CSV table");
   return t;
 }
+
+}  // namespace
 
 void write_csv(const std::filesystem::path& path, const CsvTable& table) {
   if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());

@@ -32,6 +32,10 @@ std::vector<std::string> split_csv_line(const std::string& line);
 /// Errors name the file, the line and what was expected.
 CsvTable read_csv(const std::filesystem::path& path);
 
+/// The same for a file another process may have stopped writing mid-row (a run killed
+/// between its flushes): a last line without its newline is not read.
+CsvTable read_csv_whole_lines(const std::filesystem::path& path);
+
 /// Writes the table; numbers with 17 significant digits so a round trip is exact.
 void write_csv(const std::filesystem::path& path, const CsvTable& table);
 

@@ -75,7 +75,7 @@ TimeSeries& Recorder::open(const std::string& name, const std::vector<std::strin
   // Read before the writer opens (and truncates) the file: the rows up to the checkpoint.
   CsvTable earlier;
   if (step0_ > 0 && fs::exists(path)) {
-    const CsvTable t = read_csv(path);
+    const CsvTable t = read_csv_whole_lines(path);  // a killed run may have left half a row
     if (t.names != columns)
       throw InputError("output.restart", std::string(1, '"').append(path.string()).append(1, '"'),
                        "a time series with the columns this case writes (this one has other columns: a run of another case?)");

@@ -332,6 +332,8 @@ std::pair<Json, std::vector<Json>> expect_restarts_bit_identical(const fs::path&
     const std::string cp = "state_" + step + ".bin";
     fs::copy_file(a / "checkpoint" / cp, b / "checkpoint" / cp);
     fs::copy(a / "timeseries", b / "timeseries");
+    // as a run killed between two flushes leaves them: half a row without its newline
+    for (const std::string& f : files) std::ofstream(b / "timeseries" / f, std::ios::app) << "0.123,4.5";
     std::vector<std::string> ob = o;
     ob.push_back("output.restart=\"latest\"");
     jb.push_back(run_case_file(file, b, {.overrides = ob, .quiet = true}));

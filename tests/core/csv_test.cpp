@@ -49,5 +49,21 @@ TEST(Csv, MissingColumnListsColumns) {
   }
 }
 
+// A file whose writer was killed mid-row: read_csv takes a torn row for a row (here 3 for
+// 3.5) or refuses it when cells are missing; read_csv_whole_lines reads the rows before it.
+TEST(Csv, TornLastRowIsLeftOutOnlyWhenAsked) {
+  const auto p = std::filesystem::temp_directory_path() / "panto_csv_torn.csv";
+  std::ofstream(p) << "# a: b\ntime_s,F_N\n0,1.5\n0.1,2.5\n0.2,3";
+  EXPECT_EQ(read_csv(p).rows(), 3u);
+  std::ofstream(p, std::ios::app) << "\n0.3";
+  EXPECT_THROW(read_csv(p), InputError);
+  std::ofstream(p) << "# a: b\ntime_s,F_N\n0,1.5\n0.1,2.5\n0.2,3";
+  const CsvTable t = read_csv_whole_lines(p);
+  ASSERT_EQ(t.rows(), 2u);
+  EXPECT_EQ(t.column("F_N")[1], 2.5);
+  std::ofstream(p) << "time_s,F_N\n0,1.5\n";
+  EXPECT_EQ(read_csv_whole_lines(p).rows(), 1u);
+}
+
 }  // namespace
 }  // namespace panto
