@@ -6,6 +6,7 @@
 #include "app/rom_commands.h"
 #include "app/run_case.h"
 #include "core/error.h"
+#include "core/interrupt.h"
 #include "render/run_products.h"
 
 namespace {
@@ -107,6 +108,7 @@ int main(int argc, char** argv) {
   report->add_option("run", report_dir, "run directory written by `panto run`")
       ->required()->check(CLI::ExistingDirectory);
 
+  panto::install_interrupt_handlers();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -123,6 +125,9 @@ int main(int argc, char** argv) {
       for (const auto& image : panto::render::render_run(render_dir)) std::cout << image.string() << "\n";
     if (*report) std::cout << panto::render::write_report(report_dir).string() << "\n";
     return 0;
+  } catch (const panto::Interrupted& e) {
+    std::cerr << "panto: interrupted: " << e.what() << std::endl;
+    return 128 + e.signal();
   } catch (const panto::InputError& e) {
     std::cerr << "panto: error: " << e.what() << std::endl;
     return 2;

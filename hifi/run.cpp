@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/interrupt.h"
 #include "core/progress.h"
 #include "core/signal.h"
 #include "hifi/case_grid.h"
@@ -32,6 +33,7 @@ double rms_about_mean(const std::vector<double>& v) {
 }  // namespace
 
 std::string FlowRunSummary::brief() const {
+  if (status == FlowRunStatus::kInterrupted) return "interrupted at " + message;
   if (!ok()) return "diverged at " + message;
   char b[160];
   std::snprintf(b, sizeof b, "ok: %ld steps to t = %.6g s in %.3g s", steps, simulated_s, wall_s);
@@ -177,6 +179,7 @@ FlowRunSummary run_flow(const HifiCase& c, const fs::path& dir, const FlowRunOpt
       failure = "Courant number " + format_value(r.max_courant) + " above solver.max_courant = " + format_value(c.max_courant);
     if (!failure.empty()) break;
     const double t = system.flow().time_s();
+    const bool interrupted = interrupt_requested() != 0;
     Eigen::Vector2d Ft = Eigen::Vector2d::Zero();
     std::vector<double> per_wall;
     for (const auto& w : walls) {
@@ -208,6 +211,7 @@ FlowRunSummary run_flow(const HifiCase& c, const fs::path& dir, const FlowRunOpt
     if (c.sampled_every > 0 && step % c.sampled_every == 0) rec.write_sampled(system, step);
     if (c.checkpoint_every > 0 && step % c.checkpoint_every == 0) checkpoint(step);
     progress.update(double(step));
+    if (interrupted) break;  // after the step's rows: the checkpoint below continues from here
   }
   progress.finish();
   rec.flush();
@@ -255,6 +259,19 @@ FlowRunSummary run_flow(const HifiCase& c, const fs::path& dir, const FlowRunOpt
                     {"assembly_ms_per_step", 1e3 * system.assembly_s() / std::max(1L, system.assemblies())},
                     {"motion", driver->kind()}};
   driver->summarise(system, rec, j);
+  if (failure.empty() && step < total && interrupt_requested()) {
+    rec.flush();
+    checkpoint(step);
+    out.status = FlowRunStatus::kInterrupted;
+    out.signal = interrupt_requested();
+    out.message = "step " + std::to_string(step) + ", t = " + format_value(system.flow().time_s()) +
+                  " s: interrupted by signal " + std::to_string(out.signal) + "; checkpoint " + checkpoint_file_name(step) +
+                  " written: continue with --set output.restart=latest";
+    j["status"] = "interrupted";
+    j["error"] = out.message;
+    log.info("interrupted: " + out.message);
+    return out;
+  }
   if (!failure.empty()) {
     out.status = FlowRunStatus::kDiverged;
     out.message = "step " + std::to_string(step) + ", t = " + format_value(system.flow().time_s()) + " s: " + failure;

@@ -26,11 +26,14 @@ enum class FlowRunStatus {
   kOk,        ///< ran to the end time
   kDiverged,  ///< stopped: non-finite fields, a pressure solve failing step after step, a
               ///< Courant number above solver.max_courant, or orphan cells
+  kInterrupted,  ///< stopped by SIGINT/SIGTERM (core/interrupt.h) after a whole step, with a
+                 ///< checkpoint there: continue with output.restart = "latest"
 };
 
 struct FlowRunSummary {
   FlowRunStatus status = FlowRunStatus::kOk;
   std::string message;     ///< why it stopped ("" when ok): "step N, t = T s: reason"
+  int signal = 0;          ///< kInterrupted: the signal
   long steps = 0;          ///< steps run (this session: a restart counts from its checkpoint)
   long last_step = 0;      ///< the step the run ended at
   double simulated_s = 0;  ///< the flow time reached

@@ -3,12 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 
 #include "core/csv.h"
 #include "core/error.h"
+#include "core/interrupt.h"
 #include "core/npy.h"
 #include "core/units.h"
 #include "hifi/sampled_field.h"
@@ -89,6 +91,29 @@ TEST(RunHifi, RestartContinuesBitIdentically) {
   const std::string sb = bytes(b / "checkpoint" / "state_00000020.bin");
   ASSERT_FALSE(sa.empty());
   EXPECT_TRUE(sa == sb) << "restarted state differs";
+}
+
+// SIGTERM (here asked for in-process, as the handler would) stops a run after the step it is
+// in, with a checkpoint there and summary.json saying so; the continued run ends as the
+// uninterrupted one, byte for byte.
+TEST(RunHifi, InterruptedRunCheckpointsAndContinues) {
+  const fs::path a = out("interrupt_a"), b = out("interrupt_b");
+  run_case_file(write_case("interrupt", small_case("sst")), a, {.quiet = true});
+  request_interrupt(SIGTERM);
+  try {
+    run_case_file(write_case("interrupt", small_case("sst")), b, {.quiet = true});
+    clear_interrupt();
+    FAIL() << "expected the run to stop";
+  } catch (const Interrupted& e) {
+    clear_interrupt();
+    EXPECT_EQ(e.signal(), SIGTERM);
+    EXPECT_NE(std::string(e.what()).find("--set output.restart=latest"), std::string::npos) << e.what();
+  }
+  EXPECT_NE(bytes(b / "summary.json").find("\"interrupted\""), std::string::npos);
+  ASSERT_TRUE(fs::exists(b / "checkpoint" / "state_00000001.bin"));
+  run_case_file(write_case("interrupt", small_case("sst")), b, {.overrides = {"output.restart=\"latest\""}, .quiet = true});
+  EXPECT_TRUE(bytes(a / "checkpoint" / "state_00000020.bin") == bytes(b / "checkpoint" / "state_00000020.bin"));
+  EXPECT_TRUE(bytes(a / "timeseries" / "forces.csv") == bytes(b / "timeseries" / "forces.csv"));
 }
 
 TEST(RunHifi, DivergenceStopsWithAMessageAndKeepsTheFiles) {
