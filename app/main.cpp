@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 
 #include "app/rom_commands.h"
+#include "fit/train_case.h"
 #include "app/run_case.h"
 #include "core/error.h"
 #include "core/interrupt.h"
@@ -97,6 +98,15 @@ int main(int argc, char** argv) {
   rom_check->add_option("--train", check_train, "the training file that names the columns")
       ->required()->check(CLI::ExistingFile);
 
+  auto* rom_thin = rom->add_subcommand(
+      "thin", "Write a small copy of a hifi run for training files: its motion.csv and forces.csv low-passed and "
+              "kept every N-th row, and its case.resolved.toml (the histories a study commits).");
+  std::string thin_run, thin_out;
+  int thin_every = 1;
+  rom_thin->add_option("run", thin_run, "hifi run directory")->required()->check(CLI::ExistingDirectory);
+  rom_thin->add_option("--every", thin_every, "keep every N-th row")->required()->check(CLI::PositiveNumber);
+  rom_thin->add_option("--out,-o", thin_out, "directory to write")->required();
+
   auto* render = app.add_subcommand(
       "render", "Write the images a run calls for into RUN/images/ (off-screen, no display needed).");
   std::string render_dir;
@@ -120,6 +130,8 @@ int main(int argc, char** argv) {
     if (*keys) std::cout << (markdown ? panto::case_key_table().markdown() : panto::case_key_table().help_text());
     if (*rom_train) panto::app::rom_train(train_file, model_out, rom_quiet);
     if (*rom_info) std::cout << panto::app::rom_info(info_dir);
+    if (*rom_thin)
+      std::cout << "rom thin: " << panto::fit::thin_run(thin_run, thin_out, thin_every) << " rows into " << thin_out << "\n";
     if (*rom_check) std::cout << panto::app::rom_check(check_model, check_train, check_run).dump(2) << "\n";
     if (*render)
       for (const auto& image : panto::render::render_run(render_dir)) std::cout << image.string() << "\n";

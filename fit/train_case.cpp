@@ -9,6 +9,7 @@
 #include "core/config.h"
 #include "core/csv.h"
 #include "core/error.h"
+#include "core/signal.h"
 #include "fit/arx_ls.h"
 #include "fit/arx_oe.h"
 #include "fit/order_selection.h"
@@ -182,6 +183,40 @@ TrainingRun load_hifi_run(const fs::path& run_dir, const TrainSpec& spec) {
   fill(raw.u, spec.inputs, "input");
   fill(raw.y, spec.outputs, "output");
   return decimate(raw, dt, spec.sample_time_s);
+}
+
+std::size_t thin_run(const fs::path& run_dir, const fs::path& out_dir, int every, double cutoff_fraction) {
+  if (every < 1) throw InputError("--every", std::to_string(every), "a whole number >= 1");
+  const fs::path in = run_dir / "timeseries";
+  for (const char* f : {"motion.csv", "forces.csv"})
+    if (!fs::exists(in / f)) throw InputError("run", "\"" + run_dir.string() + "\"", "a hifi run directory with timeseries/" + std::string(f));
+  const CsvTable motion = read_csv_whole_lines(in / "motion.csv"), forces = read_csv_whole_lines(in / "forces.csv");
+  const std::size_t n = std::min(motion.rows(), forces.rows());
+  if (n < 3) throw InputError("run", "\"" + run_dir.string() + "\"", "a run of more than two steps");
+  const double dt = motion.columns[0][1] - motion.columns[0][0];
+  const double fc = cutoff_fraction * 0.5 / (dt * every);
+  fs::create_directories(out_dir / "timeseries");
+  for (const auto& [name, t] : {std::pair<std::string, const CsvTable*>{"motion.csv", &motion}, {"forces.csv", &forces}}) {
+    CsvTable o;
+    o.metadata = t->metadata;
+    o.metadata.emplace_back("thinned_from", (run_dir / "timeseries" / name).string());
+    o.metadata.emplace_back("thinned", "every " + std::to_string(every) + "th row after a zero-phase low-pass at " +
+                                           format_value(fc) + " Hz");
+    for (std::size_t j = 0; j < t->names.size(); ++j) {
+      std::vector<double> col(t->columns[j].begin(), t->columns[j].begin() + long(n));
+      // time and counters are kept as they are; the signals are filtered before they are thinned
+      if (j > 0 && every > 1 && t->names[j] != "coupling_iterations" && t->names[j] != "pressure_iterations" &&
+          t->names[j] != "cells_changed_type")
+        col = lowpass_zero_phase(col, 1.0 / dt, fc);
+      std::vector<double> kept;
+      for (std::size_t k = 0; k < n; k += std::size_t(every)) kept.push_back(col[k]);
+      o.add_column(t->names[j], kept);
+    }
+    write_csv(out_dir / "timeseries" / name, o);
+  }
+  if (fs::exists(run_dir / "case.resolved.toml"))
+    fs::copy_file(run_dir / "case.resolved.toml", out_dir / "case.resolved.toml", fs::copy_options::overwrite_existing);
+  return (n + std::size_t(every) - 1) / std::size_t(every);
 }
 
 TrainReport train_surrogate(const TrainSpec& spec, const std::function<void(const std::string&)>& progress) {

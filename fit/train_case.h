@@ -54,6 +54,13 @@ const KeyTable& train_key_table();
 /// (training_set.h). InputError naming the file for a missing column or an uneven time step.
 TrainingRun load_hifi_run(const std::filesystem::path& run_dir, const TrainSpec& spec);
 
+/// A hifi run's timeseries/motion.csv and forces.csv (their whole rows, the fewer of the two)
+/// low-passed (zero phase, at `cutoff_fraction` of the new Nyquist frequency) and kept every
+/// `every`-th row into `out_dir`, with its case.resolved.toml: a small run directory that
+/// training files read as they read the run. Returns the rows written.
+std::size_t thin_run(const std::filesystem::path& run_dir, const std::filesystem::path& out_dir, int every,
+                     double cutoff_fraction = 0.8);
+
 struct TrainReport {
   rom::SurrogateModel model;
   Json summary;  ///< per output: the chosen orders, fit %, σ ratio, solver summary; timings

@@ -14,6 +14,7 @@
 #include "core/csv.h"
 #include "core/error.h"
 #include "fit/excitation.h"
+#include "fit/train_case.h"
 
 namespace panto::app {
 namespace {
@@ -53,6 +54,15 @@ TEST(RomCommands, TrainInfoAndCheckOnASmallForcedRun) {
   EXPECT_NE(info.find("fnv1a64:"), std::string::npos) << info;
   const Json c = rom_check(model, tmp("train.toml"), run);
   EXPECT_NEAR(c["outputs"]["upper_lift"]["fit_percent"].get<double>(), s["upper_lift"]["fit_percent"].get<double>(), 1e-6);
+
+  // a thinned copy of the run (every 2nd row, the sample time's step) trains the same model
+  fs::remove_all(tmp("thin"));
+  EXPECT_EQ(fit::thin_run(run, tmp("thin"), 2), 310u);  // 620 steps of 0.05 s
+  std::string thin = train;
+  thin.replace(thin.find(run.string()), run.string().size(), tmp("thin").string());
+  std::ofstream(tmp("thin.toml")) << thin;
+  const Json st = rom_train(tmp("thin.toml"), tmp("thin_model"), true);
+  EXPECT_NEAR(st["upper_lift"]["fit_percent"].get<double>(), s["upper_lift"]["fit_percent"].get<double>(), 2.0);
 
   // a column the runs do not have is refused before anything is written
   std::string bad = train;
