@@ -118,7 +118,7 @@ std::string file_hash(const fs::path& p) {
 
 }  // namespace
 
-TrainSpec TrainSpec::from_file(const fs::path& file) {
+TrainSpec TrainSpec::from_file(const fs::path& file, bool check_runs) {
   Config config = Config::from_file(file, train_key_table());
   ConfigSection root = config.root();
   TrainSpec s;
@@ -144,6 +144,7 @@ TrainSpec TrainSpec::from_file(const fs::path& file) {
   s.loss = m.string("loss");
   s.noise_order = int(m.integer("noise_order"));
   config.check_all_keys_used();
+  if (!check_runs) return s;
   for (const auto& dir : s.runs) load_hifi_run(dir, s);  // every column is there: fail now
   for (const auto& dir : s.validation_runs) load_hifi_run(dir, s);
   return s;

@@ -42,8 +42,9 @@ struct TrainSpec {
   std::string loss = "huber";
   int noise_order = 20;
 
-  /// Reads and checks a training file (every run directory must hold the columns named).
-  static TrainSpec from_file(const std::filesystem::path& file);
+  /// Reads and checks a training file; with `check_runs`, every run directory must hold the
+  /// columns named (without: its keys alone, e.g. before the runs exist).
+  static TrainSpec from_file(const std::filesystem::path& file, bool check_runs = true);
 };
 
 /// The keys of training files.

@@ -4,12 +4,14 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <string>
 #include <vector>
 
 #include "core/csv.h"
 #include "core/error.h"
+#include "fit/train_case.h"
 
 namespace panto::app {
 namespace {
@@ -132,6 +134,13 @@ TEST(RunCase, EveryStudyAndTestCaseFileValidatesAgainstTheKeyTable) {
       const std::string name = e.path().filename().string();
       const auto it = overrides.find(name);
       try {
+        std::ifstream in(e.path());
+        const std::string text((std::istreambuf_iterator<char>(in)), {});
+        if (text.find("\n[train]") != std::string::npos || text.rfind("[train]", 0) == 0) {
+          fit::TrainSpec::from_file(e.path(), /*check_runs=*/false);  // a training file: its own keys
+          ++validated;
+          continue;
+        }
         validate_case_file(e.path(), it == overrides.end() ? std::vector<std::string>{} : it->second);
         EXPECT_NE(name, "bad_negative_mass.toml") << "validates, but its mass is negative";
         ++validated;
