@@ -1,6 +1,8 @@
 # panto::fit — identification of the surrogate: training sets, the linear least-squares ARX
-# start, the Ceres output-error refinement, order selection and validation metrics.
+# start, the Ceres output-error refinement, order selection, validation metrics, and the import of
+# force histories computed by other CFD codes.
 find_package(Ceres 2.1 REQUIRED)
-add_library(panto_fit training_set.cpp arx_ls.cpp arx_oe.cpp order_selection.cpp validation.cpp surrogate_fit.cpp)
+add_library(panto_fit training_set.cpp arx_ls.cpp arx_oe.cpp order_selection.cpp validation.cpp surrogate_fit.cpp
+            force_import.cpp)
 add_library(panto::fit ALIAS panto_fit)
 target_link_libraries(panto_fit PUBLIC panto::rom panto::core Eigen3::Eigen PRIVATE Ceres::ceres)
