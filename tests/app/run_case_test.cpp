@@ -131,6 +131,7 @@ TEST(RunCase, EveryStudyAndTestCaseFileValidatesAgainstTheKeyTable) {
   for (const char* dir : {"studies", "tests/data"})
     for (const auto& e : fs::recursive_directory_iterator(fs::path(PANTO_SOURCE_DIR) / dir)) {
       if (e.path().extension() != ".toml") continue;
+      if (e.path().filename() == "case.resolved.toml") continue;  // a run's record (committed run data), not a case
       const std::string name = e.path().filename().string();
       const auto it = overrides.find(name);
       try {
