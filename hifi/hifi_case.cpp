@@ -161,9 +161,12 @@ PrescribedComponentMotion read_prescribed(ConfigSection m, const Config& config,
   } else {
     pc.table = read_motion_table(m, config, body);
     pc.table.time_step_s = dt_s;
-    if (end_time_s > pc.table.time_s.back() + 1e-9 * std::max(1.0, end_time_s))
-      solver.fail("end_time_s", "expected at most " + format_value(pc.table.time_s.back()) + " s, where the table of " +
-                                    m.key_path("file") + " ends");
+    // the run's last step is a whole number of steps, which may lie past end_time_s
+    const double last_s = double(std::lround(end_time_s / dt_s)) * dt_s;
+    if (last_s > pc.table.time_s.back() + 1e-9 * std::max(1.0, end_time_s))
+      solver.fail("end_time_s", "expected a last step (" + format_value(last_s) + " s) at most at " +
+                                    format_value(pc.table.time_s.back()) + " s, where the table of " + m.key_path("file") +
+                                    " ends");
   }
   return pc;
 }

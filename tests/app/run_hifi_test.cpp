@@ -264,7 +264,10 @@ TEST(RunHifi, EachBodyOnItsOwnMotionTable) {
       {"motion.component[1].body=\"upper\"", "motion.component[1].body = \"upper\": another [[motion.component]] moves"},
       {"motion.component[0].body=\"middle\"", "motion.component[0].body = \"middle\": expected the name of a"},
       {"motion.component[0].type=\"spring\"", "motion.component[0].type = \"spring\": expected one of"},
-      {"solver.end_time_s=2.0", "solver.end_time_s = 2.0: expected at most 1 s, where the table of motion.component[0].file"},
+      {"solver.end_time_s=2.0", "solver.end_time_s = 2.0: expected a last step (2 s) at most at 1 s, where the table of "
+                                "motion.component[0].file"},
+      // 0.99 s is 16.5 steps of 0.06 s: the run's last step, the 17th, is at 1.02 s, past the tables
+      {"solver.time_step_s=0.06", "solver.end_time_s = 1.0: expected a last step (1.02 s) at most at 1 s"},
   };
   for (const auto& [override, message] : bad) {
     try {
