@@ -30,6 +30,127 @@ double rms_about_mean(const std::vector<double>& v) {
   return v.empty() ? 0 : std::sqrt(s / double(v.size()));
 }
 
+/// forces.<wall>.* and forces_total.* after spin-up from the forces series; returns the
+/// Strouhal number of the total lift's dominant frequency.
+double force_statistics(const HifiCase& c, const TimeSeries& forces, const std::vector<std::string>& walls,
+                        double qdyn, Json& j) {
+  const double fs_Hz = 1.0 / c.flow.dt_s, t0 = c.spin_up_s;
+  const std::vector<double> t_hist = forces.column_from("time_s", t0), cd = forces.column_from("Cd", t0),
+                            cl = forces.column_from("Cl", t0), fx = forces.column_from("Fx_N_per_m", t0),
+                            fy = forces.column_from("Fy_N_per_m", t0);
+  const double f_shed = t_hist.size() > 16
+                            ? dominant_frequency_Hz(cl, fs_Hz, 2.0 / (t_hist.back() - t_hist.front() + c.flow.dt_s), 0.5 * fs_Hz)
+                            : 0.0;
+  const double strouhal = f_shed * c.reference_length_m / c.speed_mps;
+  // per wall patch: drag and lift statistics; the shedding frequency is the total's
+  j["forces"] = Json::object();
+  for (const auto& w : walls) {
+    const std::vector<double> wx = forces.column_from(walls.size() > 1 ? "Fx_" + w + "_N_per_m" : "Fx_N_per_m", t0);
+    const std::vector<double> wy = forces.column_from(walls.size() > 1 ? "Fy_" + w + "_N_per_m" : "Fy_N_per_m", t0);
+    std::vector<double> cl_w(wy.size());
+    for (std::size_t k = 0; k < cl_w.size(); ++k) cl_w[k] = wy[k] / qdyn;
+    j["forces"][w] = {{"mean_N", mean(wx)},          {"std_N", std_dev(wx)},
+                      {"lift_mean_N", mean(wy)},     {"lift_std_N", std_dev(wy)},
+                      {"cd_mean", mean(wx) / qdyn},  {"cl_mean", mean(cl_w)},
+                      {"cl_rms", rms_about_mean(cl_w)}, {"strouhal", strouhal},
+                      {"shedding_frequency_Hz", f_shed}, {"samples", cl_w.size()}};
+  }
+  j["forces_total"] = {{"mean_N", mean(fx)},         {"std_N", std_dev(fx)},
+                       {"lift_mean_N", mean(fy)},    {"lift_std_N", std_dev(fy)},
+                       {"cd_mean", mean(cd)},        {"cl_mean", mean(cl)},
+                       {"cl_rms", rms_about_mean(cl)}, {"strouhal", strouhal},
+                       {"shedding_frequency_Hz", f_shed}, {"samples", cd.size()}};
+  return strouhal;
+}
+
+/// summary.json's grid, flow and overset blocks.
+void describe_run(const HifiCase& c, const FlowSystem& system, const std::string& motion_kind, Json& j) {
+  const Mesh& mesh = system.mesh();
+  const BlockQuality& q = system.grid().quality;
+  j["grid"] = {{"type", to_string(c.grid_type)}, {"blocks", system.grid().blocks.size()}, {"cells", mesh.n_cells},
+               {"max_growth_ratio", q.max_growth_ratio}, {"max_skew_deg", q.max_skew_deg},
+               {"max_aspect_ratio", q.max_aspect_ratio}};
+  if (c.grid_type == GridType::kOverset) {
+    j["grid"]["components"] = Json::array();
+    for (const auto& b : c.bodies)
+      j["grid"]["components"].push_back({{"name", b.name}, {"body", to_string(b.shape)}, {"cells", b.cells_around * b.cells_radial},
+                                         {"first_cell_height_m", b.first_cell_height_m}, {"priority", b.priority}});
+  }
+  if (c.grid_type == GridType::kOGrid) {
+    j["grid"]["cells_around"] = c.bodies.front().cells_around;
+    j["grid"]["cells_radial"] = c.bodies.front().cells_radial;
+    j["grid"]["first_cell_height_m"] = c.bodies.front().first_cell_height_m;
+  }
+  j["flow"] = {{"reynolds_number", c.reynolds_number()}, {"speed_mps", c.speed_mps}, {"viscosity_m2ps", c.nu_m2ps},
+               {"turbulence", c.sst ? "sst" : "laminar"}};
+  if (const OversetAssembly* a = system.assembly())
+    j["overset"] = {{"field_cells", a->stats.n_field},
+                    {"fringe_cells", a->stats.n_fringe},
+                    {"hole_cells", a->stats.n_hole},
+                    {"assemblies", system.assemblies()},
+                    {"pressure_hierarchy_setups", system.flow().overset_hierarchy_setups()},
+                    {"assembly_ms_per_step", 1e3 * system.assembly_s() / std::max(1L, system.assemblies())},
+                    {"motion", motion_kind}};
+}
+
+/// The run's own time series: forces.csv, motion.csv (when a body moves), overset.csv.
+struct RunSeries {
+  TimeSeries* forces = nullptr;
+  TimeSeries* motion = nullptr;   ///< nullptr: nothing moves
+  TimeSeries* overset = nullptr;  ///< nullptr: a single grid
+};
+
+RunSeries open_run_series(const HifiCase& c, const FlowSystem& system, const std::vector<std::string>& moving,
+                          double qdyn, Recorder& rec) {
+  const std::vector<std::string>& walls = system.grid().walls;
+  RunSeries out;
+  // several walls: each one's force after the totals
+  std::vector<std::string> force_columns = {"time_s", "Fx_N_per_m", "Fy_N_per_m", "Cd", "Cl", "max_courant",
+                                            "continuity_error_m2ps", "pressure_iterations"};
+  if (walls.size() > 1)
+    for (const auto& w : walls) {
+      force_columns.push_back("Fx_" + w + "_N_per_m");
+      force_columns.push_back("Fy_" + w + "_N_per_m");
+    }
+  std::string body_names;
+  for (const auto& b : c.bodies) body_names += (body_names.empty() ? "" : ", ") + b.name + " (" + to_string(b.shape) + ")";
+  out.forces = &rec.open("forces", force_columns,
+                                {{"body", c.bodies.size() == 1 ? to_string(c.bodies.front().shape) : body_names},
+                                 {"reference_length_m", format_value(c.reference_length_m)},
+                                 {"dynamic_pressure_times_length_N_per_m", format_value(qdyn)}});
+  // motion.csv: per moving component (names suffixed when there are several), then the coupling
+  if (!moving.empty()) {
+    std::vector<std::string> cols{"time_s"};
+    std::string list;
+    for (const auto& name : moving) {
+      list += (list.empty() ? "" : ", ") + name;
+      for (const char* q : {"x_m", "y_m", "u_mps", "v_mps", "Fx_N_per_m", "Fy_N_per_m"}) {
+        std::string col = q;
+        if (moving.size() > 1) col.insert(col.find('_'), "_" + name);
+        cols.push_back(col);
+      }
+    }
+    cols.push_back("coupling_iterations");
+    cols.push_back("interface_residual_m");
+    out.motion = &rec.open("motion", cols, {{"component", list}});
+  }
+  // per step: the cells that changed type and the fringe mass defect of each component grid
+  if (const OversetAssembler* as = system.assembler()) {
+    std::vector<std::string> cols{"time_s", "cells_changed_type"};
+    for (const auto& comp : as->components())
+      for (const char* q : {"mass_defect_", "fringe_flux_"}) cols.push_back(q + comp.name + "_m2ps");
+    for (const auto& comp : as->components()) cols.push_back("fringe_pressure_offset_" + comp.name + "_m2ps2");
+    out.overset = &rec.open(
+        "overset", cols,
+        {{"mass_defect", "net flux out of a component's field cells into its receptors and holes after the last "
+                         "corrector, m^2/s per unit span"},
+         {"fringe_flux", "sum of |flux| over those faces, m^2/s per unit span"},
+         {"fringe_pressure_offset", "the kinematic pressure offset of the component's receptors that removed "
+                                    "its defect, m^2/s^2 (0: not corrected)"}});
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string FlowRunSummary::brief() const {
@@ -85,53 +206,10 @@ FlowRunSummary run_flow(const HifiCase& c, const fs::path& dir, const FlowRunOpt
   Recorder rec(dir, step0, system.flow().time_s(), c.flow.dt_s);
   rec.load(restart.record("recorder"));
   const double qdyn = 0.5 * c.density_kg_per_m3 * c.speed_mps * c.speed_mps * c.reference_length_m;
-  // several walls: each one's force after the totals
-  std::vector<std::string> force_columns = {"time_s", "Fx_N_per_m", "Fy_N_per_m", "Cd", "Cl", "max_courant",
-                                            "continuity_error_m2ps", "pressure_iterations"};
-  if (walls.size() > 1)
-    for (const auto& w : walls) {
-      force_columns.push_back("Fx_" + w + "_N_per_m");
-      force_columns.push_back("Fy_" + w + "_N_per_m");
-    }
-  std::string body_names;
-  for (const auto& b : c.bodies) body_names += (body_names.empty() ? "" : ", ") + b.name + " (" + to_string(b.shape) + ")";
-  TimeSeries& forces = rec.open("forces", force_columns,
-                                {{"body", c.bodies.size() == 1 ? to_string(c.bodies.front().shape) : body_names},
-                                 {"reference_length_m", format_value(c.reference_length_m)},
-                                 {"dynamic_pressure_times_length_N_per_m", format_value(qdyn)}});
-  // motion.csv: per moving component (names suffixed when there are several), then the coupling
-  const std::vector<std::string>& moving = driver->moving();
-  TimeSeries* motion = nullptr;
-  if (!moving.empty()) {
-    std::vector<std::string> cols{"time_s"};
-    std::string list;
-    for (const auto& name : moving) {
-      list += (list.empty() ? "" : ", ") + name;
-      for (const char* q : {"x_m", "y_m", "u_mps", "v_mps", "Fx_N_per_m", "Fy_N_per_m"}) {
-        std::string col = q;
-        if (moving.size() > 1) col.insert(col.find('_'), "_" + name);
-        cols.push_back(col);
-      }
-    }
-    cols.push_back("coupling_iterations");
-    cols.push_back("interface_residual_m");
-    motion = &rec.open("motion", cols, {{"component", list}});
-  }
-  // per step: the cells that changed type and the fringe mass defect of each component grid
-  TimeSeries* overset = nullptr;
-  if (const OversetAssembler* as = system.assembler()) {
-    std::vector<std::string> cols{"time_s", "cells_changed_type"};
-    for (const auto& comp : as->components())
-      for (const char* q : {"mass_defect_", "fringe_flux_"}) cols.push_back(q + comp.name + "_m2ps");
-    for (const auto& comp : as->components()) cols.push_back("fringe_pressure_offset_" + comp.name + "_m2ps2");
-    overset = &rec.open(
-        "overset", cols,
-        {{"mass_defect", "net flux out of a component's field cells into its receptors and holes after the last "
-                         "corrector, m^2/s per unit span"},
-         {"fringe_flux", "sum of |flux| over those faces, m^2/s per unit span"},
-         {"fringe_pressure_offset", "the kinematic pressure offset of the component's receptors that removed "
-                                    "its defect, m^2/s^2 (0: not corrected)"}});
-  }
+  const RunSeries series = open_run_series(c, system, driver->moving(), qdyn, rec);
+  TimeSeries& forces = *series.forces;
+  TimeSeries* motion = series.motion;
+  TimeSeries* overset = series.overset;
   driver->open_series(rec, log);
 
   auto checkpoint = [&](long at_step) {
@@ -233,31 +311,7 @@ FlowRunSummary run_flow(const HifiCase& c, const fs::path& dir, const FlowRunOpt
                  {"cells", mesh.n_cells},
                  {"us_per_cell_step", 1e6 * solve_s / std::max(1.0, double(out.steps) * mesh.n_cells)},
                  {"pressure_iterations_per_step", double(pressure_iterations) / std::max(1L, out.steps)}};
-  const BlockQuality& q = system.grid().quality;
-  j["grid"] = {{"type", to_string(c.grid_type)}, {"blocks", system.grid().blocks.size()}, {"cells", mesh.n_cells},
-               {"max_growth_ratio", q.max_growth_ratio}, {"max_skew_deg", q.max_skew_deg},
-               {"max_aspect_ratio", q.max_aspect_ratio}};
-  if (c.grid_type == GridType::kOverset) {
-    j["grid"]["components"] = Json::array();
-    for (const auto& b : c.bodies)
-      j["grid"]["components"].push_back({{"name", b.name}, {"body", to_string(b.shape)}, {"cells", b.cells_around * b.cells_radial},
-                                         {"first_cell_height_m", b.first_cell_height_m}, {"priority", b.priority}});
-  }
-  if (c.grid_type == GridType::kOGrid) {
-    j["grid"]["cells_around"] = c.bodies.front().cells_around;
-    j["grid"]["cells_radial"] = c.bodies.front().cells_radial;
-    j["grid"]["first_cell_height_m"] = c.bodies.front().first_cell_height_m;
-  }
-  j["flow"] = {{"reynolds_number", c.reynolds_number()}, {"speed_mps", c.speed_mps}, {"viscosity_m2ps", c.nu_m2ps},
-               {"turbulence", c.sst ? "sst" : "laminar"}};
-  if (const OversetAssembly* a = system.assembly())
-    j["overset"] = {{"field_cells", a->stats.n_field},
-                    {"fringe_cells", a->stats.n_fringe},
-                    {"hole_cells", a->stats.n_hole},
-                    {"assemblies", system.assemblies()},
-                    {"pressure_hierarchy_setups", system.flow().overset_hierarchy_setups()},
-                    {"assembly_ms_per_step", 1e3 * system.assembly_s() / std::max(1L, system.assemblies())},
-                    {"motion", driver->kind()}};
+  describe_run(c, system, driver->kind(), j);
   driver->summarise(system, rec, j);
   if (failure.empty() && step < total && interrupt_requested()) {
     rec.flush();
@@ -284,36 +338,12 @@ FlowRunSummary run_flow(const HifiCase& c, const fs::path& dir, const FlowRunOpt
   checkpoint(step);
 
   // ---- statistics after spin-up
-  const double fs_Hz = 1.0 / c.flow.dt_s, t0 = c.spin_up_s;
-  const std::vector<double> t_hist = forces.column_from("time_s", t0), cd = forces.column_from("Cd", t0),
-                            cl = forces.column_from("Cl", t0), fx = forces.column_from("Fx_N_per_m", t0),
-                            fy = forces.column_from("Fy_N_per_m", t0);
-  const double f_shed = t_hist.size() > 16
-                            ? dominant_frequency_Hz(cl, fs_Hz, 2.0 / (t_hist.back() - t_hist.front() + c.flow.dt_s), 0.5 * fs_Hz)
-                            : 0.0;
-  const double strouhal = f_shed * c.reference_length_m / c.speed_mps;
-  // per wall patch: drag and lift statistics; the shedding frequency is the total's
-  j["forces"] = Json::object();
-  for (const auto& w : walls) {
-    const std::vector<double> wx = forces.column_from(walls.size() > 1 ? "Fx_" + w + "_N_per_m" : "Fx_N_per_m", t0);
-    const std::vector<double> wy = forces.column_from(walls.size() > 1 ? "Fy_" + w + "_N_per_m" : "Fy_N_per_m", t0);
-    std::vector<double> cl_w(wy.size());
-    for (std::size_t k = 0; k < cl_w.size(); ++k) cl_w[k] = wy[k] / qdyn;
-    j["forces"][w] = {{"mean_N", mean(wx)},          {"std_N", std_dev(wx)},
-                      {"lift_mean_N", mean(wy)},     {"lift_std_N", std_dev(wy)},
-                      {"cd_mean", mean(wx) / qdyn},  {"cl_mean", mean(cl_w)},
-                      {"cl_rms", rms_about_mean(cl_w)}, {"strouhal", strouhal},
-                      {"shedding_frequency_Hz", f_shed}, {"samples", cl_w.size()}};
-  }
-  j["forces_total"] = {{"mean_N", mean(fx)},         {"std_N", std_dev(fx)},
-                       {"lift_mean_N", mean(fy)},    {"lift_std_N", std_dev(fy)},
-                       {"cd_mean", mean(cd)},        {"cl_mean", mean(cl)},
-                       {"cl_rms", rms_about_mean(cl)}, {"strouhal", strouhal},
-                       {"shedding_frequency_Hz", f_shed}, {"samples", cd.size()}};
+  const double strouhal = force_statistics(c, forces, walls, qdyn, j);
   j["status"] = "ok";
   if (!walls.empty()) rec.write_surface_pressure(system, walls.front(), c.spin_up_s);
   std::snprintf(line, sizeof line, "forces after %.3g s: Cd %.4f, Cl mean %.4f, Cl rms %.4f, St %.4f; %.3g us per cell-step",
-                c.spin_up_s, mean(cd), mean(cl), rms_about_mean(cl), strouhal, j["timing"]["us_per_cell_step"].get<double>());
+                c.spin_up_s, j["forces_total"]["cd_mean"].get<double>(), j["forces_total"]["cl_mean"].get<double>(),
+                j["forces_total"]["cl_rms"].get<double>(), strouhal, j["timing"]["us_per_cell_step"].get<double>());
   log.info(line);
   return out;
 }
