@@ -16,12 +16,7 @@ namespace {
 
 using Vec = Eigen::Vector2d;
 
-Eigen::Isometry2d pose(double x_m, double y_m, double angle_rad) {
-  Eigen::Isometry2d X = Eigen::Isometry2d::Identity();
-  X.translate(Vec(x_m, y_m));
-  X.rotate(angle_rad);
-  return X;
-}
+using testing::pose;
 
 const std::vector<OversetComponent> kTwoComponents = {{"background", 0}, {"body", 1}};
 

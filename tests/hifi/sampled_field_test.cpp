@@ -20,12 +20,7 @@ namespace {
 namespace fs = std::filesystem;
 using Vec = Eigen::Vector2d;
 
-Eigen::Isometry2d pose(double x_m, double y_m, double angle_rad) {
-  Eigen::Isometry2d X = Eigen::Isometry2d::Identity();
-  X.translate(Vec(x_m, y_m));
-  X.rotate(angle_rad);
-  return X;
-}
+using testing::pose;
 
 fs::path scratch(const std::string& name) {
   const fs::path dir = fs::temp_directory_path() / ("panto_sampled_field_" + name);

@@ -16,6 +16,14 @@
 
 namespace panto::hifi::testing {
 
+/// The rigid pose X_WG: a translation by (x, y) after a rotation by `angle_rad`.
+inline Eigen::Isometry2d pose(double x_m, double y_m, double angle_rad) {
+  Eigen::Isometry2d X = Eigen::Isometry2d::Identity();
+  X.translate(Eigen::Vector2d(x_m, y_m));
+  X.rotate(angle_rad);
+  return X;
+}
+
 /// Uniform Cartesian block [x0, x1] × [y0, y1] with ni × nj cells; patch names per side.
 inline StructuredBlock uniform_block(double x0, double x1, double y0, double y1, int ni, int nj,
                                      std::array<std::string, 4> patches, const std::string& name = "box") {
