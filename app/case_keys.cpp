@@ -51,6 +51,12 @@ const std::vector<KeySpec>& case_keys() {
           .doc("model = \"surrogate\": seed of the residual noise streams (the same seed gives the same run bit for bit)")
           .source("convention")
           .kinds(kAllCases),
+      K::number("aero.density_kg_per_m3", "kg/m^3")
+          .def(1.225)
+          .in(Range::positive())
+          .doc("model = \"surrogate\": the air density that turns a dimensionless model's coefficients into N/m (with the run's speed)")
+          .source("ISA sea level, 15 °C")
+          .kinds(kAllCases),
       K::boolean("aero.noise")
           .def(true)
           .doc("model = \"surrogate\": add the model's stochastic residual (false: its deterministic part only)")

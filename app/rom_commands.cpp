@@ -7,6 +7,7 @@
 
 #include "core/config.h"
 #include "core/error.h"
+#include "fit/surrogate_check.h"
 #include "fit/train_case.h"
 #include "fit/validation.h"
 #include "rom/surrogate_model.h"
@@ -29,7 +30,11 @@ std::string rom_info(const fs::path& model_dir) {
   const rom::SurrogateModel m = rom::read_surrogate(model_dir);
   std::ostringstream s;
   s << "surrogate " << model_dir.string() << ": " << m.description << "\n";
-  s << "  sample time " << format_value(m.sample_time_s) << " s\n  inputs:";
+  if (m.form == rom::SurrogateForm::kDimensionless)
+    s << "  dimensionless: sample time " << format_value(m.reduced_sample_time) << " D/U, D = " << format_value(m.reference_length_m)
+      << " m; inputs over D (m) or U (m/s), outputs over q D\n  inputs:";
+  else
+    s << "  sample time " << format_value(m.sample_time_s) << " s\n  inputs:";
   for (const auto& in : m.inputs) s << " " << in.name << " (" << in.unit << ")";
   s << "\n";
   for (const auto& o : m.outputs) {
@@ -52,36 +57,22 @@ std::string rom_info(const fs::path& model_dir) {
 
 Json rom_check(const fs::path& model_dir, const fs::path& train_file, const fs::path& run_dir) {
   const rom::SurrogateModel m = rom::read_surrogate(model_dir);
-  const fit::TrainSpec spec = fit::TrainSpec::from_file(train_file);
-  if (std::abs(spec.sample_time_s - m.sample_time_s) > 1e-12 * m.sample_time_s)
-    throw InputError("train.sample_time_s", format_value(spec.sample_time_s),
-                     "the model's sample time, " + format_value(m.sample_time_s) + " s");
-  std::vector<fit::Channel> in, out;
-  for (const auto& c : spec.inputs) in.push_back({c.name, c.unit});
-  for (const auto& c : spec.outputs) out.push_back({c.name, c.unit});
-  fit::TrainingSet set(spec.sample_time_s, in, out);
-  set.add_run(fit::load_hifi_run(run_dir, spec));
-  fit::ChannelScaling sc;
-  const Eigen::Index ni = Eigen::Index(m.inputs.size()), no = Eigen::Index(m.outputs.size());
-  sc.input_offset.resize(ni);
-  sc.input_scale.resize(ni);
-  sc.output_mean.resize(no);
-  sc.output_scale.resize(no);
-  for (Eigen::Index j = 0; j < ni; ++j) {
-    sc.input_offset(j) = m.inputs[std::size_t(j)].offset;
-    sc.input_scale(j) = m.inputs[std::size_t(j)].scale;
-  }
-  for (Eigen::Index o = 0; o < no; ++o) {
-    sc.output_mean(o) = m.outputs[std::size_t(o)].mean;
-    sc.output_scale(o) = m.outputs[std::size_t(o)].scale;
-  }
-  const fit::TrainingSet ns = set.normalised(sc);
+  const fit::TrainSpec spec = fit::TrainSpec::from_file(train_file, /*check_runs=*/false);
+  if ((m.form == rom::SurrogateForm::kDimensionless) != spec.dimensionless)
+    throw InputError("train.form", spec.dimensionless ? "\"dimensionless\"" : "\"physical\"", "the model's form");
+  const fit::HifiRun h = fit::load_hifi_run(run_dir, spec);
+  const rom::SurrogateModel at = rom::at_speed(m, h.flow.speed_mps, h.flow.density_kg_per_m3);
+  if (std::abs(h.sample_time_s - at.sample_time_s) > 1e-9 * at.sample_time_s)
+    throw InputError(spec.dimensionless ? "train.reduced_sample_time" : "train.sample_time_s", format_value(h.sample_time_s) + " s at this run",
+                     "the model's sample time, " + format_value(at.sample_time_s) + " s");
+  fit::CheckSettings cs;
+  cs.period_s = spec.period_s;
+  cs.band_Hz = spec.band_Hz;
+  for (std::size_t i = 1; i < spec.check_bands_Hz.size(); ++i) cs.bands.push_back({spec.check_bands_Hz[i - 1], spec.check_bands_Hz[i]});
   Json j = {{"run", run_dir.string()}, {"model", model_dir.string()}};
-  for (Eigen::Index o = 0; o < no; ++o) {
-    const rom::OutputModel& om = m.outputs[std::size_t(o)];
-    const rom::ValidationRecord v = fit::validate(ns, int(o), om.model, om.noise, fit::ValidationSettings{}, &sc);
-    j["outputs"][om.name] = {{"fit_percent", v.fit_percent}, {"sigma_ratio", v.sigma_ratio}};
-  }
+  if (spec.dimensionless) j["speed_mps"] = h.flow.speed_mps;
+  for (std::size_t o = 0; o < at.outputs.size(); ++o)
+    j["outputs"][at.outputs[o].name] = fit::check_json(fit::check_output(h.physical, at, int(o), cs));
   return j;
 }
 

@@ -35,7 +35,9 @@ int mass_of(ConfigSection s, const std::string& key, const pcs::PcsCase& c) {
 
 std::shared_ptr<const pcs::ExternalAeroFactory> read_surrogate_load(ConfigSection aero, const Config& config,
                                                                     const pcs::PcsCase& c) {
-  rom::SurrogateModel model = rom::read_surrogate(config.resolve_path(aero.string("surrogate")));
+  // a dimensionless model becomes the physical one of this run's speed
+  rom::SurrogateModel model = rom::at_speed(rom::read_surrogate(config.resolve_path(aero.string("surrogate"))),
+                                            c.speed_mps(), aero.number("density_kg_per_m3"), "aero.surrogate");
   rom::SurrogateAeroSettings s;
   s.seed = std::uint64_t(aero.integer("seed"));
   s.noise = aero.boolean("noise");

@@ -1,5 +1,6 @@
 #include "fit/train_case.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -14,7 +15,11 @@
 #include "fit/arx_oe.h"
 #include "fit/order_selection.h"
 #include "fit/surrogate_fit.h"
+#include "fit/periodic.h"
+#include "fit/surrogate_check.h"
 #include "fit/validation.h"
+
+#include <toml++/toml.h>
 
 namespace panto::fit {
 namespace fs = std::filesystem;
@@ -26,16 +31,43 @@ const KeyTable& train_key_table() {
     const unsigned all = kAllCases;
     t.add({K::table("train").doc("What trains the surrogate: forced-motion hifi runs and their sample time.").kinds(all),
            K::string("train.name").def("surrogate").doc("the model's name (its description)").source("the case").kinds(all),
+           K::choice("train.form", {"physical", "dimensionless"})
+               .def("physical")
+               .doc("the model's channels in their units at one speed, or over the flow's scales (y/D, v/U, F/(qD), "
+                    "time in D/U) so that runs at several speeds train one model")
+               .source("convention")
+               .kinds(all),
            K::number("train.sample_time_s", "s")
                .def(1e-4)
                .in(Range::positive())
-               .doc("the model's sample time Ts, an integer multiple of the runs' flow step (decimated to it)")
+               .doc("form = \"physical\": the model's sample time Ts (the runs are resampled to it)")
                .source("numerical choice: 1e-4 s, the pcs step, resolves the 1 kHz shedding")
+               .kinds(all),
+           K::number("train.reduced_sample_time")
+               .required("with form = \"dimensionless\"")
+               .in(Range::positive())
+               .doc("form = \"dimensionless\": the sample time in units of D/U (Ts U/D); each run is sampled at its own "
+                    "Ts = reduced_sample_time D/U")
+               .source("numerical choice")
+               .kinds(all),
+           K::number("train.period_s", "s")
+               .def(0.0)
+               .in(Range::non_negative())
+               .doc("the period of a periodic excitation (0: none); start_s must then be the start of a period, and "
+                    "the deterministic part is fitted to each run's periodic part")
+               .source("the excitation (fit/excitation.h)")
                .kinds(all),
            K::strings("train.runs").required().doc("hifi run directories that train the model, relative to this file").source("the case").kinds(all),
            K::strings("train.validation_runs")
                .def(std::vector<std::string>{})
                .doc("hifi run directories held back: checked, never fitted")
+               .source("the case")
+               .kinds(all),
+           K::numbers("train.run_starts_s", "s")
+               .optional("start_s for every run")
+               .in(Range::non_negative())
+               .doc("each run's own start, one per entry of runs and then of validation_runs (runs whose motion starts "
+                    "at different times)")
                .source("the case")
                .kinds(all),
            K::number("train.start_s", "s")
@@ -55,7 +87,7 @@ const KeyTable& train_key_table() {
            K::string("output[].column").required().doc("its column of motion.csv or forces.csv").source("the case").kinds(all),
            K::string("output[].minus").optional("nothing subtracted").doc("a column subtracted").source("the case").kinds(all),
            K::table("model").doc("The orders to try and the fit.").kinds(all),
-           K::numbers("model.na").def(std::vector<double>{1, 2, 3, 4}).in(Range::between(1, 50)).doc("the autoregressive orders to try").source("convention").kinds(all),
+           K::numbers("model.na").def(std::vector<double>{1, 2, 3, 4}).in(Range::between(0, 50)).doc("the autoregressive orders to try (0: a finite impulse response)").source("convention").kinds(all),
            K::numbers("model.nb").def(std::vector<double>{1, 2, 3}).in(Range::between(1, 50)).doc("the input taps to try (the same for every input)").source("convention").kinds(all),
            K::numbers("model.delays")
                .derived("0 for every input")
@@ -72,6 +104,18 @@ const KeyTable& train_key_table() {
                .def("huber")
                .doc("the output-error refinement's loss")
                .source("Huber 1964")
+               .kinds(all),
+           K::number("model.band_Hz", "Hz")
+               .def(250.0)
+               .in(Range::positive())
+               .doc("with train.period_s: the periodic part's band (above the excited lines, below the shedding)")
+               .source("numerical choice: the lines reach 110 Hz, the shedding starts near 480 Hz")
+               .kinds(all),
+           K::numbers("model.check_bands_Hz", "Hz")
+               .def(std::vector<double>{})
+               .in(Range::non_negative())
+               .doc("edges of the PSD bands whose energies the check compares (ascending)")
+               .source("convention")
                .kinds(all),
            K::integer("model.noise_order")
                .def(20)
@@ -124,11 +168,24 @@ TrainSpec TrainSpec::from_file(const fs::path& file, bool check_runs) {
   TrainSpec s;
   ConfigSection t = root.section("train");
   s.name = t.string("name");
+  s.dimensionless = t.string("form") == "dimensionless";
   s.sample_time_s = t.number("sample_time_s");
+  if (s.dimensionless) {
+    if (!t.has("reduced_sample_time")) t.fail("reduced_sample_time", "a value with form = \"dimensionless\"");
+    s.reduced_sample_time = t.number("reduced_sample_time");
+  } else if (t.has("reduced_sample_time")) {
+    t.fail("reduced_sample_time", "only with form = \"dimensionless\" (this file's form is \"physical\")");
+  }
+  s.period_s = t.number("period_s");
   for (const auto& r : t.strings("runs")) s.runs.push_back(config.resolve_path(r));
   for (const auto& r : t.strings("validation_runs")) s.validation_runs.push_back(config.resolve_path(r));
   if (s.runs.empty()) t.fail("runs", "at least one run directory");
   s.start_s = t.number("start_s");
+  if (t.has("run_starts_s")) {
+    s.run_starts_s = t.numbers("run_starts_s");
+    if (s.run_starts_s.size() != s.runs.size() + s.validation_runs.size())
+      t.fail("run_starts_s", "one start per run and validation run (" + std::to_string(s.runs.size() + s.validation_runs.size()) + ")");
+  }
   for (ConfigSection in : root.sections("input")) s.inputs.push_back(read_column(in));
   for (ConfigSection out : root.sections("output")) s.outputs.push_back(read_column(out));
   if (s.inputs.empty()) root.fail("input", "at least one [[input]]");
@@ -143,6 +200,10 @@ TrainSpec TrainSpec::from_file(const fs::path& file, bool check_runs) {
     m.fail("criterion", "train.validation_runs to choose the orders on (or \"aic\")");
   s.loss = m.string("loss");
   s.noise_order = int(m.integer("noise_order"));
+  s.band_Hz = m.number("band_Hz");
+  s.check_bands_Hz = m.numbers("check_bands_Hz");
+  for (std::size_t i = 1; i < s.check_bands_Hz.size(); ++i)
+    if (!(s.check_bands_Hz[i] > s.check_bands_Hz[i - 1])) m.fail("check_bands_Hz", "ascending band edges");
   config.check_all_keys_used();
   if (!check_runs) return s;
   for (const auto& dir : s.runs) load_hifi_run(dir, s);  // every column is there: fail now
@@ -150,7 +211,38 @@ TrainSpec TrainSpec::from_file(const fs::path& file, bool check_runs) {
   return s;
 }
 
-TrainingRun load_hifi_run(const fs::path& run_dir, const TrainSpec& spec) {
+FlowScales read_flow_scales(const fs::path& run_dir) {
+  const fs::path file = run_dir / "case.resolved.toml";
+  if (!fs::exists(file))
+    throw InputError("train.runs", "\"" + run_dir.string() + "\"", "a run directory with its case.resolved.toml (form = \"dimensionless\" reads the flow's scales there)");
+  toml::table t;
+  try {
+    t = toml::parse_file(file.string());
+  } catch (const toml::parse_error& e) {
+    throw InputError(file.string() + ": " + std::string(e.description()));
+  }
+  FlowScales f;
+  const auto get = [&](const char* key) {
+    const auto v = t["flow"][key].value<double>();
+    if (!v || !(*v > 0)) throw InputError(file.string() + ": flow." + key, v ? format_value(*v) : "missing", "a value > 0");
+    return *v;
+  };
+  f.speed_mps = get("speed_mps");
+  f.density_kg_per_m3 = get("density_kg_per_m3");
+  f.reference_length_m = get("reference_length_m");
+  return f;
+}
+
+double TrainSpec::start_of(const fs::path& dir) const {
+  if (run_starts_s.empty()) return start_s;
+  for (std::size_t i = 0; i < runs.size(); ++i)
+    if (runs[i] == dir) return run_starts_s[i];
+  for (std::size_t i = 0; i < validation_runs.size(); ++i)
+    if (validation_runs[i] == dir) return run_starts_s[runs.size() + i];
+  return start_s;
+}
+
+HifiRun load_hifi_run(const fs::path& run_dir, const TrainSpec& spec) {
   const fs::path motion_file = run_dir / "timeseries" / "motion.csv", forces_file = run_dir / "timeseries" / "forces.csv";
   for (const fs::path& f : {motion_file, forces_file})
     if (!fs::exists(f)) throw InputError("train.runs", "\"" + run_dir.string() + "\"", "a hifi run directory with " + f.string());
@@ -166,7 +258,8 @@ TrainingRun load_hifi_run(const fs::path& run_dir, const TrainSpec& spec) {
     throw InputError(key, "\"" + name + "\"", "a column of " + motion_file.string() + " or forces.csv");
   };
   std::size_t first = 0;
-  while (first < t.size() && t[first] < spec.start_s - 1e-12) ++first;
+  const double start_s = spec.start_of(run_dir);
+  while (first < t.size() && t[first] < start_s - 1e-12) ++first;
   const Eigen::Index n = Eigen::Index(t.size() - first);
   TrainingRun raw;
   raw.name = run_dir.filename().string();
@@ -183,7 +276,30 @@ TrainingRun load_hifi_run(const fs::path& run_dir, const TrainSpec& spec) {
   };
   fill(raw.u, spec.inputs, "input");
   fill(raw.y, spec.outputs, "output");
-  return decimate(raw, dt, spec.sample_time_s);
+  HifiRun run;
+  if (spec.dimensionless) run.flow = read_flow_scales(run_dir);
+  run.sample_time_s = spec.dimensionless ? spec.reduced_sample_time * run.flow.reference_length_m / run.flow.speed_mps
+                                         : spec.sample_time_s;
+  run.physical = resample(raw, dt, run.sample_time_s);
+  return run;
+}
+
+TrainingRun model_units(const HifiRun& run, const TrainSpec& spec) {
+  if (!spec.dimensionless) return run.physical;
+  TrainingRun r = run.physical;
+  const FlowScales& f = run.flow;
+  for (std::size_t j = 0; j < spec.inputs.size(); ++j) {
+    const std::string& unit = spec.inputs[j].unit;
+    if (unit != "m" && unit != "m/s")
+      throw InputError("input[" + std::to_string(j) + "].unit", "\"" + unit + "\"", "\"m\" or \"m/s\" with form = \"dimensionless\"");
+    r.u.col(Eigen::Index(j)) /= unit == "m" ? f.reference_length_m : f.speed_mps;
+  }
+  for (std::size_t o = 0; o < spec.outputs.size(); ++o) {
+    if (spec.outputs[o].unit != "N/m")
+      throw InputError("output[" + std::to_string(o) + "].unit", "\"" + spec.outputs[o].unit + "\"", "\"N/m\" with form = \"dimensionless\"");
+    r.y.col(Eigen::Index(o)) /= f.dynamic_pressure_times_length();
+  }
+  return r;
 }
 
 std::size_t thin_run(const fs::path& run_dir, const fs::path& out_dir, int every, double cutoff_fraction) {
@@ -220,6 +336,71 @@ std::size_t thin_run(const fs::path& run_dir, const fs::path& out_dir, int every
   return (n + std::size_t(every) - 1) / std::size_t(every);
 }
 
+namespace {
+
+// A run's periodic part (fit/periodic.h): the periodic parts of its inputs and outputs,
+// evaluated over its whole periods and kWarmupPeriods more, so that the output-error fit's
+// warm-up (from measured outputs) finds a record long enough at either speed: the parts are
+// periodic, so the extra periods are the same signal.
+constexpr int kWarmupPeriods = 2;
+
+TrainingRun periodic_run(const TrainingRun& r, double run_sample_time_s, const TrainSpec& spec) {
+  const auto part = [&](const Eigen::VectorXd& x) {
+    return periodic_part(x, run_sample_time_s, spec.period_s, 0, spec.band_Hz, "train.period_s");
+  };
+  const int periods = part(r.y.col(0)).periods + kWarmupPeriods;
+  const Eigen::Index n = Eigen::Index(std::floor(periods * spec.period_s / run_sample_time_s + 1e-9));
+  TrainingRun p{r.name, r.case_hash, Eigen::MatrixXd(n, r.u.cols()), Eigen::MatrixXd(n, r.y.cols())};
+  for (Eigen::Index j = 0; j < r.u.cols(); ++j) p.u.col(j) = part(r.u.col(j)).series(n, run_sample_time_s);
+  for (Eigen::Index o = 0; o < r.y.cols(); ++o) p.y.col(o) = part(r.y.col(o)).series(n, run_sample_time_s);
+  return p;
+}
+
+std::vector<Band> check_bands(const TrainSpec& spec) {
+  std::vector<Band> bands;
+  for (std::size_t i = 1; i < spec.check_bands_Hz.size(); ++i) bands.push_back({spec.check_bands_Hz[i - 1], spec.check_bands_Hz[i]});
+  return bands;
+}
+
+// Each training speed's own output mean and noise σ (runs at one speed pooled), for a
+// dimensionless model (rom::SpeedPoint), from the normalised whole records. The noise σ is
+// what the deterministic part leaves of the output's variance, σ_e² = σ_y² − σ_ŷ² (ŷ its free
+// run): so the model's σ is the measured one at each training speed. (The residual's own
+// variance would add 2 σ_ŷ² − 2 cov(ŷ, y) to it: the part of ŷ that the fit took from the
+// noise counts twice.)
+std::vector<rom::SpeedPoint> speed_points(const TrainingSet& set, const std::vector<FlowScales>& flows, int output,
+                                          const rom::ArxModel& model, const ChannelScaling& scaling) {
+  std::vector<rom::SpeedPoint> points;
+  const int n0 = model.orders().first_free_sample();
+  std::vector<std::size_t> order(flows.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return flows[a].speed_mps < flows[b].speed_mps; });
+  for (std::size_t i = 0; i < order.size();) {
+    const double U = flows[order[i]].speed_mps;
+    std::vector<double> y_all, det_all;
+    for (; i < order.size() && std::abs(flows[order[i]].speed_mps - U) <= 1e-6 * U; ++i) {
+      const TrainingRun& run = set.runs()[order[i]];
+      const Eigen::VectorXd y = run.y.col(output), det = model.simulate(run.u, y);
+      y_all.insert(y_all.end(), y.data() + n0, y.data() + y.size());
+      det_all.insert(det_all.end(), det.data() + n0, det.data() + det.size());
+    }
+    const auto moments = [](const std::vector<double>& x, double& mean, double& var) {
+      mean = var = 0;
+      for (double v : x) mean += v;
+      mean /= double(x.size());
+      for (double v : x) var += (v - mean) * (v - mean);
+      var /= double(x.size());
+    };
+    double my, vy, md, vd;
+    moments(y_all, my, vy);
+    moments(det_all, md, vd);
+    points.push_back({U, scaling.output_mean(output) + scaling.output_scale(output) * my, std::sqrt(std::max(0.0, vy - vd))});
+  }
+  return points;
+}
+
+}  // namespace
+
 TrainReport train_surrogate(const TrainSpec& spec, const std::function<void(const std::string&)>& progress) {
   const auto t0 = std::chrono::steady_clock::now();
   auto say = [&](const std::string& line) {
@@ -228,14 +409,32 @@ TrainReport train_surrogate(const TrainSpec& spec, const std::function<void(cons
   std::vector<Channel> in, out;
   for (const auto& c : spec.inputs) in.push_back({c.name, c.unit});
   for (const auto& c : spec.outputs) out.push_back({c.name, c.unit});
-  TrainingSet train(spec.sample_time_s, in, out), valid(spec.sample_time_s, in, out);
-  for (const auto& d : spec.runs) train.add_run(load_hifi_run(d, spec));
-  for (const auto& d : spec.validation_runs) valid.add_run(load_hifi_run(d, spec));
-  say("rom train: " + std::to_string(train.runs().size()) + " runs, " + std::to_string(train.samples()) +
-      " samples at Ts = " + format_value(spec.sample_time_s) + " s");
+  const double Ts = spec.dimensionless ? spec.reduced_sample_time : spec.sample_time_s;
+  const bool periodic = spec.period_s > 0;
+  // whole records (the noise model) and, with a periodic excitation, their periodic parts
+  // (the deterministic part), both in model units
+  TrainingSet train(Ts, in, out), train_det(Ts, in, out), valid_det(Ts, in, out);
+  std::vector<HifiRun> checks;
+  std::vector<FlowScales> flows;  // of each training run
+  for (const auto& d : spec.runs) {
+    const HifiRun h = load_hifi_run(d, spec);
+    flows.push_back(h.flow);
+    const TrainingRun r = model_units(h, spec);
+    train.add_run(r);
+    train_det.add_run(periodic ? periodic_run(r, h.sample_time_s, spec) : r);
+  }
+  for (const auto& d : spec.validation_runs) {
+    checks.push_back(load_hifi_run(d, spec));
+    const TrainingRun r = model_units(checks.back(), spec);
+    valid_det.add_run(periodic ? periodic_run(r, checks.back().sample_time_s, spec) : r);
+  }
+  say("rom train: " + std::to_string(train.runs().size()) + " runs, " + std::to_string(train.samples()) + " samples at Ts = " +
+      format_value(Ts) + (spec.dimensionless ? " D/U" : " s") +
+      (periodic ? ", deterministic part on the periodic part below " + format_value(spec.band_Hz) + " Hz" : ""));
   const ChannelScaling scaling = train.scaling();
-  const TrainingSet nt = train.normalised(scaling);
-  const TrainingSet nv = valid.runs().empty() ? nt : valid.normalised(scaling);
+  const TrainingSet nt = train.normalised(scaling), nd = train_det.normalised(scaling);
+  const bool held_back = !valid_det.runs().empty();
+  const TrainingSet nv = held_back ? valid_det.normalised(scaling) : nd;
   OrderGrid grid;
   grid.na = spec.na;
   grid.nb = spec.nb;
@@ -246,30 +445,63 @@ TrainReport train_surrogate(const TrainSpec& spec, const std::function<void(cons
   TrainReport report;
   report.summary = Json::object();
   for (int o = 0; o < int(spec.outputs.size()); ++o) {
-    const OrderSelection sel = select_orders(nt, valid.runs().empty() ? nullptr : &nv, o, grid,
+    const std::string& name = spec.outputs[std::size_t(o)].name;
+    const OrderSelection sel = select_orders(nd, held_back ? &nv : nullptr, o, grid,
                                              spec.validation_criterion ? OrderCriterion::kValidationFit : OrderCriterion::kAic);
-    if (sel.best < 0)
-      throw InputError("model.na", "[...]", "orders with a stable model for output \"" + spec.outputs[std::size_t(o)].name + "\"");
+    if (sel.best < 0) throw InputError("model.na", "[...]", "orders with a stable model for output \"" + name + "\"");
     const rom::ArxOrders& orders = sel.candidates[std::size_t(sel.best)].orders;
-    const ArxLsResult ls = fit_arx_ls(nt, o, orders);
+    const ArxLsResult ls = fit_arx_ls(nd, o, orders);
     OutputFit f;
-    f.oe = fit_arx_oe(nt, o, ls.model, false, oe);
+    f.oe = fit_arx_oe(nd, o, ls.model, false, oe);
     f.noise = fit_residual_noise(nt, o, f.oe.model, spec.noise_order);
-    f.validation = validate(nv, o, f.oe.model, f.noise, ValidationSettings{}, &scaling);
     char line[256];
-    std::snprintf(line, sizeof line, "rom train: %s: na %d, %s, fit %.1f %%, sigma ratio %.3f, %s in %.3g s",
-                  spec.outputs[std::size_t(o)].name.c_str(), orders.na, f.oe.summary.termination.c_str(),
-                  f.validation.fit_percent, f.validation.sigma_ratio, f.oe.summary.loss.c_str(), f.oe.summary.time_s);
+    std::snprintf(line, sizeof line, "rom train: %s: na %d, nb %d, %s (%s) in %.3g s, noise AR(%d)", name.c_str(), orders.na,
+                  orders.nb.empty() ? 0 : orders.nb[0], f.oe.summary.termination.c_str(), f.oe.summary.loss.c_str(),
+                  f.oe.summary.time_s, spec.noise_order);
     say(line);
-    report.summary[spec.outputs[std::size_t(o)].name] = {{"na", orders.na},
-                                                         {"nb", orders.nb},
-                                                         {"fit_percent", f.validation.fit_percent},
-                                                         {"sigma_ratio", f.validation.sigma_ratio},
-                                                         {"termination", f.oe.summary.termination},
-                                                         {"iterations", f.oe.summary.iterations}};
+    report.summary["outputs"][name] = {{"na", orders.na},
+                                       {"nb", orders.nb},
+                                       {"termination", f.oe.summary.termination},
+                                       {"iterations", f.oe.summary.iterations}};
     fits.push_back(std::move(f));
   }
   report.model = make_surrogate(train, scaling, fits, spec.name);
+  if (spec.dimensionless) {
+    const double D = flows.front().reference_length_m;
+    for (const FlowScales& f : flows)
+      if (std::abs(f.reference_length_m - D) > 1e-9 * D)
+        throw InputError("train.runs", format_value(f.reference_length_m) + " m", "one reference length for every run (" + format_value(D) + " m)");
+    for (int o = 0; o < int(spec.outputs.size()); ++o)
+      report.model.outputs[std::size_t(o)].by_speed = speed_points(nt, flows, o, fits[std::size_t(o)].oe.model, scaling);
+    report.model.form = rom::SurrogateForm::kDimensionless;
+    report.model.reduced_sample_time = Ts;
+    report.model.reference_length_m = D;
+    report.model.sample_time_s = 0;
+  }
+  // the checks, in physical units at each run's speed: the held-back runs, else the training runs
+  if (checks.empty())
+    for (const auto& d : spec.runs) checks.push_back(load_hifi_run(d, spec));
+  CheckSettings cs;
+  cs.period_s = spec.period_s;
+  cs.band_Hz = spec.band_Hz;
+  cs.bands = check_bands(spec);
+  report.summary["checked_on"] = held_back ? "validation_runs" : "training runs (no validation_runs given)";
+  for (std::size_t r = 0; r < checks.size(); ++r) {
+    const HifiRun& h = checks[r];
+    const rom::SurrogateModel at = rom::at_speed(report.model, h.flow.speed_mps, h.flow.density_kg_per_m3);
+    for (int o = 0; o < int(spec.outputs.size()); ++o) {
+      cs.noise_seed = 1 + r;
+      const rom::ValidationRecord v = check_output(h.physical, at, o, cs);
+      if (r == 0) report.model.outputs[std::size_t(o)].validation = v;
+      const std::string& name = spec.outputs[std::size_t(o)].name;
+      report.summary["outputs"][name]["checks"].push_back(check_json(v));
+      char line[256];
+      std::snprintf(line, sizeof line, "rom check: %s on %s: fit %.1f %% (%s), mean %.4g / %.4g, sigma %.4g / %.4g, peak %.4g / %.4g Hz",
+                    name.c_str(), h.physical.name.c_str(), v.fit_percent, v.fit_basis.c_str(), v.model_mean, v.measured_mean,
+                    v.model_sigma, v.measured_sigma, v.model_peak_Hz, v.measured_peak_Hz);
+      say(line);
+    }
+  }
   report.summary["wall_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return report;
 }

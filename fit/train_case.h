@@ -3,13 +3,24 @@
 // the model orders to try. Its keys are their own table (train_key_table()), listed by
 // `panto rom train --help`; unknown keys are errors, as in case files.
 //
-//   [train]   name, sample_time_s, runs = ["RUN", ...] (hifi run directories, relative to the
-//             file), validation_runs (held back: checked, never fitted), start_s (samples
-//             from here: the transient before is dropped)
+//   [train]   name, form = "physical" | "dimensionless", sample_time_s (physical) or
+//             reduced_sample_time (dimensionless: Ts U/D), runs = ["RUN", ...] (hifi run
+//             directories, relative to the file), validation_runs (held back: checked, never
+//             fitted), start_s (samples from here: the transient before is dropped), period_s
+//             (a periodic excitation: the deterministic part is fitted to the periodic part)
 //   [[input]] name, unit, column (of timeseries/motion.csv), minus (a column subtracted: a gap)
 //   [[output]] name, unit, column (of motion.csv or forces.csv)
 //   [model]   na, nb (grids of orders), delays (one per input), criterion = "aic" |
-//             "validation", loss = "huber" | "cauchy" | "l2", noise_order
+//             "validation", loss = "huber" | "cauchy" | "l2", noise_order, band_Hz (the
+//             periodic part's band), check_bands_Hz (edges of the PSD bands checked)
+//
+// Dimensionless form: each run's speed U, density ρ and reference length D come from its
+// case.resolved.toml ([flow]); its displacements are taken over D, velocities over U, forces
+// per span over q D, and it is sampled at Ts = reduced_sample_time D/U, so runs at several
+// speeds train one model (rom::SurrogateForm). Periodic excitation (period_s > 0, fit/
+// periodic.h): the output-error fit sees each run's periodic part below band_Hz, where the
+// response to the motion stands above the shedding; the noise model is fitted to what the
+// deterministic part leaves of the whole record.
 #pragma once
 
 #include <filesystem>
@@ -32,9 +43,18 @@ struct TrainColumn {
 
 struct TrainSpec {
   std::string name = "surrogate";
-  double sample_time_s = 1e-4;
+  bool dimensionless = false;
+  double sample_time_s = 1e-4;       ///< physical form
+  double reduced_sample_time = 0;    ///< dimensionless form: Ts U / D
+  double period_s = 0;               ///< > 0: a periodic excitation of this period
+  double band_Hz = 250;              ///< the periodic part's band
+  std::vector<double> check_bands_Hz;  ///< PSD band edges checked (empty: none)
   std::vector<std::filesystem::path> runs, validation_runs;
   double start_s = 0;
+  /// Each run's own start (runs, then validation_runs), overriding start_s; empty: start_s.
+  std::vector<double> run_starts_s;
+  /// The start of run directory `dir` (one of runs or validation_runs), else start_s.
+  double start_of(const std::filesystem::path& dir) const;
   std::vector<TrainColumn> inputs, outputs;
   std::vector<int> na{1, 2, 3, 4}, nb{1, 2, 3};
   std::vector<int> delays;          ///< one per input
@@ -50,10 +70,25 @@ struct TrainSpec {
 /// The keys of training files.
 const KeyTable& train_key_table();
 
-/// One hifi run directory as a training run at the spec's sample time: the columns of its
-/// timeseries/motion.csv and forces.csv (joined on time) from start_s, decimated
+/// The flow scales of a hifi run, from its case.resolved.toml [flow].
+struct FlowScales {
+  double speed_mps = 0, density_kg_per_m3 = 0, reference_length_m = 0;
+  double dynamic_pressure_times_length() const { return 0.5 * density_kg_per_m3 * speed_mps * speed_mps * reference_length_m; }
+};
+
+/// One hifi run directory as a training run, in physical units, at the run's sample time (the
+/// spec's, or its reduced sample time at the run's speed): the columns of its
+/// timeseries/motion.csv and forces.csv (joined on time) from start_s, resampled
 /// (training_set.h). InputError naming the file for a missing column or an uneven time step.
-TrainingRun load_hifi_run(const std::filesystem::path& run_dir, const TrainSpec& spec);
+struct HifiRun {
+  TrainingRun physical;
+  double sample_time_s = 0;
+  FlowScales flow;
+};
+HifiRun load_hifi_run(const std::filesystem::path& run_dir, const TrainSpec& spec);
+
+/// A run in the model's units: as it is (physical form) or over the flow's scales.
+TrainingRun model_units(const HifiRun& run, const TrainSpec& spec);
 
 /// A hifi run's timeseries/motion.csv and forces.csv (their whole rows, the fewer of the two)
 /// low-passed (zero phase, at `cutoff_fraction` of the new Nyquist frequency) and kept every

@@ -1,5 +1,6 @@
 #include "fit/training_set.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/config.h"
@@ -109,6 +110,51 @@ TrainingRun decimate(const TrainingRun& raw, double dt, double Ts, double fracti
       std::vector<double> x(in.col(c).data(), in.col(c).data() + in.rows());
       if (M > 1) x = lowpass_zero_phase(x, fs, fc);
       for (Eigen::Index k = 0; k < n_out; ++k) to(k, c) = x[std::size_t(k * M)];
+    }
+  };
+  column(raw.u, out.u);
+  column(raw.y, out.y);
+  return out;
+}
+
+namespace {
+
+// Keys' cubic convolution kernel (a = −1/2): exact for quadratics, C¹.
+double keys(double x) {
+  x = std::abs(x);
+  if (x < 1) return (1.5 * x - 2.5) * x * x + 1;
+  if (x < 2) return ((-0.5 * x + 2.5) * x - 4) * x + 2;
+  return 0;
+}
+
+}  // namespace
+
+TrainingRun resample(const TrainingRun& raw, double dt, double Ts, double fraction) {
+  const std::string f = "training.runs['" + raw.name + "']";
+  if (!(dt > 0)) throw InputError(f + ".raw_step_s", format_value(dt), "must be > 0");
+  const double ratio = Ts / dt;
+  if (std::abs(ratio - std::round(ratio)) <= 1e-9 * ratio && std::lround(ratio) >= 1) return decimate(raw, dt, Ts, fraction);
+  if (!(ratio > 1))
+    throw InputError(f + ".sample_time_s", format_value(Ts), "expected at least the run's step " + format_value(dt) + " s");
+  if (!(fraction > 0 && fraction < 1))
+    throw InputError("training.cutoff_fraction_of_nyquist", format_value(fraction), "expected a value in (0, 1)");
+  const Eigen::Index n_in = raw.samples();
+  const Eigen::Index n_out = Eigen::Index(std::floor(double(n_in - 1) / ratio + 1e-9)) + 1;
+  TrainingRun out{raw.name, raw.case_hash, Eigen::MatrixXd(n_out, raw.u.cols()), Eigen::MatrixXd(n_out, raw.y.cols())};
+  const double fs = 1.0 / dt, fc = fraction * 0.5 / Ts;
+  auto column = [&](const Eigen::MatrixXd& in, Eigen::MatrixXd& to) {
+    for (Eigen::Index c = 0; c < in.cols(); ++c) {
+      const std::vector<double> x = lowpass_zero_phase(std::vector<double>(in.col(c).data(), in.col(c).data() + n_in), fs, fc);
+      for (Eigen::Index k = 0; k < n_out; ++k) {
+        const double s = double(k) * ratio;  // position on the raw grid
+        const Eigen::Index i = Eigen::Index(std::floor(s));
+        double v = 0;
+        for (Eigen::Index m = i - 1; m <= i + 2; ++m) {
+          const Eigen::Index mm = std::clamp<Eigen::Index>(m, 0, n_in - 1);  // ends: the edge sample repeated
+          v += x[std::size_t(mm)] * keys(s - double(m));
+        }
+        to(k, c) = v;
+      }
     }
   };
   column(raw.u, out.u);

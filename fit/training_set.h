@@ -73,4 +73,12 @@ inline constexpr double kDefaultCutoffFractionOfNyquist = 0.5;
 TrainingRun decimate(const TrainingRun& raw, double raw_step_s, double sample_time_s,
                      double cutoff_fraction_of_nyquist = kDefaultCutoffFractionOfNyquist);
 
+/// A run sampled at `raw_step_s` brought to any sample time: decimate() when it is a whole
+/// multiple of the step; otherwise (a slower Ts, e.g. the same reduced sample time at another
+/// speed) every column low-passed as decimate() does, then read at k·Ts by cubic (Keys, a = −½)
+/// interpolation, whose gain error at f is O((2π f raw_step)⁴): below 0.5 % up to a fifth of
+/// the raw sample rate. A Ts shorter than the step is an InputError (no upsampling).
+TrainingRun resample(const TrainingRun& raw, double raw_step_s, double sample_time_s,
+                     double cutoff_fraction_of_nyquist = kDefaultCutoffFractionOfNyquist);
+
 }  // namespace panto::fit

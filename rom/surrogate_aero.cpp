@@ -25,6 +25,8 @@ std::mt19937_64 noise_engine(std::uint64_t seed, std::size_t output) {
 
 SurrogateAero::SurrogateAero(SurrogateModel model, SurrogateAeroSettings settings, int dof)
     : m_(std::move(model)), s_(std::move(settings)), dof_(dof) {
+  if (m_.form != SurrogateForm::kPhysical)
+    throw InputError("surrogate.form", "\"dimensionless\"", "a physical model (rom::at_speed gives it for a flow speed)");
   m_.check();
   const std::size_t nu = m_.inputs.size(), ny = m_.outputs.size();
   if (s_.inputs.size() != nu)

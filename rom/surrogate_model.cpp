@@ -14,7 +14,14 @@ namespace panto::rom {
 namespace fs = std::filesystem;
 
 void SurrogateModel::check(const std::string& where) const {
-  if (!(sample_time_s > 0)) throw InputError(where + ".sample_time_s", format_value(sample_time_s), "must be > 0");
+  if (form == SurrogateForm::kPhysical && !(sample_time_s > 0))
+    throw InputError(where + ".sample_time_s", format_value(sample_time_s), "must be > 0");
+  if (form == SurrogateForm::kDimensionless) {
+    if (!(reduced_sample_time > 0))
+      throw InputError(where + ".reduced_sample_time", format_value(reduced_sample_time), "must be > 0");
+    if (!(reference_length_m > 0))
+      throw InputError(where + ".reference_length_m", format_value(reference_length_m), "must be > 0");
+  }
   if (outputs.empty()) throw InputError(where + ".outputs", "[]", "expected at least one output");
   for (std::size_t j = 0; j < inputs.size(); ++j)
     if (!(inputs[j].scale > 0))
@@ -26,6 +33,11 @@ void SurrogateModel::check(const std::string& where) const {
       throw InputError(f + ".model.nb", std::to_string(out.model.inputs()) + " inputs",
                        "expected one per model input (" + std::to_string(inputs.size()) + ")");
     if (!(out.scale > 0)) throw InputError(f + ".scale", format_value(out.scale), "must be > 0");
+    for (std::size_t i = 0; i < out.by_speed.size(); ++i)
+      if (!(out.by_speed[i].speed_mps > 0) || !(out.by_speed[i].noise_sigma >= 0) ||
+          (i > 0 && !(out.by_speed[i].speed_mps > out.by_speed[i - 1].speed_mps)))
+        throw InputError(f + ".by_speed[" + std::to_string(i) + "]", format_value(out.by_speed[i].speed_mps) + " m/s",
+                         "speeds > 0 in ascending order, noise_sigma >= 0");
     if (!out.model.is_stable()) throw InputError(f + ".model.a", "an unstable denominator", "expected every pole inside the unit circle");
     const Eigen::Index p = out.model.orders().parameters(out.with_constant);
     if (out.covariance.size() != 0 && (out.covariance.rows() != p || out.covariance.cols() != p))
@@ -53,6 +65,7 @@ Json matrix_json(const Eigen::MatrixXd& m) {
 Json validation_json(const ValidationRecord& v) {
   Json j;
   j["runs"] = v.runs;
+  j["fit_basis"] = v.fit_basis;
   j["fit_percent"] = number_or_null(v.fit_percent);
   j["sigma_ratio"] = number_or_null(v.sigma_ratio);
   j["frequency"] = Json::array();
@@ -62,7 +75,8 @@ Json validation_json(const ValidationRecord& v) {
                               {"measured_gain", number_or_null(f.measured_gain)},
                               {"model_gain", number_or_null(f.model_gain)},
                               {"gain_ratio", number_or_null(f.gain_ratio)},
-                              {"phase_error_rad", number_or_null(f.phase_error_rad)}});
+                              {"phase_error_rad", number_or_null(f.phase_error_rad)},
+                              {"measured_relative_error", number_or_null(f.measured_relative_error)}});
   j["bands"] = Json::array();
   for (const auto& b : v.bands)
     j["bands"].push_back({{"f_min_Hz", b.f_min_Hz},
@@ -71,6 +85,12 @@ Json validation_json(const ValidationRecord& v) {
                           {"model", number_or_null(b.model)},
                           {"segments", b.segments},
                           {"valid", b.valid}});
+  j["measured_mean"] = number_or_null(v.measured_mean);
+  j["model_mean"] = number_or_null(v.model_mean);
+  j["measured_sigma"] = number_or_null(v.measured_sigma);
+  j["model_sigma"] = number_or_null(v.model_sigma);
+  j["measured_peak_Hz"] = number_or_null(v.measured_peak_Hz);
+  j["model_peak_Hz"] = number_or_null(v.model_peak_Hz);
   return j;
 }
 
@@ -154,17 +174,30 @@ class Node {
 };
 
 ValidationRecord read_validation(const Node& n) {
-  n.object({"runs", "fit_percent", "sigma_ratio", "frequency", "bands"});
+  n.object({"runs", "fit_basis", "fit_percent", "sigma_ratio", "frequency", "bands", "measured_mean", "model_mean",
+            "measured_sigma", "model_sigma", "measured_peak_Hz", "model_peak_Hz"});
   ValidationRecord v;
   v.runs = n.at("runs").strings();
+  if (n.has("fit_basis")) v.fit_basis = n.at("fit_basis").string();
+  const auto optional = [&](const char* key, double& to) {
+    if (n.has(key)) to = n.at(key).number(true);
+  };
+  optional("measured_mean", v.measured_mean);
+  optional("model_mean", v.model_mean);
+  optional("measured_sigma", v.measured_sigma);
+  optional("model_sigma", v.model_sigma);
+  optional("measured_peak_Hz", v.measured_peak_Hz);
+  optional("model_peak_Hz", v.model_peak_Hz);
   v.fit_percent = n.at("fit_percent").number(true);
   v.sigma_ratio = n.at("sigma_ratio").number(true);
   const Node f = n.at("frequency");
   for (std::size_t i = 0; i < f.size(); ++i) {
-    const Node e = f[i].object({"input", "frequency_Hz", "measured_gain", "model_gain", "gain_ratio", "phase_error_rad"});
+    const Node e = f[i].object({"input", "frequency_Hz", "measured_gain", "model_gain", "gain_ratio", "phase_error_rad",
+                                "measured_relative_error"});
     v.frequency.push_back({int(e.at("input").integer(0)), e.at("frequency_Hz").number(), e.at("measured_gain").number(true),
                            e.at("model_gain").number(true), e.at("gain_ratio").number(true),
-                           e.at("phase_error_rad").number(true)});
+                           e.at("phase_error_rad").number(true),
+                           e.has("measured_relative_error") ? e.at("measured_relative_error").number(true) : kNotComputed});
   }
   const Node b = n.at("bands");
   for (std::size_t i = 0; i < b.size(); ++i) {
@@ -176,7 +209,7 @@ ValidationRecord read_validation(const Node& n) {
 }
 
 OutputModel read_output(const Node& n, int inputs) {
-  n.object({"name", "unit", "mean", "scale", "model", "covariance", "noise", "fit", "validation"});
+  n.object({"name", "unit", "mean", "scale", "model", "covariance", "noise", "fit", "validation", "by_speed"});
   OutputModel o;
   o.name = n.at("name").string();
   o.unit = n.at("unit").string();
@@ -231,6 +264,13 @@ OutputModel read_output(const Node& n, int inputs) {
   o.fit.loss = fit.at("loss").string();
   o.fit.loss_scale = fit.at("loss_scale").number();
   o.validation = read_validation(n.at("validation"));
+  if (n.has("by_speed")) {
+    const Node b = n.at("by_speed");
+    for (std::size_t i = 0; i < b.size(); ++i) {
+      const Node e = b[i].object({"speed_mps", "mean", "noise_sigma"});
+      o.by_speed.push_back({e.at("speed_mps").number(), e.at("mean").number(), e.at("noise_sigma").number()});
+    }
+  }
   return o;
 }
 
@@ -261,6 +301,53 @@ PodField read_pod(const Node& n, const fs::path& dir) {
 
 }  // namespace
 
+SurrogateModel at_speed(const SurrogateModel& m, double speed_mps, double density_kg_per_m3, const std::string& where) {
+  if (m.form == SurrogateForm::kPhysical) return m;
+  if (!(speed_mps > 0)) throw InputError(where + ": speed_mps", format_value(speed_mps), "must be > 0");
+  if (!(density_kg_per_m3 > 0)) throw InputError(where + ": density_kg_per_m3", format_value(density_kg_per_m3), "must be > 0");
+  const double D = m.reference_length_m, qD = 0.5 * density_kg_per_m3 * speed_mps * speed_mps * D;
+  SurrogateModel p = m;
+  p.form = SurrogateForm::kPhysical;
+  p.sample_time_s = m.reduced_sample_time * D / speed_mps;
+  p.reduced_sample_time = 0;
+  p.reference_length_m = 0;
+  p.description = m.description + " at " + format_value(speed_mps) + " m/s";
+  for (std::size_t j = 0; j < p.inputs.size(); ++j) {
+    InputChannel& in = p.inputs[j];
+    const double f = in.unit == "m" ? D : in.unit == "m/s" ? speed_mps : 0.0;
+    if (f == 0) throw InputError(where + ".inputs[" + std::to_string(j) + "].unit", "\"" + in.unit + "\"", "\"m\" or \"m/s\" in a dimensionless model");
+    in.offset *= f;
+    in.scale *= f;
+  }
+  for (std::size_t o = 0; o < p.outputs.size(); ++o) {
+    OutputModel& out = p.outputs[o];
+    if (out.unit != "N/m")
+      throw InputError(where + ".outputs[" + std::to_string(o) + "].unit", "\"" + out.unit + "\"", "\"N/m\" in a dimensionless model");
+    if (!out.by_speed.empty()) {
+      const auto& pts = out.by_speed;  // ascending in speed (write_surrogate checks)
+      double w = 0;
+      std::size_t i = 0;
+      if (speed_mps <= pts.front().speed_mps) {
+        i = 0;
+      } else if (speed_mps >= pts.back().speed_mps) {
+        i = pts.size() - 1;
+      } else {
+        while (pts[i + 1].speed_mps < speed_mps) ++i;
+        w = (speed_mps - pts[i].speed_mps) / (pts[i + 1].speed_mps - pts[i].speed_mps);
+      }
+      const auto lerp = [&](double SpeedPoint::*f) { return w > 0 ? (1 - w) * pts[i].*f + w * pts[i + 1].*f : pts[i].*f; };
+      out.mean = lerp(&SpeedPoint::mean);
+      const double sigma = lerp(&SpeedPoint::noise_sigma);
+      if (out.noise.sigma() > 0)
+        out.noise = ArNoise(out.noise.coefficients(), out.noise.innovation_variance() * std::pow(sigma / out.noise.sigma(), 2));
+      out.by_speed.clear();
+    }
+    out.mean *= qD;
+    out.scale *= qD;
+  }
+  return p;
+}
+
 void write_surrogate(const fs::path& dir, const SurrogateModel& m) {
   m.check();
   fs::create_directories(dir);
@@ -268,7 +355,13 @@ void write_surrogate(const fs::path& dir, const SurrogateModel& m) {
   j["format"] = "panto.surrogate";
   j["schema_version"] = SurrogateModel::kSchemaVersion;
   j["description"] = m.description;
-  j["sample_time_s"] = m.sample_time_s;
+  if (m.form == SurrogateForm::kDimensionless) {
+    j["form"] = "dimensionless";
+    j["reduced_sample_time"] = m.reduced_sample_time;
+    j["reference_length_m"] = m.reference_length_m;
+  } else {
+    j["sample_time_s"] = m.sample_time_s;
+  }
   j["inputs"] = Json::array();
   for (const auto& in : m.inputs)
     j["inputs"].push_back({{"name", in.name}, {"unit", in.unit}, {"offset", in.offset}, {"scale", in.scale}});
@@ -293,6 +386,11 @@ void write_surrogate(const fs::path& dir, const SurrogateModel& m) {
     out["covariance"] = {{"method", o.covariance_method},
                          {"parameters", o.model.parameter_names(o.with_constant)},
                          {"matrix", matrix_json(o.covariance)}};
+    if (!o.by_speed.empty()) {
+      out["by_speed"] = Json::array();
+      for (const auto& p : o.by_speed)
+        out["by_speed"].push_back({{"speed_mps", p.speed_mps}, {"mean", p.mean}, {"noise_sigma", p.noise_sigma}});
+    }
     out["noise"] = {{"model", "ar"},
                     {"order", o.noise.order()},
                     {"coefficients", vector_json(o.noise.coefficients())},
@@ -342,10 +440,20 @@ SurrogateModel read_surrogate(const fs::path& dir) {
   if (version > SurrogateModel::kSchemaVersion)
     root.at("schema_version").fail_value("this build reads surrogate files up to version " +
                                          std::to_string(SurrogateModel::kSchemaVersion) + ": update panto");
-  root.object({"format", "schema_version", "description", "sample_time_s", "inputs", "outputs", "training_runs", "pod"});
+  root.object({"format", "schema_version", "description", "form", "sample_time_s", "reduced_sample_time",
+               "reference_length_m", "inputs", "outputs", "training_runs", "pod"});
   SurrogateModel m;
   m.description = root.at("description").string();
-  m.sample_time_s = root.at("sample_time_s").number();
+  const std::string form = root.has("form") ? root.at("form").string() : "physical";
+  if (form == "dimensionless") {
+    m.form = SurrogateForm::kDimensionless;
+    m.reduced_sample_time = root.at("reduced_sample_time").number();
+    m.reference_length_m = root.at("reference_length_m").number();
+  } else if (form == "physical") {
+    m.sample_time_s = root.at("sample_time_s").number();
+  } else {
+    root.at("form").fail_value("expected \"physical\" or \"dimensionless\"");
+  }
   const Node inputs = root.at("inputs");
   for (std::size_t i = 0; i < inputs.size(); ++i) {
     const Node in = inputs[i].object({"name", "unit", "offset", "scale"});

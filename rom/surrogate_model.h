@@ -65,6 +65,9 @@ struct FrequencyCheck {
   double measured_gain = 0, model_gain = 0;
   double gain_ratio = kNotComputed;       ///< model / measured
   double phase_error_rad = kNotComputed;  ///< model − measured, wrapped to (−π, π]
+  /// The measured response's own uncertainty: its standard error over its magnitude (from
+  /// the period-to-period scatter, fit/periodic.h); also ≈ its phase's standard error in rad.
+  double measured_relative_error = kNotComputed;
 };
 
 /// The energy of a frequency band of the measured output and of the model's (deterministic
@@ -79,10 +82,29 @@ struct BandEnergy {
 
 struct ValidationRecord {
   std::vector<std::string> runs;        ///< the runs the metrics were computed on
+  /// What fit_percent compares: "record" (the whole series) or "periodic part below F Hz"
+  /// (both the measured and the modelled output's periodic part, fit/periodic.h).
+  std::string fit_basis = "record";
   double fit_percent = kNotComputed;    ///< 100 (1 − ‖y − ŷ‖/‖y − ȳ‖), free-run ŷ
   double sigma_ratio = kNotComputed;    ///< σ(ŷ + e) / σ(y)
   std::vector<FrequencyCheck> frequency;
   std::vector<BandEnergy> bands;
+  /// The measured output against the model (deterministic part on the run's inputs plus a
+  /// noise realisation), in the output's unit: mean, σ, and the dominant frequency above the
+  /// periodic band (the shedding), each NaN where not computed.
+  double measured_mean = kNotComputed, model_mean = kNotComputed;
+  double measured_sigma = kNotComputed, model_sigma = kNotComputed;
+  double measured_peak_Hz = kNotComputed, model_peak_Hz = kNotComputed;
+};
+
+/// A dimensionless model's output at one training speed: its own mean and noise level, which
+/// the Reynolds number moves (at_speed interpolates them linearly in U between the training
+/// speeds, and holds the nearest one outside them).
+struct SpeedPoint {
+  double speed_mps = 0;
+  double mean = 0;          ///< the output's mean there, model (dimensionless) unit
+  double noise_sigma = 0;   ///< σ of the residual there, in units of the output's scale
+  bool operator==(const SpeedPoint&) const = default;
 };
 
 struct OutputModel {
@@ -98,6 +120,7 @@ struct OutputModel {
   ArNoise noise;
   SolverRecord fit;
   ValidationRecord validation;
+  std::vector<SpeedPoint> by_speed;  ///< dimensionless models: one per training speed (may be empty)
 };
 
 struct TrainingRunRecord {
@@ -112,10 +135,21 @@ struct PodField {
   Pod pod;
 };
 
+/// How a model's channels and time are measured. kPhysical: every channel in its unit, the
+/// sample time in s. kDimensionless: trained across speeds, channels over the flow's scales —
+/// a displacement (unit "m") over the reference length D, a velocity ("m/s") over the speed U,
+/// a force per span ("N/m") over q D (q = ρU²/2: a lift coefficient) — and time in D/U, so the
+/// sample time is reduced_sample_time = Ts U / D. at_speed() turns it into the physical model
+/// of one speed, which is what a pcs run steps.
+enum class SurrogateForm { kPhysical, kDimensionless };
+
 struct SurrogateModel {
   static constexpr int kSchemaVersion = 1;
   std::string description;
-  double sample_time_s = 0;
+  SurrogateForm form = SurrogateForm::kPhysical;
+  double sample_time_s = 0;        ///< Ts (kPhysical)
+  double reduced_sample_time = 0;  ///< Ts U / D (kDimensionless)
+  double reference_length_m = 0;   ///< D (kDimensionless)
   std::vector<InputChannel> inputs;
   std::vector<OutputModel> outputs;
   std::vector<TrainingRunRecord> training_runs;
@@ -124,6 +158,15 @@ struct SurrogateModel {
   /// a scale ≤ 0, an unstable model, a covariance of another size.
   void check(const std::string& where = "surrogate") const;
 };
+
+/// The physical model of a dimensionless one at flow speed U (m/s) and air density ρ (kg/m³):
+/// Ts = reduced_sample_time D/U, input offsets and scales times D ("m") or U ("m/s"), output
+/// means and scales times q D ("N/m"). The coefficients, orders and the noise's spectrum are
+/// the same (they live in samples and normalised units); with by_speed points the output's
+/// mean and the noise's σ are those interpolated at U. A physical model is returned as it is. Throws
+/// InputError naming `where` for a speed or density ≤ 0, a channel of another unit.
+SurrogateModel at_speed(const SurrogateModel& m, double speed_mps, double density_kg_per_m3,
+                        const std::string& where = "surrogate");
 
 /// Writes the directory (created if needed); surrogate.json goes last, atomically.
 void write_surrogate(const std::filesystem::path& dir, const SurrogateModel& m);

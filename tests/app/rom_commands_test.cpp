@@ -48,12 +48,15 @@ TEST(RomCommands, TrainInfoAndCheckOnASmallForcedRun) {
   EXPECT_TRUE(fs::exists(model / "surrogate.json"));
   EXPECT_TRUE(fs::exists(model / "train_summary.json"));
   // a steady Re-40 flow follows the slow heave closely: the free run explains most of the lift
-  EXPECT_GT(s["upper_lift"]["fit_percent"].get<double>(), 80.0) << s.dump();
+  const auto fit_of = [](const Json& summary) {
+    return summary["outputs"]["upper_lift"]["checks"][0]["fit_percent"].get<double>();
+  };
+  EXPECT_GT(fit_of(s), 80.0) << s.dump();
   const std::string info = rom_info(model);
   EXPECT_NE(info.find("output upper_lift (N/m)"), std::string::npos) << info;
   EXPECT_NE(info.find("fnv1a64:"), std::string::npos) << info;
   const Json c = rom_check(model, tmp("train.toml"), run);
-  EXPECT_NEAR(c["outputs"]["upper_lift"]["fit_percent"].get<double>(), s["upper_lift"]["fit_percent"].get<double>(), 1e-6);
+  EXPECT_NEAR(c["outputs"]["upper_lift"]["fit_percent"].get<double>(), fit_of(s), 1e-6);
 
   // a thinned copy of the run (every 2nd row, the sample time's step) trains the same model
   fs::remove_all(tmp("thin"));
@@ -62,7 +65,7 @@ TEST(RomCommands, TrainInfoAndCheckOnASmallForcedRun) {
   thin.replace(thin.find(run.string()), run.string().size(), tmp("thin").string());
   std::ofstream(tmp("thin.toml")) << thin;
   const Json st = rom_train(tmp("thin.toml"), tmp("thin_model"), true);
-  EXPECT_NEAR(st["upper_lift"]["fit_percent"].get<double>(), s["upper_lift"]["fit_percent"].get<double>(), 2.0);
+  EXPECT_NEAR(fit_of(st), fit_of(s), 2.0);
 
   // a column the runs do not have is refused before anything is written
   std::string bad = train;
