@@ -10,6 +10,9 @@
 namespace panto::render {
 
 double AxesFrame::x_px(double x) const {
+  if (log_x)
+    return area_px.x + (std::log10(std::max(x, 1e-300)) - std::log10(x_lo)) / (std::log10(x_hi) - std::log10(x_lo)) *
+                           area_px.width;
   return area_px.x + (x - x_lo) / (x_hi - x_lo) * area_px.width;
 }
 
@@ -45,7 +48,7 @@ void draw_axes(cv::Mat& image, const AxesFrame& f, const Ticks& x_ticks, const T
     if (style.grid_lines) cv::line(image, {x, a.y}, {x, a.y + a.height}, grid, 1, cv::LINE_AA);
     cv::line(image, {x, a.y + a.height}, {x, a.y + a.height + style.tick_length_px}, black,
              style.line_width_px, cv::LINE_8);
-    draw_text(image, format_tick(v, x_ticks.step), {x, a.y + a.height + style.tick_length_px + 3},
+    draw_text(image, f.log_x ? log_label(v) : format_tick(v, x_ticks.step), {x, a.y + a.height + style.tick_length_px + 3},
               tick_fs, black, HAlign::kCenter, VAlign::kTop);
   }
   for (double v : y_ticks.values) {

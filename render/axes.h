@@ -13,11 +13,12 @@
 namespace panto::render {
 
 /// Pixel rectangle of the data area and the data range it shows. y grows upward in data,
-/// downward in pixels. `log_y` maps log10(y) linearly.
+/// downward in pixels. `log_y` (`log_x`) maps log10(y) (log10(x)) linearly.
 struct AxesFrame {
   cv::Rect area_px;
   double x_lo = 0, x_hi = 1, y_lo = 0, y_hi = 1;
   bool log_y = false;
+  bool log_x = false;
 
   double x_px(double x) const;
   double y_px(double y) const;

@@ -82,7 +82,7 @@ PlotLayout layout_plot(const LinePlot& p) {
     if (s.x.size() != s.y.size())
       throw InputError("plot \"" + p.title + "\" series \"" + s.label + "\" sizes",
                        std::to_string(s.x.size()) + " x, " + std::to_string(s.y.size()) + " y", "equal");
-    finite_range(s.x, x_lo, x_hi, false);
+    finite_range(s.x, x_lo, x_hi, p.log_x);
     if (p.y_range_fraction < 1.0) {
       const ValueRange r = auto_range(s.y, false, 0.5 + 0.5 * p.y_range_fraction);
       y_lo = std::min(y_lo, r.lo);
@@ -93,6 +93,7 @@ PlotLayout layout_plot(const LinePlot& p) {
   }
   for (const ReferenceLine& r : p.reference_lines) {
     if (r.vertical) {
+      if (p.log_x && !(r.value > 0)) continue;
       x_lo = std::min(x_lo, r.value);
       x_hi = std::max(x_hi, r.value);
     } else if (!p.log_y || r.value > 0) {
@@ -100,7 +101,7 @@ PlotLayout layout_plot(const LinePlot& p) {
       y_hi = std::max(y_hi, r.value);
     }
   }
-  if (!(x_lo <= x_hi)) x_lo = 0, x_hi = 1;
+  if (!(x_lo <= x_hi)) x_lo = p.log_x ? 1 : 0, x_hi = p.log_x ? 10 : 1;
   if (!(y_lo <= y_hi)) y_lo = p.log_y ? 1 : 0, y_hi = p.log_y ? 10 : 1;
   if (!p.log_y && y_hi > y_lo) {  // headroom so that a limit line never sits on the frame
     const double pad = 0.04 * (y_hi - y_lo);
@@ -108,7 +109,7 @@ PlotLayout layout_plot(const LinePlot& p) {
     if (y_lo != 0.0) y_lo -= pad;
   }
   const bool markers = std::any_of(p.series.begin(), p.series.end(), [](const PlotSeries& s) { return s.markers; });
-  if (markers && x_hi > x_lo) {  // room for the marker discs at the ends
+  if (markers && x_hi > x_lo && !p.log_x) {  // room for the marker discs at the ends
     const double pad = 0.03 * (x_hi - x_lo);
     x_lo -= pad;
     x_hi += pad;
@@ -122,8 +123,8 @@ PlotLayout layout_plot(const LinePlot& p) {
   const int tick_fs = std::max(10, fs * 9 / 10);
   // Time axes fill their data range exactly; other axes round out to whole ticks.
   const int n_x = std::max(3, p.width_px / (7 * fs));
-  L.x_ticks = nice_ticks(x_lo, x_hi, n_x, false);
-  if (!p.x_range) {
+  L.x_ticks = p.log_x ? log_ticks(x_lo, x_hi) : nice_ticks(x_lo, x_hi, n_x, false);
+  if (!p.x_range && !p.log_x) {
     // Keep the data range if rounding would add more than 5 % of empty axis.
     const Ticks wide = nice_ticks(x_lo, x_hi, n_x, true);
     if ((wide.hi - wide.lo) <= 1.05 * (x_hi - x_lo)) L.x_ticks = wide;
@@ -150,6 +151,7 @@ PlotLayout layout_plot(const LinePlot& p) {
   L.frame.y_hi = L.y_ticks.hi;
   if (L.frame.x_hi <= L.frame.x_lo) L.frame.x_hi = L.frame.x_lo + 1;
   L.frame.log_y = p.log_y;
+  L.frame.log_x = p.log_x;
   return L;
 }
 
@@ -170,7 +172,7 @@ cv::Mat render_plot(const LinePlot& p) {
     const cv::Scalar colour = s.colour_bgr.value_or(palette_bgr(int(k)));
     std::vector<cv::Point2d> run;
     auto flush = [&] {
-      draw_dashed(area, run, colour, std::max(1, int(std::lround(s.width_px))), s.dash);
+      if (s.width_px > 0) draw_dashed(area, run, colour, std::max(1, int(std::lround(s.width_px))), s.dash);
       run.clear();
     };
     // Decimate dense series to about two points per pixel column (min/max kept).
@@ -184,7 +186,7 @@ cv::Mat render_plot(const LinePlot& p) {
         if (s.y[m] > hi_y) hi_y = s.y[m], ihi = m;
       }
       for (std::size_t m : {std::min(ilo, ihi), std::max(ilo, ihi)}) {
-        if (!std::isfinite(s.x[m]) || !std::isfinite(s.y[m]) || (p.log_y && s.y[m] <= 0)) {
+        if (!std::isfinite(s.x[m]) || !std::isfinite(s.y[m]) || (p.log_y && s.y[m] <= 0) || (p.log_x && s.x[m] <= 0)) {
           flush();
           continue;
         }
@@ -195,11 +197,13 @@ cv::Mat render_plot(const LinePlot& p) {
     flush();
     if (s.markers)
       for (std::size_t i = 0; i < s.x.size(); ++i)
-        if (std::isfinite(s.y[i])) cv::circle(area, local(s.x[i], s.y[i]), 5, colour, -1, cv::LINE_AA);
+        if (std::isfinite(s.x[i]) && std::isfinite(s.y[i]) && !(p.log_x && s.x[i] <= 0) && !(p.log_y && s.y[i] <= 0))
+          cv::circle(area, local(s.x[i], s.y[i]), 5, colour, -1, cv::LINE_AA);
   }
   const int fs = L.font_px;
   const int small = std::max(10, fs * 85 / 100);
   for (const ReferenceLine& r : p.reference_lines) {
+    if ((r.vertical && p.log_x && !(r.value > 0)) || (!r.vertical && p.log_y && !(r.value > 0))) continue;
     std::vector<cv::Point2d> pts;
     if (r.vertical)
       pts = {local(r.value, f.y_lo), local(r.value, f.y_hi)};
@@ -239,8 +243,9 @@ cv::Mat render_plot(const LinePlot& p) {
       for (std::size_t e = 0; e < entries.size(); ++e) {
         const PlotSeries& s = p.series[entries[e]];
         const int y = box.y + 5 + int(e) * row + row / 2;
-        draw_dashed(area, {cv::Point2d(box.x + 8, y), cv::Point2d(box.x + 44, y)},
-                    s.colour_bgr.value_or(palette_bgr(int(entries[e]))), 3, s.dash);
+        const cv::Scalar colour = s.colour_bgr.value_or(palette_bgr(int(entries[e])));
+        if (s.width_px > 0) draw_dashed(area, {cv::Point2d(box.x + 8, y), cv::Point2d(box.x + 44, y)}, colour, 3, s.dash);
+        if (s.markers) cv::circle(area, cv::Point(box.x + 26, y), 5, colour, -1, cv::LINE_AA);
         draw_text(area, s.label, {box.x + 52, y}, small, {0, 0, 0}, HAlign::kLeft, VAlign::kMiddle);
       }
     }
@@ -288,7 +293,7 @@ cv::Mat render_heat_map(const HeatMap& m) {
   f.y_hi = ey.back();
   cv::Mat image(m.height_px, m.width_px, CV_8UC3, cv::Scalar(255, 255, 255));
   const Colormap cmap(m.colormap);
-  const ValueRange range = auto_range(m.values, false, 1.0);
+  const ValueRange range = auto_range(m.values, m.symmetric_range, 1.0);
   const int small = std::max(10, fs * 8 / 10);
   for (std::size_t j = 0; j < ny; ++j)
     for (std::size_t i = 0; i < nx; ++i) {

@@ -25,7 +25,7 @@ struct PlotSeries {
   std::string label;  ///< legend text; "" → not in the legend
   std::vector<double> x, y;
   std::optional<cv::Scalar> colour_bgr;  ///< unset → palette by series index
-  double width_px = 2.0;
+  double width_px = 2.0;  ///< <= 0: no line, the markers only (a scatter plot)
   LineDash dash = LineDash::kSolid;
   bool markers = false;  ///< circles at the points (sweeps)
 };
@@ -55,6 +55,7 @@ struct LinePlot {
   std::vector<ReferenceLine> reference_lines;
   std::vector<PlotMarker> markers;
   bool log_y = false;
+  bool log_x = false;  ///< decades along x (a Bode plot); points at x <= 0 are left out
   std::optional<std::pair<double, double>> x_range, y_range;  ///< unset → data (+ nice rounding)
   /// < 1: the automatic y range spans this central fraction of each series' values (e.g.
   /// 0.99), so a start-up transient does not flatten the rest; the transient is clipped.
@@ -81,6 +82,7 @@ struct HeatMap {
   std::vector<double> values;  ///< values[i + nx·j]; NaN cells are drawn grey
   ColormapKind colormap = ColormapKind::kViridis;
   std::optional<PlotMarker> optimum;
+  bool symmetric_range = false;  ///< colour range symmetric about 0 (a diverging map of signed values)
   bool annotate = true;  ///< print the value in each cell when cells are large enough
 };
 

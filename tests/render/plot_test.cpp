@@ -92,6 +92,45 @@ TEST(Plot, LogAxisAndErrors) {
   EXPECT_THROW(layout_plot(p), InputError);
 }
 
+// A logarithmic x axis (a Bode plot) spans whole decades: 0.3–2000 Hz → 0.1–10 000, and the
+// decades sit equally spaced, 1/5 of the width apart (5 decades); x <= 0 is left out.
+TEST(Plot, LogXAxisSpansWholeDecades) {
+  LinePlot p;
+  p.log_x = true;
+  p.series.push_back(make_series("gain", {0.0, 0.3, 20.0, 2000.0}, {1, 2, 3, 4}));
+  const PlotLayout L = layout_plot(p);
+  EXPECT_DOUBLE_EQ(L.frame.x_lo, 0.1);
+  EXPECT_DOUBLE_EQ(L.frame.x_hi, 1e4);
+  ASSERT_EQ(L.x_ticks.values.size(), 6u);
+  const cv::Rect& a = L.frame.area_px;
+  for (int k = 0; k < 6; ++k) EXPECT_NEAR(L.frame.x_px(std::pow(10.0, k - 1)), a.x + a.width * k / 5.0, 1e-9);
+  EXPECT_FALSE(render_plot(p).empty());
+}
+
+// A series of width 0 with markers is a scatter: its discs are drawn, nothing between them.
+TEST(Plot, MarkersOnlySeriesDrawsNoLine) {
+  LinePlot p;
+  p.width_px = 900;
+  p.height_px = 450;
+  p.legend = false;
+  p.x_range = std::make_pair(0.0, 10.0);
+  p.y_range = std::make_pair(0.0, 10.0);
+  PlotSeries s = make_series("poles", {1, 9}, {5, 5});
+  s.colour_bgr = cv::Scalar(0, 0, 255);
+  s.markers = true;
+  s.width_px = 0;
+  p.series.push_back(s);
+  const PlotLayout L = layout_plot(p);
+  const cv::Mat img = render_plot(p);
+  auto red = [&](double x, double y) {
+    const cv::Vec3b px = img.at<cv::Vec3b>(int(std::lround(L.frame.y_px(y))), int(std::lround(L.frame.x_px(x))));
+    return px[2] > 200 && px[1] < 100 && px[0] < 100;
+  };
+  EXPECT_TRUE(red(1, 5));
+  EXPECT_TRUE(red(9, 5));
+  EXPECT_FALSE(red(5, 5));
+}
+
 // An impulsive start (one sample of 100 among 1000 of order 1) is left out of the range.
 TEST(Plot, RangeFractionIgnoresAStartUpSpike) {
   LinePlot p;
