@@ -234,9 +234,40 @@ OutputModel read_output(const Node& n, int inputs) {
   return o;
 }
 
+// The optional raster of a POD entry: nx·ny must be its points, the spacings > 0.
+void check_raster(const PodRaster& r, Eigen::Index points, const std::string& where) {
+  if (r.nx < 1 || r.ny < 1 || Eigen::Index(r.nx) * r.ny != points)
+    throw InputError(where + ".nx, ny", std::to_string(r.nx) + ", " + std::to_string(r.ny),
+                     "nx · ny = the " + std::to_string(points) + " points");
+  if (!(r.spacing_x_m > 0 && r.spacing_y_m > 0 && std::isfinite(r.spacing_x_m) && std::isfinite(r.spacing_y_m)))
+    throw InputError(where + ".spacing_m", "[" + format_value(r.spacing_x_m) + ", " + format_value(r.spacing_y_m) + "]",
+                     "two finite spacings > 0");
+  if (!std::isfinite(r.origin_x_m) || !std::isfinite(r.origin_y_m))
+    throw InputError(where + ".origin_m", "[" + format_value(r.origin_x_m) + ", " + format_value(r.origin_y_m) + "]",
+                     "two finite coordinates");
+}
+
+Json raster_json(const PodRaster& r) {
+  return {{"nx", r.nx}, {"ny", r.ny}, {"origin_m", {r.origin_x_m, r.origin_y_m}}, {"spacing_m", {r.spacing_x_m, r.spacing_y_m}}};
+}
+
+PodRaster read_raster(const Node& n, Eigen::Index points) {
+  n.object({"nx", "ny", "origin_m", "spacing_m"});
+  PodRaster r;
+  r.nx = int(n.at("nx").integer(1));
+  r.ny = int(n.at("ny").integer(1));
+  const Eigen::VectorXd origin = n.at("origin_m").vector(2), spacing = n.at("spacing_m").vector(2);
+  r.origin_x_m = origin(0);
+  r.origin_y_m = origin(1);
+  r.spacing_x_m = spacing(0);
+  r.spacing_y_m = spacing(1);
+  check_raster(r, points, n.file() + ": " + n.path());
+  return r;
+}
+
 PodField read_pod(const Node& n, const fs::path& dir) {
   n.object({"field", "unit", "points", "modes", "energies", "fluctuating_energy", "modes_90_percent", "modes_99_percent",
-            "mean_file", "modes_file", "weights_file"});
+            "mean_file", "modes_file", "weights_file", "raster"});
   PodField f;
   f.field = n.at("field").string();
   f.unit = n.at("unit").string();
@@ -256,6 +287,7 @@ PodField read_pod(const Node& n, const fs::path& dir) {
   const Eigen::MatrixXd mean = array("mean_file", 1), mode_matrix = array("modes_file", modes),
                         weights = array("weights_file", 1);
   f.pod = Pod(mean.col(0), mode_matrix, energies, weights.col(0), fluctuating);
+  if (n.has("raster")) f.raster = read_raster(n.at("raster"), points);
   return f;
 }
 
@@ -263,6 +295,8 @@ PodField read_pod(const Node& n, const fs::path& dir) {
 
 void write_surrogate(const fs::path& dir, const SurrogateModel& m) {
   m.check();
+  for (std::size_t p = 0; p < m.pod.size(); ++p)  // before anything is written
+    if (m.pod[p].raster) check_raster(*m.pod[p].raster, m.pod[p].pod.points(), "surrogate.pod[" + std::to_string(p) + "].raster");
   fs::create_directories(dir);
   Json j;
   j["format"] = "panto.surrogate";
@@ -326,6 +360,7 @@ void write_surrogate(const fs::path& dir, const SurrogateModel& m) {
                         {"mean_file", stem + "_mean.npy"},
                         {"modes_file", stem + "_modes.npy"},
                         {"weights_file", stem + "_weights.npy"}});
+    if (p.raster) j["pod"].back()["raster"] = raster_json(*p.raster);
   }
   write_json_atomic(dir / "surrogate.json", j);
 }

@@ -17,11 +17,13 @@
 // final_cost, time_s, usable, loss, loss_scale}, validation {runs[], fit_percent,
 // sigma_ratio, frequency[], bands[]}}]; training_runs [{name, case_hash, samples}]; pod [{field,
 // unit, points, modes, energies[], fluctuating_energy, modes_90_percent, modes_99_percent,
-// mean_file, modes_file, weights_file}]. docs/surrogate.md has every key with its unit.
+// mean_file, modes_file, weights_file, raster {nx, ny, origin_m[2], spacing_m[2]} (optional)}].
+// docs/surrogate.md has every key with its unit.
 #pragma once
 
 #include <filesystem>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -106,10 +108,22 @@ struct TrainingRunRecord {
   long samples = 0;       ///< at the model's sample time
 };
 
+/// Where a POD's points lie when they are a raster, as hifi's composite sampled field is
+/// (docs/sampled_fields.md): nx × ny points numbered i fastest, point (i, j) at
+/// (origin_x_m + i·spacing_x_m, origin_y_m + j·spacing_y_m) in the world frame.
+struct PodRaster {
+  int nx = 0, ny = 0;
+  double origin_x_m = 0, origin_y_m = 0;    ///< point (0, 0): the centre of the window's first cell
+  double spacing_x_m = 0, spacing_y_m = 0;  ///< between neighbouring points
+  bool operator==(const PodRaster&) const = default;
+};
+
 struct PodField {
   std::string field;  ///< e.g. "p", "u"
   std::string unit;
   Pod pod;
+  /// Absent when the points are not a raster (or the file predates the key): no images then.
+  std::optional<PodRaster> raster = std::nullopt;
 };
 
 struct SurrogateModel {

@@ -106,6 +106,36 @@ TEST(SurrogateModel, RoundTrips) {
   }
 }
 
+// The POD's raster (nx, ny, origin, spacing) is kept when given; a file without it (written
+// before the key existed) reads with no raster; one that disagrees with the points is refused
+// on reading and before anything is written.
+TEST(SurrogateModel, PodRasterIsOptionalAndChecked) {
+  SurrogateModel m = with_pod();  // 50 points
+  m.pod[0].raster = PodRaster{10, 5, -0.05, 0.01, 0.01, 0.02};
+  const fs::path dir = scratch("raster");
+  write_surrogate(dir, m);
+  const SurrogateModel r = read_surrogate(dir);
+  ASSERT_TRUE(r.pod[0].raster.has_value());
+  EXPECT_EQ(*r.pod[0].raster, *m.pod[0].raster);
+
+  edit_json(dir, [](Json& j) { j["pod"][0].erase("raster"); });
+  EXPECT_FALSE(read_surrogate(dir).pod[0].raster.has_value());
+
+  edit_json(dir, [](Json& j) { j["pod"][0]["raster"] = {{"nx", 7}, {"ny", 5}, {"origin_m", {0, 0}}, {"spacing_m", {1, 1}}}; });
+  const std::string msg = message_of(dir);
+  EXPECT_NE(msg.find("pod[0].raster.nx, ny = 7, 5: nx · ny = the 50 points"), std::string::npos) << msg;
+
+  m.pod[0].raster->spacing_y_m = 0;
+  const fs::path bad = scratch("raster_bad");
+  try {
+    write_surrogate(bad, m);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("surrogate.pod[0].raster.spacing_m"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(bad));
+}
+
 TEST(SurrogateModel, TruncatedWrongOrNewerFilesGiveOneClearLine) {
   const fs::path dir = scratch("bad");
   write_surrogate(dir, with_pod());
