@@ -20,6 +20,7 @@ Json rom_train(const fs::path& train_file, const fs::path& model_dir, bool quiet
     if (!quiet) std::cout << line << std::endl;
   });
   rom::write_surrogate(model_dir, r.model);
+  fit::write_fit_records(model_dir, r.free_runs);
   write_json_atomic(model_dir / "train_summary.json", r.summary);
   if (!quiet) std::cout << "rom train: wrote " << model_dir.string() << std::endl;
   return r.summary;

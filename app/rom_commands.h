@@ -9,8 +9,9 @@
 
 namespace panto::app {
 
-/// Fits the model of a training file into `model_dir` (surrogate.json + .npy, and
-/// train_summary.json); progress lines unless quiet. Returns the training summary.
+/// Fits the model of a training file into `model_dir` (surrogate.json + .npy, train_summary.json,
+/// and fit/: the free run on the validation or training runs and the residual PSD, the data of
+/// `panto report MODEL`, fit/free_run.h); progress lines unless quiet. Returns the summary.
 Json rom_train(const std::filesystem::path& train_file, const std::filesystem::path& model_dir, bool quiet);
 
 /// What a model directory holds, as text: inputs, outputs, orders, poles, fit, noise, runs.

@@ -3,6 +3,6 @@
 # force histories computed by other CFD codes.
 find_package(Ceres 2.1 REQUIRED)
 add_library(panto_fit training_set.cpp arx_ls.cpp arx_oe.cpp order_selection.cpp validation.cpp surrogate_fit.cpp
-            excitation.cpp train_case.cpp force_import.cpp)
+            excitation.cpp train_case.cpp force_import.cpp free_run.cpp)
 add_library(panto::fit ALIAS panto_fit)
 target_link_libraries(panto_fit PUBLIC panto::rom panto::core Eigen3::Eigen PRIVATE Ceres::ceres)

@@ -171,6 +171,7 @@ TrainingRun load_hifi_run(const fs::path& run_dir, const TrainSpec& spec) {
   TrainingRun raw;
   raw.name = run_dir.filename().string();
   raw.case_hash = file_hash(run_dir / "case.resolved.toml");
+  raw.start_time_s = first < t.size() ? t[first] : spec.start_s;
   raw.u.resize(n, Eigen::Index(spec.inputs.size()));
   raw.y.resize(n, Eigen::Index(spec.outputs.size()));
   auto fill = [&](Eigen::MatrixXd& m, const std::vector<TrainColumn>& cols, const std::string& table) {
@@ -270,6 +271,7 @@ TrainReport train_surrogate(const TrainSpec& spec, const std::function<void(cons
     fits.push_back(std::move(f));
   }
   report.model = make_surrogate(train, scaling, fits, spec.name);
+  report.free_runs = free_runs(report.model, valid.runs().empty() ? train : valid, !valid.runs().empty());
   report.summary["wall_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return report;
 }

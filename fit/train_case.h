@@ -19,6 +19,7 @@
 
 #include "core/case_keys.h"
 #include "core/json.h"
+#include "fit/free_run.h"
 #include "fit/training_set.h"
 #include "rom/surrogate_model.h"
 
@@ -65,6 +66,8 @@ std::size_t thin_run(const std::filesystem::path& run_dir, const std::filesystem
 struct TrainReport {
   rom::SurrogateModel model;
   Json summary;  ///< per output: the chosen orders, fit %, σ ratio, solver summary; timings
+  /// The model's free run on the validation runs (none: the training runs), for MODEL/fit/.
+  std::vector<FreeRun> free_runs;
 };
 
 /// Fits every output (orders by the spec's criterion, least squares then the Ceres output-error

@@ -103,6 +103,7 @@ TrainingRun decimate(const TrainingRun& raw, double dt, double Ts, double fracti
     throw InputError("training.cutoff_fraction_of_nyquist", format_value(fraction), "expected a value in (0, 1)");
   const Eigen::Index n_out = (raw.samples() + M - 1) / M;
   TrainingRun out{raw.name, raw.case_hash, Eigen::MatrixXd(n_out, raw.u.cols()), Eigen::MatrixXd(n_out, raw.y.cols())};
+  out.start_time_s = raw.start_time_s;
   const double fs = 1.0 / dt, fc = fraction * 0.5 / Ts;
   auto column = [&](const Eigen::MatrixXd& in, Eigen::MatrixXd& to) {
     for (Eigen::Index c = 0; c < in.cols(); ++c) {

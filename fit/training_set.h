@@ -27,6 +27,7 @@ struct TrainingRun {
   std::string case_hash;  ///< of the case that produced it (recorded in the model file)
   Eigen::MatrixXd u;      ///< samples × inputs
   Eigen::MatrixXd y;      ///< samples × outputs
+  double start_time_s = 0;  ///< the run's own time at sample 0 (for plots; no fit uses it)
   Eigen::Index samples() const { return u.rows(); }
 };
 
