@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "app/model_report.h"
 #include "app/rom_commands.h"
 #include "fit/train_case.h"
 #include "app/run_case.h"
@@ -20,7 +21,8 @@ A case is a TOML file. `panto run CASE --out RUN` runs it and writes the run dir
   RUN/log.txt              what the terminal showed
   RUN/timeseries/pcs.csv   time histories, units in the header
   RUN/points/NNN/, RUN/sweep.csv   one full run per point of a sweep
-`panto render RUN` writes RUN/images/*.png; `panto report RUN` writes RUN/report.html;
+`panto render RUN` writes RUN/images/*.png; `panto report RUN` writes RUN/report.html (and
+`panto report MODEL`, of a surrogate model directory, MODEL/report.html with the fit plots);
 `panto keys` lists every key a case file may hold (`panto run --help` too).
 Exit code 0 on success; otherwise one line saying why, and what was written is kept.)";
 
@@ -45,6 +47,19 @@ Example (the Table 1 pantograph at 250 km/h):
   speed_kmh = 250
 
   panto run case.toml --out runs/table1_250 --set run.speed_kmh=300)";
+
+constexpr const char* kReportHelp = R"(Write a self-contained HTML report (every image embedded, no scripts).
+
+panto report RUN: RUN/report.html of a run directory: the case, summary tables, EN 50367 checks,
+  the images of `panto render RUN` (rendered first when RUN/images/index.json is missing).
+panto report MODEL: MODEL/report.html and MODEL/images/*.png of a surrogate model directory
+  (one holding surrogate.json): measured vs simulated (free run) output and residual on the
+  validation runs (none: the training runs), the residual's Welch PSD with the AR noise model's
+  PSD, the poles of each output's ARX and noise models, gain and phase of each input -> output
+  (with the measured points of the validation record), the POD energy and first modes, and
+  tables of inputs, outputs, orders, coefficients with standard errors, fit %, sigma ratio,
+  solver summary and training runs with their case hashes. The free-run data are the files
+  `panto rom train` writes in MODEL/fit/.)";
 
 /// The case keys by section, from the key table the readers validate with.
 std::string case_keys_help() {
@@ -112,10 +127,9 @@ int main(int argc, char** argv) {
   std::string render_dir;
   render->add_option("run", render_dir, "run directory written by `panto run`")
       ->required()->check(CLI::ExistingDirectory);
-  auto* report = app.add_subcommand(
-      "report", "Write RUN/report.html: case, summary tables, EN checks, images; self-contained.");
+  auto* report = app.add_subcommand("report", kReportHelp);
   std::string report_dir;
-  report->add_option("run", report_dir, "run directory written by `panto run`")
+  report->add_option("dir", report_dir, "run directory written by `panto run`, or model directory written by `panto rom train`")
       ->required()->check(CLI::ExistingDirectory);
 
   panto::install_interrupt_handlers();
@@ -135,7 +149,11 @@ int main(int argc, char** argv) {
     if (*rom_check) std::cout << panto::app::rom_check(check_model, check_train, check_run).dump(2) << "\n";
     if (*render)
       for (const auto& image : panto::render::render_run(render_dir)) std::cout << image.string() << "\n";
-    if (*report) std::cout << panto::render::write_report(report_dir).string() << "\n";
+    if (*report)
+      std::cout << (panto::app::is_model_directory(report_dir) ? panto::app::write_model_report(report_dir)
+                                                                : panto::render::write_report(report_dir))
+                       .string()
+                << "\n";
     return 0;
   } catch (const panto::Interrupted& e) {
     std::cerr << "panto: interrupted: " << e.what() << std::endl;

@@ -18,7 +18,8 @@ panto_test(pcs_tests LABEL pcs LIBS panto::pcs
   SOURCES pcs/newmark_test.cpp pcs/catenary_test.cpp pcs/contact_test.cpp pcs/kinematics_test.cpp
           pcs/pcs_case_test.cpp pcs/statistics_test.cpp pcs/aero_load_test.cpp pcs/simulation_test.cpp)
 panto_test(app_tests LABEL app LIBS panto::app panto::render
-  SOURCES app/run_case_test.cpp app/run_hifi_test.cpp app/studies_test.cpp app/surrogate_load_test.cpp app/rom_commands_test.cpp)
+  SOURCES app/run_case_test.cpp app/run_hifi_test.cpp app/studies_test.cpp app/surrogate_load_test.cpp app/rom_commands_test.cpp
+          app/model_report_test.cpp)
 
 # The command line itself: exit codes and messages.
 add_test(NAME cli.help COMMAND panto --help)
@@ -26,6 +27,8 @@ add_test(NAME cli.run_help COMMAND panto run --help)
 set_tests_properties(cli.help cli.run_help PROPERTIES PASS_REGULAR_EXPRESSION "panto run")
 add_test(NAME cli.rom_train_help COMMAND panto rom train --help)
 set_tests_properties(cli.rom_train_help PROPERTIES PASS_REGULAR_EXPRESSION "sample_time_s")
+add_test(NAME cli.report_help COMMAND panto report --help)
+set_tests_properties(cli.report_help PROPERTIES PASS_REGULAR_EXPRESSION "panto report MODEL.*surrogate.json")
 # `panto run --help` lists the key table: a key of each layer's sections is in it.
 add_test(NAME cli.run_help_lists_keys COMMAND panto run --help)
 set_tests_properties(cli.run_help_lists_keys PROPERTIES
