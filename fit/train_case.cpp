@@ -264,6 +264,7 @@ HifiRun load_hifi_run(const fs::path& run_dir, const TrainSpec& spec) {
   TrainingRun raw;
   raw.name = run_dir.filename().string();
   raw.case_hash = file_hash(run_dir / "case.resolved.toml");
+  raw.start_time_s = first < t.size() ? t[first] : spec.start_s;
   raw.u.resize(n, Eigen::Index(spec.inputs.size()));
   raw.y.resize(n, Eigen::Index(spec.outputs.size()));
   auto fill = [&](Eigen::MatrixXd& m, const std::vector<TrainColumn>& cols, const std::string& table) {
@@ -489,9 +490,16 @@ TrainReport train_surrogate(const TrainSpec& spec, const std::function<void(cons
   for (std::size_t r = 0; r < checks.size(); ++r) {
     const HifiRun& h = checks[r];
     const rom::SurrogateModel at = rom::at_speed(report.model, h.flow.speed_mps, h.flow.density_kg_per_m3);
+    TrainingSet one(h.sample_time_s, in, out);
+    one.add_run(h.physical);
+    for (FreeRun& f : free_runs(at, one, held_back)) report.free_runs.push_back(std::move(f));
     for (int o = 0; o < int(spec.outputs.size()); ++o) {
       cs.noise_seed = 1 + r;
-      const rom::ValidationRecord v = check_output(h.physical, at, o, cs);
+      rom::ValidationRecord v = check_output(h.physical, at, o, cs);
+      if (spec.dimensionless) {
+        v.speed_mps = h.flow.speed_mps;
+        v.density_kg_per_m3 = h.flow.density_kg_per_m3;
+      }
       if (r == 0) report.model.outputs[std::size_t(o)].validation = v;
       const std::string& name = spec.outputs[std::size_t(o)].name;
       report.summary["outputs"][name]["checks"].push_back(check_json(v));

@@ -91,6 +91,8 @@ Json validation_json(const ValidationRecord& v) {
   j["model_sigma"] = number_or_null(v.model_sigma);
   j["measured_peak_Hz"] = number_or_null(v.measured_peak_Hz);
   j["model_peak_Hz"] = number_or_null(v.model_peak_Hz);
+  j["speed_mps"] = number_or_null(v.speed_mps);
+  j["density_kg_per_m3"] = number_or_null(v.density_kg_per_m3);
   return j;
 }
 
@@ -175,7 +177,8 @@ class Node {
 
 ValidationRecord read_validation(const Node& n) {
   n.object({"runs", "fit_basis", "fit_percent", "sigma_ratio", "frequency", "bands", "measured_mean", "model_mean",
-            "measured_sigma", "model_sigma", "measured_peak_Hz", "model_peak_Hz"});
+            "measured_sigma", "model_sigma", "measured_peak_Hz", "model_peak_Hz", "speed_mps",
+            "density_kg_per_m3"});
   ValidationRecord v;
   v.runs = n.at("runs").strings();
   if (n.has("fit_basis")) v.fit_basis = n.at("fit_basis").string();
@@ -188,6 +191,8 @@ ValidationRecord read_validation(const Node& n) {
   optional("model_sigma", v.model_sigma);
   optional("measured_peak_Hz", v.measured_peak_Hz);
   optional("model_peak_Hz", v.model_peak_Hz);
+  optional("speed_mps", v.speed_mps);
+  optional("density_kg_per_m3", v.density_kg_per_m3);
   v.fit_percent = n.at("fit_percent").number(true);
   v.sigma_ratio = n.at("sigma_ratio").number(true);
   const Node f = n.at("frequency");
@@ -274,9 +279,40 @@ OutputModel read_output(const Node& n, int inputs) {
   return o;
 }
 
+// The optional raster of a POD entry: nx·ny must be its points, the spacings > 0.
+void check_raster(const PodRaster& r, Eigen::Index points, const std::string& where) {
+  if (r.nx < 1 || r.ny < 1 || Eigen::Index(r.nx) * r.ny != points)
+    throw InputError(where + ".nx, ny", std::to_string(r.nx) + ", " + std::to_string(r.ny),
+                     "nx · ny = the " + std::to_string(points) + " points");
+  if (!(r.spacing_x_m > 0 && r.spacing_y_m > 0 && std::isfinite(r.spacing_x_m) && std::isfinite(r.spacing_y_m)))
+    throw InputError(where + ".spacing_m", "[" + format_value(r.spacing_x_m) + ", " + format_value(r.spacing_y_m) + "]",
+                     "two finite spacings > 0");
+  if (!std::isfinite(r.origin_x_m) || !std::isfinite(r.origin_y_m))
+    throw InputError(where + ".origin_m", "[" + format_value(r.origin_x_m) + ", " + format_value(r.origin_y_m) + "]",
+                     "two finite coordinates");
+}
+
+Json raster_json(const PodRaster& r) {
+  return {{"nx", r.nx}, {"ny", r.ny}, {"origin_m", {r.origin_x_m, r.origin_y_m}}, {"spacing_m", {r.spacing_x_m, r.spacing_y_m}}};
+}
+
+PodRaster read_raster(const Node& n, Eigen::Index points) {
+  n.object({"nx", "ny", "origin_m", "spacing_m"});
+  PodRaster r;
+  r.nx = int(n.at("nx").integer(1));
+  r.ny = int(n.at("ny").integer(1));
+  const Eigen::VectorXd origin = n.at("origin_m").vector(2), spacing = n.at("spacing_m").vector(2);
+  r.origin_x_m = origin(0);
+  r.origin_y_m = origin(1);
+  r.spacing_x_m = spacing(0);
+  r.spacing_y_m = spacing(1);
+  check_raster(r, points, n.file() + ": " + n.path());
+  return r;
+}
+
 PodField read_pod(const Node& n, const fs::path& dir) {
   n.object({"field", "unit", "points", "modes", "energies", "fluctuating_energy", "modes_90_percent", "modes_99_percent",
-            "mean_file", "modes_file", "weights_file"});
+            "mean_file", "modes_file", "weights_file", "raster"});
   PodField f;
   f.field = n.at("field").string();
   f.unit = n.at("unit").string();
@@ -296,6 +332,7 @@ PodField read_pod(const Node& n, const fs::path& dir) {
   const Eigen::MatrixXd mean = array("mean_file", 1), mode_matrix = array("modes_file", modes),
                         weights = array("weights_file", 1);
   f.pod = Pod(mean.col(0), mode_matrix, energies, weights.col(0), fluctuating);
+  if (n.has("raster")) f.raster = read_raster(n.at("raster"), points);
   return f;
 }
 
@@ -350,6 +387,8 @@ SurrogateModel at_speed(const SurrogateModel& m, double speed_mps, double densit
 
 void write_surrogate(const fs::path& dir, const SurrogateModel& m) {
   m.check();
+  for (std::size_t p = 0; p < m.pod.size(); ++p)  // before anything is written
+    if (m.pod[p].raster) check_raster(*m.pod[p].raster, m.pod[p].pod.points(), "surrogate.pod[" + std::to_string(p) + "].raster");
   fs::create_directories(dir);
   Json j;
   j["format"] = "panto.surrogate";
@@ -424,6 +463,7 @@ void write_surrogate(const fs::path& dir, const SurrogateModel& m) {
                         {"mean_file", stem + "_mean.npy"},
                         {"modes_file", stem + "_modes.npy"},
                         {"weights_file", stem + "_weights.npy"}});
+    if (p.raster) j["pod"].back()["raster"] = raster_json(*p.raster);
   }
   write_json_atomic(dir / "surrogate.json", j);
 }
