@@ -81,7 +81,7 @@ const std::vector<KeySpec>& case_keys() {
           .source("the model")
           .kinds(kAllCases),
       K::number("aero.input[].origin")
-          .def(0.0)
+          .optional("the structure's static start position (as a hifi-coupled run moves its grids)")
           .doc("the structural value (m or m/s from the working position) that the training motion's 0 stands for")
           .source("the training runs")
           .kinds(kAllCases),

@@ -54,7 +54,10 @@ std::shared_ptr<const pcs::ExternalAeroFactory> read_surrogate_load(ConfigSectio
                                                      : rom::SurrogateInputBinding::Quantity::kDisplacement;
     b.mass = mass_of(in, "mass", c);
     if (in.has("relative_to")) b.relative_to = mass_of(in, "relative_to", c);
-    b.origin = in.number("origin");
+    if (in.has("origin"))
+      b.origin = in.number("origin");
+    else
+      b.origin_at_start = true;
     s.inputs.push_back(b);
   }
   for (ConfigSection out : outputs) s.outputs.push_back({mass_of(out, "mass", c), out.number("span_m")});

@@ -37,6 +37,11 @@ void SumAero::commit(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& 
   second_.commit(t, q, v);
 }
 
+void SumAero::start(const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
+  first_.start(q, v);
+  second_.start(q, v);
+}
+
 void SumAero::save(std::ostream& o) const {
   first_.save(o);
   second_.save(o);

@@ -43,6 +43,10 @@ class AeroLoad {
   virtual Eigen::VectorXd mean_forces(double t0_s, double t1_s, int dof) const = 0;
   /// The step ending at t_s, with the state (q, v) at its end, is accepted.
   virtual void commit(double /*t_s*/, const Eigen::VectorXd& /*q_m*/, const Eigen::VectorXd& /*v_mps*/) {}
+  /// The structure's start state (its static equilibrium, at rest), once, before the first
+  /// step of a run that starts afresh (not of one loaded from a checkpoint): a model whose
+  /// inputs are measured from where the structure starts takes its origin here.
+  virtual void start(const Eigen::VectorXd& /*q_m*/, const Eigen::VectorXd& /*v_mps*/) {}
   virtual void save(std::ostream& /*o*/) const {}
   /// Throws std::runtime_error for a record that is not this model's.
   virtual void load(std::istream& /*i*/) {}
@@ -104,6 +108,7 @@ class SumAero final : public AeroLoad {
   void forces(double t_s, const Eigen::VectorXd& q_m, const Eigen::VectorXd& v_mps, Eigen::VectorXd& out_N) const override;
   Eigen::VectorXd mean_forces(double t0_s, double t1_s, int dof) const override;
   void commit(double t_s, const Eigen::VectorXd& q_m, const Eigen::VectorXd& v_mps) override;
+  void start(const Eigen::VectorXd& q_m, const Eigen::VectorXd& v_mps) override;
   void save(std::ostream& o) const override;
   void load(std::istream& i) override;
   std::string describe() const override { return first_.describe() + " + " + second_.describe(); }

@@ -71,6 +71,7 @@ void PcsSimulator::initialise() {
   rhs(p.top()) += k_ * yc_;
   const Eigen::VectorXd q0 = K.partialPivLu().solve(rhs);
   nm_.initialise(q0, zero, f_, k_, yc_);
+  aero_.start(q0, zero);
   fc_ = std::max(0.0, k_ * (q0(p.top()) - yc_));
   in_contact_ = fc_ > 0;
 }

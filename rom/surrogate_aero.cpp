@@ -12,7 +12,7 @@
 namespace panto::rom {
 namespace {
 
-constexpr std::int64_t kStateVersion = 1;
+constexpr std::int64_t kStateVersion = 2;  // 2: the inputs' origins
 const std::string kStateTag = "rom::SurrogateAero";
 
 std::mt19937_64 noise_engine(std::uint64_t seed, std::size_t output) {
@@ -69,6 +69,16 @@ SurrogateAero::SurrogateAero(SurrogateModel model, SurrogateAeroSettings setting
     y_held_(Eigen::Index(o)) = out.model.steady_state_output(u_held_);
     noise_.push_back(out.noise.start(noise_engine(s_.seed, o)));
     if (s_.noise) e_held_(Eigen::Index(o)) = out.noise.step(noise_.back());
+  }
+}
+
+void SurrogateAero::start(const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
+  // the start state is the input's 0, as the zero state was before: the rest history and the
+  // held inputs built for it stay what they are
+  for (auto& b : s_.inputs) {
+    if (!b.origin_at_start) continue;
+    const Eigen::VectorXd& x = b.quantity == SurrogateInputBinding::Quantity::kDisplacement ? q : v;
+    b.origin = b.relative_to >= 0 ? x(b.mass) - x(b.relative_to) : x(b.mass);
   }
 }
 
@@ -145,6 +155,7 @@ void SurrogateAero::save(std::ostream& o) const {
   binary::write(o, u_held_);
   binary::write(o, y_held_);
   binary::write(o, e_held_);
+  for (const auto& b : s_.inputs) binary::write(o, b.origin);
   for (std::size_t i = 0; i < arx_.size(); ++i) {
     binary::write(o, arx_[i].y_past);
     for (const auto& u : arx_[i].u_past) binary::write(o, u);
@@ -171,6 +182,7 @@ void SurrogateAero::load(std::istream& in) {
   binary::read(in, u_held_, nu);
   binary::read(in, y_held_, ny);
   binary::read(in, e_held_, ny);
+  for (auto& b : s_.inputs) binary::read(in, b.origin);
   for (std::size_t i = 0; i < arx_.size(); ++i) {
     binary::read(in, arx_[i].y_past, arx_[i].y_past.size());
     for (auto& u : arx_[i].u_past) binary::read(in, u, u.size());

@@ -49,6 +49,9 @@ struct SurrogateInputBinding {
   /// The structural value (m or m/s, pcs frame: from the working position) that the training
   /// motion 0 stands for, e.g. the strip's static position in the pcs; subtracted first.
   double origin = 0;
+  /// Take `origin` from the structure's start state instead (AeroLoad::start): the input is the
+  /// motion from where the structure stands at rest, as a hifi-coupled run moves its grids.
+  bool origin_at_start = false;
 };
 
 /// Where one model output acts.
@@ -76,6 +79,8 @@ class SurrogateAero final : public pcs::AeroLoad {
   /// The steady output for q = v = 0 without noise (the noise has zero mean), times the spans.
   Eigen::VectorXd mean_forces(double t0_s, double t1_s, int dof) const override;
   void commit(double t_s, const Eigen::VectorXd& q_m, const Eigen::VectorXd& v_mps) override;
+  /// Sets the origins of the inputs bound with origin_at_start (saved with the state).
+  void start(const Eigen::VectorXd& q_m, const Eigen::VectorXd& v_mps) override;
   void save(std::ostream& o) const override;
   /// Throws std::runtime_error for a record of another kind, version or model size.
   void load(std::istream& i) override;
