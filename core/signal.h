@@ -46,5 +46,7 @@ Harmonic first_harmonic(const std::vector<double>& x, double t0_s, double dt_s, 
 double mean(const std::vector<double>& x);
 /// Population standard deviation (EN 50317 uses the sample over the whole window).
 double std_dev(const std::vector<double>& x);
+/// The same from its mean, mean(x), when the caller has it already (one pass instead of two).
+double std_dev(const std::vector<double>& x, double mean);
 
 }  // namespace panto

@@ -40,6 +40,24 @@ TEST(Signal, DominantFrequencyOfSineIsFound) {
   EXPECT_NEAR(dominant_frequency_Hz(x, fs, 0.5, 5), 3.0, 0.01);
 }
 
+// The FFT planner is kept between calls: a spectrum is the same whatever was transformed before.
+TEST(Signal, SpectrumDoesNotDependOnEarlierCalls) {
+  const auto x = sine(7.3, 250, 3000, 1.5, 0.2);
+  const Spectrum first = amplitude_spectrum(x, 250);
+  amplitude_spectrum(sine(1.0, 100, 700), 100);
+  welch_psd(sine(3.0, 100, 5000), 100, 500);
+  const Spectrum again = amplitude_spectrum(x, 250);
+  EXPECT_EQ(first.frequency_Hz, again.frequency_Hz);
+  EXPECT_EQ(first.amplitude, again.amplitude);
+}
+
+TEST(Signal, StdDevFromAGivenMeanIsTheSame) {
+  const std::vector<double> x = {1, 2, 3, 4};
+  EXPECT_DOUBLE_EQ(std_dev(x), std::sqrt(1.25));  // population: (2.25 + 0.25 + 0.25 + 2.25) / 4
+  const auto y = sine(3.1, 100, 1001, 0.7, 12.0);
+  EXPECT_EQ(std_dev(y, mean(y)), std_dev(y));
+}
+
 TEST(Signal, WelchPsdIntegratesToVariance) {
   const double fs = 200;
   auto x = sine(10, fs, 20000, 2.0);
