@@ -63,12 +63,12 @@ ContactStatistics contact_statistics(const ContactRecord& r, const ContactSettin
   for (std::size_t i = 0; i < r.mass_names.size(); ++i) {
     MassStatistics m;
     m.x_mean_m = mean(r.x_m[i]);
-    m.x_std_m = std_dev(r.x_m[i]);
+    m.x_std_m = std_dev(r.x_m[i], m.x_mean_m);
     const auto [alo, ahi] = std::minmax_element(r.a_mps2[i].begin(), r.a_mps2[i].end());
     m.a_max_mps2 = *ahi;
     m.a_min_mps2 = *alo;
     m.aero_mean_N = mean(r.aero_N[i]);
-    m.aero_std_N = std_dev(r.aero_N[i]);
+    m.aero_std_N = std_dev(r.aero_N[i], m.aero_mean_N);
     out.masses.push_back(m);
   }
   return out;

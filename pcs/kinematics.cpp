@@ -47,39 +47,45 @@ FourBarPose FourBarKinematics::evaluate(double delta, double beta) const {
   return p;
 }
 
-Eigen::Vector2d FourBarKinematics::residual(double delta, double beta, double target_Fy) const {
-  const FourBarPose p = evaluate(delta, beta);
-  return {(p.C_m - g_.B_m).squaredNorm() - g_.BC_m * g_.BC_m, p.F_m.y() - target_Fy};
-}
-
-Eigen::Matrix2d FourBarKinematics::jacobian(double delta, double beta) const {
-  const FourBarPose p = evaluate(delta, beta);
+FourBarKinematics::Linearisation FourBarKinematics::linearise(double delta, double beta, double target_Fy) const {
+  Linearisation l;
+  const FourBarPose& p = l.pose = evaluate(delta, beta);
+  l.residual = {(p.C_m - g_.B_m).squaredNorm() - g_.BC_m * g_.BC_m, p.F_m.y() - target_Fy};
   const Eigen::Vector2d dD = g_.AD_m * Eigen::Vector2d(-std::sin(delta), std::cos(delta));
   const Eigen::Vector2d dC_dbeta = g_.DC_m * Eigen::Vector2d(-std::sin(beta), -std::cos(beta));
   const Eigen::Vector2d CB = p.C_m - g_.B_m;
-  Eigen::Matrix2d J;
+  Eigen::Matrix2d& J = l.jacobian;
   J(0, 0) = 2 * CB.dot(dD);
   J(0, 1) = 2 * CB.dot(dC_dbeta);
   J(1, 0) = dD.y();
   J(1, 1) = g_.DF_m * std::cos(beta);
-  return J;
+  return l;
+}
+
+Eigen::Vector2d FourBarKinematics::residual(double delta, double beta, double target_Fy) const {
+  return linearise(delta, beta, target_Fy).residual;
+}
+
+Eigen::Matrix2d FourBarKinematics::jacobian(double delta, double beta) const {
+  return linearise(delta, beta, 0.0).jacobian;
 }
 
 FourBarPose FourBarKinematics::solve(double dy_m, const FourBarPose* guess) const {
+  // Each iterate's pose, residual and Jacobian come from one evaluation (they share the
+  // angles' sines and cosines, most of the cost of a solve).
   const double target = working_.F_m.y() + dy_m;
   double delta = guess ? guess->delta_rad : working_.delta_rad;
   double beta = guess ? guess->beta_rad : working_.beta_rad;
-  FourBarPose p;
+  Linearisation l = linearise(delta, beta, target);
   int it = 0;
-  Eigen::Vector2d r = residual(delta, beta, target);
-  for (; it < 30 && r.norm() > 1e-13; ++it) {
-    const Eigen::Vector2d step = jacobian(delta, beta).partialPivLu().solve(r);
+  for (; it < 30 && l.residual.norm() > 1e-13; ++it) {
+    const Eigen::Vector2d step = l.jacobian.partialPivLu().solve(l.residual);
     delta -= step(0);
     beta -= step(1);
-    r = residual(delta, beta, target);
+    l = linearise(delta, beta, target);
   }
-  p = evaluate(delta, beta);
-  p.residual = r.norm();
+  FourBarPose& p = l.pose;
+  p.residual = l.residual.norm();
   p.iterations = it;
   p.converged = p.residual <= 1e-10;
   return p;

@@ -51,6 +51,14 @@ class FourBarKinematics {
   const FourBarGeometry& geometry() const { return g_; }
 
  private:
+  /// The pose, Φ and its Jacobian at (δ, β) from one sine and cosine of each angle.
+  struct Linearisation {
+    FourBarPose pose;
+    Eigen::Vector2d residual;
+    Eigen::Matrix2d jacobian;
+  };
+  Linearisation linearise(double delta, double beta, double target_Fy) const;
+
   FourBarGeometry g_;
   FourBarPose working_;
 };

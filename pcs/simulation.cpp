@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <sstream>
+#include <utility>
 
 #include "core/binary_io.h"
 #include "core/csv.h"
@@ -334,23 +335,28 @@ PcsResult run_pcs(const PcsCase& c, AeroLoad& aero,
     r.upper_frame_angle_deg.push_back(pose.beta_rad * 180 / kPi);
   }
 
-  {
-    const std::vector<double> filtered = lowpass_contact_force(fc_all, dt, c.lowpass_Hz);
-    r.contact_force_filtered_N.assign(filtered.end() - long(r.time_s.size()), filtered.end());
-  }
+  r.contact_force_filtered_N = lowpass_contact_force(fc_all, dt, c.lowpass_Hz);
+  r.contact_force_filtered_N.erase(r.contact_force_filtered_N.begin(),
+                                   r.contact_force_filtered_N.end() - long(r.time_s.size()));
+  // The statistics read the histories in place: swapped into the record and back, because
+  // copying them cost more than the statistics (12 MB, 3 ms for 10 s at Δt = 1e-4 s).
   ContactRecord rec;
   rec.dt_s = dt;
-  rec.time_s = r.time_s;
-  rec.contact_force_N = r.contact_force_N;
-  rec.contact_force_filtered_N = r.contact_force_filtered_N;
-  rec.contact_point_height_m = r.contact_point_height_m;
   rec.mass_names = c.pantograph.names;
-  rec.x_m = r.x_m;
-  rec.a_mps2 = r.a_mps2;
-  rec.aero_N = r.aero_N;
-  rec.lower_arm_angle_deg = r.lower_arm_angle_deg;
   rec.kinematics_stride = r.kinematics_stride;
+  auto swap_histories = [&] {
+    std::swap(rec.time_s, r.time_s);
+    std::swap(rec.contact_force_N, r.contact_force_N);
+    std::swap(rec.contact_force_filtered_N, r.contact_force_filtered_N);
+    std::swap(rec.contact_point_height_m, r.contact_point_height_m);
+    std::swap(rec.x_m, r.x_m);
+    std::swap(rec.a_mps2, r.a_mps2);
+    std::swap(rec.aero_N, r.aero_N);
+    std::swap(rec.lower_arm_angle_deg, r.lower_arm_angle_deg);
+  };
+  swap_histories();
   static_cast<ContactStatistics&>(r) = contact_statistics(rec, ContactSettings::of(c, sim.uplift_N()));
+  swap_histories();
 
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return r;

@@ -12,7 +12,7 @@ ForceStatistics force_statistics(const std::vector<double>& f, double dt_s) {
   ForceStatistics s;
   if (f.empty()) return s;
   s.mean_N = mean(f);
-  s.std_N = std_dev(f);
+  s.std_N = std_dev(f, s.mean_N);
   s.max_N = *std::max_element(f.begin(), f.end());
   s.min_N = *std::min_element(f.begin(), f.end());
   s.stat_max_N = s.mean_N + 3 * s.std_N;
