@@ -58,7 +58,7 @@ SurrogateAero::SurrogateAero(SurrogateModel model, SurrogateAeroSettings setting
     for (std::size_t j = 0; j < nu; ++j) feedthrough_.push_back(m_.outputs[o].model.direct_feedthrough(int(j)));
 
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(dof);
-  u_prev_ = u_held_ = model_inputs(zero, zero);
+  u_prev_ = u_held_ = u_now_ = model_inputs(zero, zero);
   y_held_.resize(Eigen::Index(ny));
   e_held_ = Eigen::VectorXd::Zero(Eigen::Index(ny));
   for (std::size_t o = 0; o < ny; ++o) {
@@ -70,14 +70,16 @@ SurrogateAero::SurrogateAero(SurrogateModel model, SurrogateAeroSettings setting
   }
 }
 
+double SurrogateAero::model_input(std::size_t j, const Eigen::VectorXd& q, const Eigen::VectorXd& v) const {
+  const auto& b = s_.inputs[j];
+  const Eigen::VectorXd& x = b.quantity == SurrogateInputBinding::Quantity::kDisplacement ? q : v;
+  const double raw = (b.relative_to >= 0 ? x(b.mass) - x(b.relative_to) : x(b.mass)) - b.origin;
+  return (raw - m_.inputs[j].offset) / m_.inputs[j].scale;
+}
+
 Eigen::VectorXd SurrogateAero::model_inputs(const Eigen::VectorXd& q, const Eigen::VectorXd& v) const {
   Eigen::VectorXd u(Eigen::Index(s_.inputs.size()));
-  for (std::size_t j = 0; j < s_.inputs.size(); ++j) {
-    const auto& b = s_.inputs[j];
-    const Eigen::VectorXd& x = b.quantity == SurrogateInputBinding::Quantity::kDisplacement ? q : v;
-    const double raw = (b.relative_to >= 0 ? x(b.mass) - x(b.relative_to) : x(b.mass)) - b.origin;
-    u(Eigen::Index(j)) = (raw - m_.inputs[j].offset) / m_.inputs[j].scale;
-  }
+  for (std::size_t j = 0; j < s_.inputs.size(); ++j) u(Eigen::Index(j)) = model_input(j, q, v);
   return u;
 }
 
@@ -86,13 +88,13 @@ double SurrogateAero::physical_output(std::size_t o, double y) const {
 }
 
 void SurrogateAero::forces(double, const Eigen::VectorXd& q, const Eigen::VectorXd& v, Eigen::VectorXd& out) const {
+  // Called every pcs step, so nothing is allocated: each input is recomputed per output.
   out.setZero(dof_);
-  const Eigen::VectorXd u = model_inputs(q, v);
   const std::size_t nu = s_.inputs.size();
   for (std::size_t o = 0; o < s_.outputs.size(); ++o) {
     double y = y_held_(Eigen::Index(o));
     for (std::size_t j = 0; j < nu; ++j)
-      y += feedthrough_[o * nu + j] * (u(Eigen::Index(j)) - u_held_(Eigen::Index(j)));
+      y += feedthrough_[o * nu + j] * (model_input(j, q, v) - u_held_(Eigen::Index(j)));
     out(s_.outputs[o].mass) += s_.outputs[o].span_m * physical_output(o, y + e_held_(Eigen::Index(o)));
   }
 }
@@ -107,24 +109,25 @@ Eigen::VectorXd SurrogateAero::mean_forces(double, double, int dof) const {
 }
 
 void SurrogateAero::commit(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
-  const Eigen::VectorXd u_now = model_inputs(q, v);
+  // Into vectors sized at construction: nothing is allocated per step.
+  for (std::size_t j = 0; j < s_.inputs.size(); ++j) u_now_(Eigen::Index(j)) = model_input(j, q, v);
   const double Ts = m_.sample_time_s, tolerance = 1e-6 * Ts;
   while (double(k_ + 1) * Ts <= t + tolerance) {
     const double t_k = double(k_ + 1) * Ts;
-    Eigen::VectorXd u_k = u_now;
     if (std::abs(t - t_k) > tolerance && t > t_prev_s_) {
       const double w = std::clamp((t_k - t_prev_s_) / (t - t_prev_s_), 0.0, 1.0);
-      u_k = u_prev_ + w * (u_now - u_prev_);
+      u_held_ = u_prev_ + w * (u_now_ - u_prev_);
+    } else {
+      u_held_ = u_now_;
     }
     for (std::size_t o = 0; o < m_.outputs.size(); ++o) {
-      y_held_(Eigen::Index(o)) = m_.outputs[o].model.step(arx_[o], u_k);
+      y_held_(Eigen::Index(o)) = m_.outputs[o].model.step(arx_[o], u_held_);
       if (s_.noise) e_held_(Eigen::Index(o)) = m_.outputs[o].noise.step(noise_[o]);
     }
-    u_held_ = u_k;
     ++k_;
   }
   t_prev_s_ = t;
-  u_prev_ = u_now;
+  u_prev_ = u_now_;
 }
 
 Eigen::VectorXd SurrogateAero::held_outputs_N_per_m() const {

@@ -90,11 +90,13 @@ class SurrogateAero final : public pcs::AeroLoad {
   const SurrogateModel& model() const { return m_; }
 
  private:
+  double model_input(std::size_t j, const Eigen::VectorXd& q_m, const Eigen::VectorXd& v_mps) const;
   double physical_output(std::size_t o, double model_output) const;
   SurrogateModel m_;
   SurrogateAeroSettings s_;
   int dof_;
   std::vector<double> feedthrough_;  ///< D_{o,j}, row-major per output
+  Eigen::VectorXd u_now_;            ///< commit's work space (the inputs at t), not state
 
   // The state commit moves and save/load carry.
   long k_ = 0;
