@@ -78,10 +78,12 @@ panto::rom::SurrogateAeroSettings binding_450() {
   return s;
 }
 
+// state.range(0) = 0: the same without the AR residual, to show what its noise costs.
 void BM_Pcs450_10s_SurrogateFullRun(benchmark::State& state) {
   const auto pc = case_450();
   const auto model = surrogate_450();
-  const auto settings = binding_450();
+  auto settings = binding_450();
+  settings.noise = state.range(0) != 0;
   for (auto _ : state) {
     panto::rom::SurrogateAero aero(model, settings, pc.pantograph.dof());
     auto r = panto::pcs::run_pcs(pc, aero);
@@ -93,7 +95,7 @@ void BM_Pcs450_10s_SurrogateFullRun(benchmark::State& state) {
   state.counters["speedup_vs_hifi"] = benchmark::Counter(
       kHifiCoupledWall_s_per_simulated_s * pc.duration_s() * double(state.iterations()), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_Pcs450_10s_SurrogateFullRun)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Pcs450_10s_SurrogateFullRun)->ArgName("noise")->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
 
 // 1 s of coupling steps (10 000), without the post-processing.
 void BM_SurrogateCoupledStep(benchmark::State& state) {
