@@ -1,5 +1,6 @@
 #include "rom/surrogate_model.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <fstream>
@@ -19,9 +20,7 @@ void SurrogateModel::check(const std::string& where) const {
   for (std::size_t j = 0; j < inputs.size(); ++j)
     if (!(inputs[j].scale > 0))
       throw InputError(where + ".inputs[" + std::to_string(j) + "].scale", format_value(inputs[j].scale), "must be > 0");
-  for (std::size_t o = 0; o < outputs.size(); ++o) {
-    const auto& out = outputs[o];
-    const std::string f = where + ".outputs[" + std::to_string(o) + "]";
+  auto check_output = [&](const OutputModel& out, const std::string& f) {
     if (out.model.inputs() != int(inputs.size()))
       throw InputError(f + ".model.nb", std::to_string(out.model.inputs()) + " inputs",
                        "expected one per model input (" + std::to_string(inputs.size()) + ")");
@@ -31,6 +30,29 @@ void SurrogateModel::check(const std::string& where) const {
     if (out.covariance.size() != 0 && (out.covariance.rows() != p || out.covariance.cols() != p))
       throw InputError(f + ".covariance.matrix", std::to_string(out.covariance.rows()) + "x" + std::to_string(out.covariance.cols()),
                        "expected " + std::to_string(p) + "x" + std::to_string(p) + " (one row per parameter)");
+  };
+  for (std::size_t o = 0; o < outputs.size(); ++o) check_output(outputs[o], where + ".outputs[" + std::to_string(o) + "]");
+  for (std::size_t k = 0; k < pod.size(); ++k) {
+    const PodField& pf = pod[k];
+    const std::string f = where + ".pod[" + std::to_string(k) + "]";
+    const long stacked = long(std::max<std::size_t>(1, pf.components.size()));
+    if (pf.raster.nx != 0 || pf.raster.ny != 0) {
+      if (pf.raster.nx < 1 || pf.raster.ny < 1 || !(pf.raster.spacing_m.minCoeff() > 0))
+        throw InputError(f + ".raster", std::to_string(pf.raster.nx) + " x " + std::to_string(pf.raster.ny),
+                         "expected nx, ny >= 1 and spacings > 0");
+      if (pf.raster.size() * stacked != long(pf.pod.points()))
+        throw InputError(f + ".points", std::to_string(pf.pod.points()),
+                         "expected the raster's " + std::to_string(pf.raster.size()) + " points times " +
+                             std::to_string(stacked) + " components");
+    }
+    if (pf.arx.empty()) continue;
+    if (!(pf.arx.sample_time_s > 0))
+      throw InputError(f + ".arx.sample_time_s", format_value(pf.arx.sample_time_s), "must be > 0");
+    if (long(pf.arx.coefficients.size()) != pf.pod.modes_kept())
+      throw InputError(f + ".arx.coefficients", std::to_string(pf.arx.coefficients.size()) + " models",
+                       "expected one per kept mode (" + std::to_string(pf.pod.modes_kept()) + ")");
+    for (std::size_t i = 0; i < pf.arx.coefficients.size(); ++i)
+      check_output(pf.arx.coefficients[i], f + ".arx.coefficients[" + std::to_string(i) + "]");
   }
 }
 
@@ -234,9 +256,9 @@ OutputModel read_output(const Node& n, int inputs) {
   return o;
 }
 
-PodField read_pod(const Node& n, const fs::path& dir) {
+PodField read_pod(const Node& n, const fs::path& dir, int inputs) {
   n.object({"field", "unit", "points", "modes", "energies", "fluctuating_energy", "modes_90_percent", "modes_99_percent",
-            "mean_file", "modes_file", "weights_file"});
+            "mean_file", "modes_file", "weights_file", "components", "raster", "arx"});
   PodField f;
   f.field = n.at("field").string();
   f.unit = n.at("unit").string();
@@ -256,6 +278,26 @@ PodField read_pod(const Node& n, const fs::path& dir) {
   const Eigen::MatrixXd mean = array("mean_file", 1), mode_matrix = array("modes_file", modes),
                         weights = array("weights_file", 1);
   f.pod = Pod(mean.col(0), mode_matrix, energies, weights.col(0), fluctuating);
+  // Optional (absent in files written before POD-ARX): the stacked fields, the raster, the
+  // coefficient models.
+  if (n.has("components")) f.components = n.at("components").strings();
+  if (n.has("raster")) {
+    const Node r = n.at("raster").object({"nx", "ny", "origin_m", "spacing_m"});
+    f.raster.nx = int(r.at("nx").integer(1));
+    f.raster.ny = int(r.at("ny").integer(1));
+    f.raster.origin_m = r.at("origin_m").vector(2);
+    f.raster.spacing_m = r.at("spacing_m").vector(2);
+  }
+  if (n.has("arx")) {
+    const Node a = n.at("arx").object({"sample_time_s", "coefficients", "validation"});
+    f.arx.sample_time_s = a.at("sample_time_s").number();
+    const Node c = a.at("coefficients");
+    for (std::size_t i = 0; i < c.size(); ++i) f.arx.coefficients.push_back(read_output(c[i], inputs));
+    const Node v = a.at("validation").object({"runs", "field_error", "projection_error"});
+    f.arx.validation_runs = v.at("runs").strings();
+    f.arx.field_error = v.at("field_error").number(true);
+    f.arx.projection_error = v.at("projection_error").number(true);
+  }
   return f;
 }
 
@@ -272,8 +314,7 @@ void write_surrogate(const fs::path& dir, const SurrogateModel& m) {
   j["inputs"] = Json::array();
   for (const auto& in : m.inputs)
     j["inputs"].push_back({{"name", in.name}, {"unit", in.unit}, {"offset", in.offset}, {"scale", in.scale}});
-  j["outputs"] = Json::array();
-  for (const auto& o : m.outputs) {
+  auto output_json = [](const OutputModel& o) {
     Json out;
     out["name"] = o.name;
     out["unit"] = o.unit;
@@ -304,8 +345,10 @@ void write_surrogate(const fs::path& dir, const SurrogateModel& m) {
                   {"usable", o.fit.usable},           {"loss", o.fit.loss},
                   {"loss_scale", o.fit.loss_scale}};
     out["validation"] = validation_json(o.validation);
-    j["outputs"].push_back(out);
-  }
+    return out;
+  };
+  j["outputs"] = Json::array();
+  for (const auto& o : m.outputs) j["outputs"].push_back(output_json(o));
   j["training_runs"] = Json::array();
   for (const auto& r : m.training_runs)
     j["training_runs"].push_back({{"name", r.name}, {"case_hash", r.case_hash}, {"samples", r.samples}});
@@ -326,6 +369,21 @@ void write_surrogate(const fs::path& dir, const SurrogateModel& m) {
                         {"mean_file", stem + "_mean.npy"},
                         {"modes_file", stem + "_modes.npy"},
                         {"weights_file", stem + "_weights.npy"}});
+    // The optional parts only when present: a POD without them is written as before.
+    Json& pj = j["pod"].back();
+    if (!p.components.empty()) pj["components"] = p.components;
+    if (p.raster.nx > 0)
+      pj["raster"] = {{"nx", p.raster.nx}, {"ny", p.raster.ny}, {"origin_m", vector_json(p.raster.origin_m)},
+                      {"spacing_m", vector_json(p.raster.spacing_m)}};
+    if (!p.arx.empty()) {
+      Json coefficients = Json::array();
+      for (const auto& c : p.arx.coefficients) coefficients.push_back(output_json(c));
+      pj["arx"] = {{"sample_time_s", p.arx.sample_time_s},
+                   {"coefficients", coefficients},
+                   {"validation", {{"runs", p.arx.validation_runs},
+                                   {"field_error", number_or_null(p.arx.field_error)},
+                                   {"projection_error", number_or_null(p.arx.projection_error)}}}};
+    }
   }
   write_json_atomic(dir / "surrogate.json", j);
 }
@@ -359,7 +417,7 @@ SurrogateModel read_surrogate(const fs::path& dir) {
     m.training_runs.push_back({run.at("name").string(), run.at("case_hash").string(), run.at("samples").integer(0)});
   }
   const Node pod = root.at("pod");
-  for (std::size_t p = 0; p < pod.size(); ++p) m.pod.push_back(read_pod(pod[p], dir));
+  for (std::size_t p = 0; p < pod.size(); ++p) m.pod.push_back(read_pod(pod[p], dir, int(m.inputs.size())));
   try {
     m.check("surrogate");
   } catch (const InputError& e) {

@@ -17,7 +17,9 @@
 // final_cost, time_s, usable, loss, loss_scale}, validation {runs[], fit_percent,
 // sigma_ratio, frequency[], bands[]}}]; training_runs [{name, case_hash, samples}]; pod [{field,
 // unit, points, modes, energies[], fluctuating_energy, modes_90_percent, modes_99_percent,
-// mean_file, modes_file, weights_file}]. docs/surrogate.md has every key with its unit.
+// mean_file, modes_file, weights_file, and optionally components[], raster {nx, ny, origin_m[2],
+// spacing_m[2]}, arx {sample_time_s, coefficients [as outputs], validation {runs[], field_error,
+// projection_error}}}] (an absent optional key: none). docs/surrogate.md has every key with its unit.
 #pragma once
 
 #include <filesystem>
@@ -106,10 +108,38 @@ struct TrainingRunRecord {
   long samples = 0;       ///< at the model's sample time
 };
 
+/// The raster a POD field lives on, as a hifi composite sampled frame's (hifi/sampled_field.h):
+/// nx × ny points x_ij = origin + (i Δx, j Δy) in the world (train) frame, numbered i fastest.
+struct PodRaster {
+  int nx = 0, ny = 0;  ///< 0: the field is not on a raster
+  Eigen::Vector2d origin_m = Eigen::Vector2d::Zero();   ///< point (0, 0)
+  Eigen::Vector2d spacing_m = Eigen::Vector2d::Zero();  ///< Δx, Δy
+  long size() const { return long(nx) * long(ny); }
+  bool operator==(const PodRaster&) const = default;
+};
+
+/// POD-ARX (rom/pod_arx.h): the temporal coefficient of each kept mode as one more output of the
+/// model's inputs, a_i(t_k) = mean_i + scale_i · (G_i(q) u_k + e_{i,k}), at the frames' sample time.
+struct PodArx {
+  double sample_time_s = 0;               ///< Ts of the coefficient models (the frames' cadence)
+  std::vector<OutputModel> coefficients;  ///< one per kept mode, in mode order; unit: the field's unit·m
+  /// The field error of the free run on held-back runs, relative L2 over time (fit/pod_training.h),
+  /// and that of the projection onto the kept modes, the best they can do.
+  std::vector<std::string> validation_runs;
+  double field_error = kNotComputed;
+  double projection_error = kNotComputed;
+  bool empty() const { return coefficients.empty(); }
+};
+
 struct PodField {
-  std::string field;  ///< e.g. "p", "u"
+  std::string field;  ///< e.g. "p", "u", "velocity"
   std::string unit;
   Pod pod;
+  /// The raster fields stacked in the POD vector, one raster long each, in this order (e.g.
+  /// "u_mps", "v_mps"); empty: the field alone.
+  std::vector<std::string> components{};
+  PodRaster raster{};  ///< nx = 0: none
+  PodArx arx{};        ///< empty: no POD-ARX
 };
 
 struct SurrogateModel {
@@ -121,7 +151,8 @@ struct SurrogateModel {
   std::vector<TrainingRunRecord> training_runs;
   std::vector<PodField> pod;
   /// InputError naming the field for: Ts ≤ 0, no output, a model whose input count differs,
-  /// a scale ≤ 0, an unstable model, a covariance of another size.
+  /// a scale ≤ 0, an unstable model, a covariance of another size; for a POD field, a raster
+  /// or a POD-ARX that does not match its points or modes.
   void check(const std::string& where = "surrogate") const;
 };
 

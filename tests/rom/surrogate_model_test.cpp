@@ -106,6 +106,92 @@ TEST(SurrogateModel, RoundTrips) {
   }
 }
 
+TEST(SurrogateModel, RoundTripsAPodFieldWithItsRasterAndPodArx) {
+  const SurrogateModel m = testing::pod_arx_model();
+  const fs::path dir = scratch("pod_arx");
+  write_surrogate(dir, m);
+  const SurrogateModel r = read_surrogate(dir);
+  ASSERT_EQ(r.pod.size(), 1u);
+  const PodField &a = m.pod[0], &b = r.pod[0];
+  EXPECT_EQ(b.field, "velocity");
+  EXPECT_EQ(b.components, a.components);
+  EXPECT_EQ(b.raster, a.raster);
+  EXPECT_EQ(b.arx.sample_time_s, a.arx.sample_time_s);
+  EXPECT_EQ(b.arx.validation_runs, a.arx.validation_runs);
+  EXPECT_EQ(b.arx.field_error, 0.375);
+  EXPECT_EQ(b.arx.projection_error, 0.125);
+  ASSERT_EQ(b.arx.coefficients.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    const OutputModel &p = a.arx.coefficients[i], &q = b.arx.coefficients[i];
+    EXPECT_EQ(q.name, p.name);
+    EXPECT_EQ(q.unit, p.unit);
+    EXPECT_EQ(q.mean, p.mean);
+    EXPECT_EQ(q.scale, p.scale);
+    EXPECT_EQ(q.model.orders(), p.model.orders());
+    EXPECT_EQ(q.model.parameters(false), p.model.parameters(false));
+    EXPECT_EQ(q.noise.coefficients(), p.noise.coefficients());
+    EXPECT_EQ(q.validation.fit_percent, p.validation.fit_percent);
+  }
+  EXPECT_EQ(b.pod.modes_kept(), 2);
+}
+
+// A file written before POD-ARX (no components, raster or arx keys) reads as a POD without them.
+TEST(SurrogateModel, PodWithoutRasterOrPodArxReadsAsBefore) {
+  const fs::path dir = scratch("pod_old");
+  write_surrogate(dir, testing::pod_arx_model());
+  edit_json(dir, [](Json& j) {
+    for (const char* k : {"components", "raster", "arx"}) j["pod"][0].erase(k);
+  });
+  const SurrogateModel r = read_surrogate(dir);
+  ASSERT_EQ(r.pod.size(), 1u);
+  EXPECT_TRUE(r.pod[0].components.empty());
+  EXPECT_EQ(r.pod[0].raster.nx, 0);
+  EXPECT_TRUE(r.pod[0].arx.empty());
+  // and one without them is written without them
+  const fs::path plain = scratch("pod_plain");
+  write_surrogate(plain, with_pod());
+  const Json j = read_json(plain / "surrogate.json");
+  for (const char* k : {"components", "raster", "arx"}) EXPECT_FALSE(j["pod"][0].contains(k)) << k;
+}
+
+TEST(SurrogateModel, BadPodArxGivesOneClearLine) {
+  const fs::path dir = scratch("pod_arx_bad");
+  write_surrogate(dir, testing::pod_arx_model());
+  const std::string good = read_json(dir / "surrogate.json").dump(2);
+  auto restore = [&] { std::ofstream(dir / "surrogate.json") << good; };
+  auto expect_line = [](const std::string& msg, const std::string& part) {
+    EXPECT_NE(msg.find(part), std::string::npos) << msg;
+    EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+  };
+  // cut inside the POD-ARX block
+  std::ofstream(dir / "surrogate.json") << good.substr(0, good.find("\"coefficients\"", good.find("\"arx\"")) + 20);
+  expect_line(message_of(dir), "invalid JSON");
+
+  restore();
+  edit_json(dir, [](Json& j) { j["pod"][0]["arx"]["coefficients"][1]["model"].erase("a"); });
+  expect_line(message_of(dir), "pod[0].arx.coefficients[1].model.a: missing");
+
+  restore();
+  edit_json(dir, [](Json& j) { j["pod"][0]["arx"]["coefficients"].erase(1); });
+  expect_line(message_of(dir), "pod[0].arx.coefficients = 1 models: expected one per kept mode (2)");
+
+  restore();
+  edit_json(dir, [](Json& j) { j["pod"][0]["raster"]["nx"] = 4; });
+  expect_line(message_of(dir), "pod[0].points = 50: expected the raster's 20 points times 2 components");
+
+  restore();
+  edit_json(dir, [](Json& j) { j["pod"][0]["raster"]["spacing_m"] = {0.5}; });
+  expect_line(message_of(dir), "pod[0].raster.spacing_m = [0.5]: expected 2 numbers");
+
+  restore();
+  edit_json(dir, [](Json& j) { j["pod"][0]["arx"]["coefficients"][0]["model"]["a"] = {1.5}; });
+  expect_line(message_of(dir), "pod[0].arx.coefficients[0].model.a");
+
+  restore();
+  edit_json(dir, [](Json& j) { j["pod"][0]["arx"]["sample_time"] = 1; });
+  expect_line(message_of(dir), "pod[0].arx.sample_time: unknown key");
+}
+
 TEST(SurrogateModel, TruncatedWrongOrNewerFilesGiveOneClearLine) {
   const fs::path dir = scratch("bad");
   write_surrogate(dir, with_pod());
