@@ -281,23 +281,26 @@ cv::Mat pod_energy_figure(const rom::PodField& f) {
   return render::render_plot(p);
 }
 
-cv::Mat raster_image(const rom::PodField& f, const Eigen::VectorXd& v, const std::string& title,
+// Component c of a POD vector (the fields stacked one raster each: PodField::components) drawn
+// on the raster; points left out (weight 0) are grey.
+cv::Mat raster_image(const rom::PodField& f, const Eigen::VectorXd& v, int c, const std::string& title,
                      const std::string& colour_label, bool signed_values) {
-  const rom::PodRaster& r = *f.raster;
+  const rom::PodRaster& r = f.raster;
   render::HeatMap h;
   h.title = title;
   h.x_label = "x (m)";
   h.y_label = "y (m)";
   h.colour_label = colour_label;
-  for (int i = 0; i < r.nx; ++i) h.x.push_back(r.origin_x_m + i * r.spacing_x_m);
-  for (int j = 0; j < r.ny; ++j) h.y.push_back(r.origin_y_m + j * r.spacing_y_m);
-  h.values.resize(std::size_t(v.size()));
-  for (Eigen::Index p = 0; p < v.size(); ++p) h.values[std::size_t(p)] = f.pod.weights()(p) > 0 ? v(p) : NAN;
+  for (int i = 0; i < r.nx; ++i) h.x.push_back(r.origin_m.x() + i * r.spacing_m.x());
+  for (int j = 0; j < r.ny; ++j) h.y.push_back(r.origin_m.y() + j * r.spacing_m.y());
+  const Eigen::Index n = r.size(), first = Eigen::Index(c) * n;
+  h.values.resize(std::size_t(n));
+  for (Eigen::Index p = 0; p < n; ++p) h.values[std::size_t(p)] = f.pod.weights()(first + p) > 0 ? v(first + p) : NAN;
   h.colormap = signed_values ? render::ColormapKind::kCoolWarm : render::ColormapKind::kViridis;
   h.symmetric_range = signed_values;
   h.annotate = false;
   // the data area keeps the raster's aspect: about 900 px wide inside a 1200 px image
-  const double aspect = (r.ny * r.spacing_y_m) / (r.nx * r.spacing_x_m);
+  const double aspect = (r.ny * r.spacing_m.y()) / (r.nx * r.spacing_m.x());
   h.height_px = int(std::clamp(900 * aspect + 140, 320.0, 1400.0));
   return render::render_heat_map(h);
 }
@@ -398,9 +401,9 @@ void model_tables(render::HtmlReport& page, const rom::SurrogateModel& m) {
     page.heading("POD fields");
     rows.clear();
     for (const auto& f : m.pod) {
-      const std::string raster = f.raster ? std::to_string(f.raster->nx) + " × " + std::to_string(f.raster->ny) + " at " +
-                                                number(f.raster->spacing_x_m, 4) + " × " + number(f.raster->spacing_y_m, 4) + " m"
-                                          : "–";
+      const std::string raster = f.raster.nx > 0 ? std::to_string(f.raster.nx) + " × " + std::to_string(f.raster.ny) + " at " +
+                                                       number(f.raster.spacing_m.x(), 4) + " × " + number(f.raster.spacing_m.y(), 4) + " m"
+                                                 : "–";
       rows.push_back({f.field, f.unit, std::to_string(f.pod.points()), std::to_string(f.pod.modes_kept()),
                       number(f.pod.fluctuating_energy(), 5), std::to_string(f.pod.modes_for_energy_fraction(0.90)),
                       std::to_string(f.pod.modes_for_energy_fraction(0.99)), raster});
@@ -467,17 +470,24 @@ fs::path write_model_report(const fs::path& model_dir) {
   for (const auto& f : m.pod) {
     images.add("pod_energy_" + stem(f.field) + ".png", pod_energy_figure(f),
                "Cumulative and per-mode energy fraction of the POD of " + f.field + ", with the 90 and 99 % marks.", "POD");
-    if (!f.raster) continue;
-    images.add("pod_mean_" + stem(f.field) + ".png",
-               raster_image(f, f.pod.mean(), "Mean " + f.field, f.field + " (" + f.unit + ")", false),
-               "Mean of " + f.field + " on its raster (grey: points left out).", "POD");
-    for (int i = 0; i < std::min(kModeImages, f.pod.modes_kept()); ++i) {
-      const double share = f.pod.fluctuating_energy() > 0 ? 100 * f.pod.energies()(i) / f.pod.fluctuating_energy() : NAN;
-      images.add("pod_mode_" + stem(f.field) + "_" + std::to_string(i + 1) + ".png",
-                 raster_image(f, f.pod.modes().col(i), "POD mode " + std::to_string(i + 1) + " of " + f.field + " (" +
-                                                            number(share, 3) + " % of the energy)",
-                              "mode (1/m)", true),
-                 "POD mode " + std::to_string(i + 1) + " of " + f.field + " (area-weighted orthonormal, 1/m).", "POD");
+    if (f.raster.nx < 1) continue;
+    const std::vector<std::string> parts = f.components.empty() ? std::vector<std::string>{f.field} : f.components;
+    for (std::size_t c = 0; c < parts.size(); ++c) {
+      const std::string& name = parts[c];
+      images.add("pod_mean_" + stem(name) + ".png",
+                 raster_image(f, f.pod.mean(), int(c), "Mean " + name, name + " (" + f.unit + ")", false),
+                 "Mean of " + name + " on its raster (grey: points left out).", "POD");
+      for (int i = 0; i < std::min(kModeImages, f.pod.modes_kept()); ++i) {
+        const double share = f.pod.fluctuating_energy() > 0 ? 100 * f.pod.energies()(i) / f.pod.fluctuating_energy() : NAN;
+        images.add("pod_mode_" + stem(name) + "_" + std::to_string(i + 1) + ".png",
+                   raster_image(f, f.pod.modes().col(i), int(c),
+                                "POD mode " + std::to_string(i + 1) + " of " + f.field + ", " + name + " (" + number(share, 3) +
+                                    " % of the energy)",
+                                "mode (1/m)", true),
+                   "POD mode " + std::to_string(i + 1) + " of " + f.field + ": its " + name +
+                       " part (area-weighted orthonormal over all components, 1/m).",
+                   "POD");
+      }
     }
   }
   images.write_index();

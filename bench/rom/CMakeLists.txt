@@ -2,3 +2,4 @@
 # with statistics, ≥ 1e4× faster than the hifi-coupled run) and the POD of a study's frames.
 add_executable(bench_rom rom_bench.cpp)
 target_link_libraries(bench_rom PRIVATE panto::rom panto::pcs benchmark::benchmark)
+

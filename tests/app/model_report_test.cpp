@@ -87,8 +87,9 @@ void add_pod_and_frequency_point(const fs::path& model) {
                                  0.25 * std::cos(0.4 * i + 0.9 * j - 1.7 * s);
   std::vector<bool> excluded(nx * ny, false);
   excluded[0] = true;
-  m.pod.push_back({"p", "m2/s2", rom::Pod::compute(X, Eigen::VectorXd::Constant(nx * ny, 1e-4), excluded, 6),
-                   rom::PodRaster{nx, ny, 0.005, -0.035, 0.01, 0.01}});
+  rom::PodField pod{"p", "m2/s2", rom::Pod::compute(X, Eigen::VectorXd::Constant(nx * ny, 1e-4), excluded, 6)};
+  pod.raster = rom::PodRaster{nx, ny, Eigen::Vector2d(0.005, -0.035), Eigen::Vector2d(0.01, 0.01)};
+  m.pod.push_back(pod);
   const std::complex<double> g = m.outputs[0].model.frequency_response(0, 50.0, kDt);
   const double to_physical = m.outputs[0].scale / m.inputs[0].scale;
   m.outputs[0].validation.frequency.push_back(
