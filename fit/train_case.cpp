@@ -16,6 +16,7 @@
 #include "fit/order_selection.h"
 #include "fit/surrogate_fit.h"
 #include "fit/periodic.h"
+#include "fit/pod_training.h"
 #include "fit/surrogate_check.h"
 #include "fit/validation.h"
 
@@ -122,7 +123,43 @@ const KeyTable& train_key_table() {
                .in(1, 200)
                .doc("the order of the AR model of the residual (its spectrum, the shedding peak)")
                .source("numerical choice")
-               .kinds(all)},
+               .kinds(all),
+           K::table("pod").doc("POD-ARX (fit/pod_training.h): the POD of the runs' composite sampled fields and an ARX model per kept "
+                               "mode driven by the model's inputs, so that the surrogate also gives a flow field. Physical form only "
+                               "(the frames are of one speed).").kinds(all),
+           K::strings("pod.runs").required().doc("hifi run directories with sampled/sampled.pvd, relative to this file").source("the case").kinds(all),
+           K::strings("pod.validation_runs")
+               .def(std::vector<std::string>{})
+               .doc("run directories held back for the field error (may be a training run: then give validation_window_s)")
+               .source("the case")
+               .kinds(all),
+           K::numbers("pod.window_s", "s", 2)
+               .optional("train.start_s to the end")
+               .in(Range::non_negative())
+               .doc("[start, end] of the training frames")
+               .source("the case")
+               .kinds(all),
+           K::numbers("pod.validation_window_s", "s", 2)
+               .optional("train.start_s to the end")
+               .in(Range::non_negative())
+               .doc("[start, end] of the held-back frames (a later part of a training run stays unseen by the fit)")
+               .source("the case")
+               .kinds(all),
+           K::strings("pod.fields").def(std::vector<std::string>{"u_mps", "v_mps"}).doc("the sampled-frame arrays stacked in the POD vector").source("docs/sampled_fields.md").kinds(all),
+           K::string("pod.name").def("velocity").doc("the POD field's name in the model").source("convention").kinds(all),
+           K::string("pod.unit").def("m/s").doc("the unit of the stacked fields").source("convention").kinds(all),
+           K::integer("pod.every").def(1).in(1, 1000).doc("every k-th frame").source("the case").kinds(all),
+           K::integer("pod.modes").def(0).in(0, 10000).doc("modes kept (0: the fewest holding pod.energy_fraction)").source("convention").kinds(all),
+           K::number("pod.energy_fraction")
+               .def(0.99)
+               .in(Range::between(1e-6, 1))
+               .doc("with modes = 0: the fraction of the fluctuating energy the kept modes hold")
+               .source("convention")
+               .kinds(all),
+           K::numbers("pod.na").def(std::vector<double>{1, 2, 3, 4}).in(Range::between(0, 50)).doc("the coefficient models' autoregressive orders to try").source("convention").kinds(all),
+           K::numbers("pod.nb").def(std::vector<double>{1, 2, 3}).in(Range::between(1, 50)).doc("their input taps to try").source("convention").kinds(all),
+           K::boolean("pod.output_error").def(true).doc("refine each coefficient model by the Ceres output-error fit").source("convention").kinds(all),
+           K::integer("pod.noise_order").def(0).in(0, 200).doc("AR residual per coefficient (0: none)").source("convention").kinds(all)},
           0);
     return t;
   }();
@@ -204,10 +241,50 @@ TrainSpec TrainSpec::from_file(const fs::path& file, bool check_runs) {
   s.check_bands_Hz = m.numbers("check_bands_Hz");
   for (std::size_t i = 1; i < s.check_bands_Hz.size(); ++i)
     if (!(s.check_bands_Hz[i] > s.check_bands_Hz[i - 1])) m.fail("check_bands_Hz", "ascending band edges");
+  if (root.has("pod")) {
+    ConfigSection p = root.section("pod");
+    if (s.dimensionless) p.fail("runs", "a physical model (train.form = \"physical\"): POD-ARX frames are of one speed");
+    PodSpec pod;
+    for (const auto& r : p.strings("runs")) pod.runs.push_back(config.resolve_path(r));
+    for (const auto& r : p.strings("validation_runs")) pod.validation_runs.push_back(config.resolve_path(r));
+    if (pod.runs.empty()) p.fail("runs", "at least one run directory with sampled fields");
+    const auto window = [&](const char* key, double& a, double& b) {
+      if (!p.has(key)) return;
+      const std::vector<double> w = p.numbers(key);
+      if (!(w[1] > w[0])) p.fail(key, "[start, end] with end > start");
+      a = w[0];
+      b = w[1];
+    };
+    pod.settings.start_s = s.start_s;
+    window("window_s", pod.start_s, pod.end_s);
+    window("validation_window_s", pod.validation_start_s, pod.validation_end_s);
+    if (std::isnan(pod.start_s)) pod.start_s = s.start_s;
+    if (std::isnan(pod.validation_start_s)) pod.validation_start_s = s.start_s;
+    pod.settings.fields = p.strings("fields");
+    if (pod.settings.fields.empty()) p.fail("fields", "at least one sampled-frame array");
+    pod.settings.name = p.string("name");
+    pod.settings.unit = p.string("unit");
+    pod.settings.every = int(p.integer("every"));
+    pod.settings.modes = int(p.integer("modes"));
+    pod.settings.energy_fraction = p.number("energy_fraction");
+    pod.settings.arx.na = whole(p.numbers("na"));
+    pod.settings.arx.nb = whole(p.numbers("nb"));
+    pod.settings.arx.delays = s.delays;
+    pod.settings.arx.output_error = p.boolean("output_error");
+    pod.settings.arx.loss = s.loss == "l2" ? RobustLoss::kL2 : s.loss == "cauchy" ? RobustLoss::kCauchy : RobustLoss::kHuber;
+    pod.settings.arx.noise_order = int(p.integer("noise_order"));
+    s.pod = std::move(pod);
+  }
   config.check_all_keys_used();
   if (!check_runs) return s;
   for (const auto& dir : s.runs) load_hifi_run(dir, s);  // every column is there: fail now
   for (const auto& dir : s.validation_runs) load_hifi_run(dir, s);
+  if (s.pod)
+    for (const auto* dirs : {&s.pod->runs, &s.pod->validation_runs})
+      for (const auto& dir : *dirs)
+        if (!fs::exists(dir / "sampled" / "sampled.pvd"))
+          throw InputError(dirs == &s.pod->runs ? "pod.runs" : "pod.validation_runs", "\"" + dir.string() + "\"",
+                           "a hifi run directory with sampled/sampled.pvd (output.sampled_every > 0)");
   return s;
 }
 
@@ -400,6 +477,32 @@ std::vector<rom::SpeedPoint> speed_points(const TrainingSet& set, const std::vec
   return points;
 }
 
+// The POD-ARX of spec.pod on `model` (its inputs drive it): each run's motion columns as the
+// model's inputs over the frames' window, in physical units.
+Json train_pod(const TrainSpec& spec, rom::SurrogateModel& model, const std::function<void(const std::string&)>& say) {
+  const PodSpec& p = *spec.pod;
+  PodTrainSettings s = p.settings;
+  auto runs = [&](const std::vector<fs::path>& dirs, double start_s, double end_s) {
+    std::vector<PodRun> out;
+    for (const auto& d : dirs) {
+      TrainSpec one = spec;  // the motion from the window's start, at the model's sample time
+      one.run_starts_s.clear();
+      one.start_s = start_s;
+      const HifiRun h = load_hifi_run(d, one);
+      PodRun r;
+      r.dir = d;
+      r.inputs = input_series(h.physical, h.physical.start_time_s, h.sample_time_s);
+      r.start_s = start_s;
+      r.end_s = end_s;
+      out.push_back(std::move(r));
+    }
+    return out;
+  };
+  s.runs = runs(p.runs, p.start_s, p.end_s);
+  s.validation_runs = runs(p.validation_runs, p.validation_start_s, p.validation_end_s);
+  return train_pod_arx(s, model, say).summary;
+}
+
 }  // namespace
 
 TrainReport train_surrogate(const TrainSpec& spec, const std::function<void(const std::string&)>& progress) {
@@ -510,6 +613,7 @@ TrainReport train_surrogate(const TrainSpec& spec, const std::function<void(cons
       say(line);
     }
   }
+  if (spec.pod) report.summary["pod"] = train_pod(spec, report.model, say);
   report.summary["wall_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return report;
 }

@@ -13,6 +13,10 @@
 //   [model]   na, nb (grids of orders), delays (one per input), criterion = "aic" |
 //             "validation", loss = "huber" | "cauchy" | "l2", noise_order, band_Hz (the
 //             periodic part's band), check_bands_Hz (edges of the PSD bands checked)
+//   [pod]     optional POD-ARX (fit/pod_training.h), physical form only: runs and
+//             validation_runs with sampled fields, window_s and validation_window_s ([start,
+//             end]: a later part of a training run can be held back), fields, name, unit,
+//             every, modes or energy_fraction, na, nb, output_error, noise_order
 //
 // Dimensionless form: each run's speed U, density ρ and reference length D come from its
 // case.resolved.toml ([flow]); its displacements are taken over D, velocities over U, forces
@@ -25,12 +29,15 @@
 
 #include <filesystem>
 #include <functional>
+#include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/case_keys.h"
 #include "core/json.h"
 #include "fit/free_run.h"
+#include "fit/pod_training.h"
 #include "fit/training_set.h"
 #include "rom/surrogate_model.h"
 
@@ -40,6 +47,16 @@ struct TrainColumn {
   std::string name, unit;
   std::string column;  ///< the run's time-series column
   std::string minus;   ///< "" or a column subtracted from it
+};
+
+/// The [pod] section: what POD-ARX trains on (the settings' runs are filled from these when the
+/// model's inputs exist).
+struct PodSpec {
+  std::vector<std::filesystem::path> runs, validation_runs;
+  double start_s = std::numeric_limits<double>::quiet_NaN(), end_s = std::numeric_limits<double>::infinity();
+  double validation_start_s = std::numeric_limits<double>::quiet_NaN(),
+         validation_end_s = std::numeric_limits<double>::infinity();
+  PodTrainSettings settings;
 };
 
 struct TrainSpec {
@@ -62,6 +79,7 @@ struct TrainSpec {
   bool validation_criterion = false;  ///< orders by the validation fit (else AIC)
   std::string loss = "huber";
   int noise_order = 20;
+  std::optional<PodSpec> pod;  ///< [pod]: POD-ARX after the force model
 
   /// Reads and checks a training file; with `check_runs`, every run directory must hold the
   /// columns named (without: its keys alone, e.g. before the runs exist).

@@ -15,6 +15,7 @@
 #include "core/error.h"
 #include "fit/excitation.h"
 #include "fit/train_case.h"
+#include "rom/surrogate_model.h"
 
 namespace panto::app {
 namespace {
@@ -33,7 +34,7 @@ TEST(RomCommands, TrainInfoAndCheckOnASmallForcedRun) {
   std::ofstream(tmp("case.toml")) << text;
   const fs::path run = tmp("run");
   fs::remove_all(run);
-  run_case_file(tmp("case.toml"), run, {.overrides = {"solver.end_time_s=31.0", "solver.spin_up_s=1.0"}, .quiet = true});
+  run_case_file(tmp("case.toml"), run, {.overrides = {"solver.end_time_s=31.0", "solver.spin_up_s=1.0", "output.sampled_every=4"}, .quiet = true});
 
   const std::string train = "[train]\nname = \"upper cylinder, Re 40\"\nsample_time_s = 0.1\nruns = [\"" + run.string() +
                             "\"]\nstart_s = 1.0\n"
@@ -57,6 +58,34 @@ TEST(RomCommands, TrainInfoAndCheckOnASmallForcedRun) {
   EXPECT_NE(info.find("fnv1a64:"), std::string::npos) << info;
   const Json c = rom_check(model, tmp("train.toml"), run);
   EXPECT_NEAR(c["outputs"]["upper_lift"]["fit_percent"].get<double>(), fit_of(s), 1e-6);
+
+  // POD-ARX of the velocity on the run's composite frames (every 0.2 s): trained on 1-21 s, its
+  // field error measured on the unseen 21-31 s
+  const std::string pod = train + "[pod]\nruns = [\"" + run.string() + "\"]\nwindow_s = [1.0, 21.0]\nvalidation_runs = [\"" +
+                          run.string() + "\"]\nvalidation_window_s = [21.0, 31.0]\nmodes = 4\nna = [1, 2]\nnb = [1, 2]\n";
+  std::ofstream(tmp("pod.toml")) << pod;
+  fs::remove_all(tmp("pod_model"));
+  const Json sp = rom_train(tmp("pod.toml"), tmp("pod_model"), true);
+  ASSERT_TRUE(sp.contains("pod")) << sp.dump();
+  EXPECT_EQ(sp["pod"]["modes_kept"].get<int>(), 4);
+  EXPECT_EQ(sp["pod"]["frames"].get<long>(), 101);
+  const double field_error = sp["pod"]["field_error"].get<double>(), projection = sp["pod"]["projection_error"].get<double>();
+  EXPECT_LE(projection, field_error + 1e-12);
+  EXPECT_LT(field_error, 0.5) << sp["pod"].dump();
+  const rom::SurrogateModel pm = rom::read_surrogate(tmp("pod_model"));
+  ASSERT_EQ(pm.pod.size(), 1u);
+  EXPECT_EQ(pm.pod[0].arx.coefficients.size(), 4u);
+  EXPECT_GT(pm.pod[0].raster.nx, 0);
+  // a dimensionless model cannot carry it (its frames are of one speed), refused by name
+  std::string pod_dimless = pod;
+  pod_dimless.replace(pod_dimless.find("sample_time_s = 0.1"), 19, "form = \"dimensionless\"\nreduced_sample_time = 0.1");
+  std::ofstream(tmp("pod_dimless.toml")) << pod_dimless;
+  try {
+    fit::TrainSpec::from_file(tmp("pod_dimless.toml"));
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("pod.runs"), std::string::npos) << e.what();
+  }
 
   // a thinned copy of the run (every 2nd row, the sample time's step) trains the same model
   fs::remove_all(tmp("thin"));
