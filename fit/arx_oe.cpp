@@ -8,6 +8,7 @@
 
 #include <ceres/ceres.h>
 
+#include "core/config.h"
 #include "core/error.h"
 #include "rom/reflection.h"
 
@@ -46,13 +47,15 @@ T robust(const T& r, RobustLoss loss, double delta) {
   return r;
 }
 
-// θ_param = [ρ_1..ρ_na, b (input by input), c]; a_i = −α_i(tanh ρ).
+// θ_param = [ρ_1..ρ_na, b (input by input), c]; a_i = −R^i α_i(tanh ρ), R the largest pole
+// radius allowed (OeSettings::max_pole_radius): the poles are R times those of α, inside |z| < R.
 struct WindowResidual {
   Window w;
   const rom::ArxOrders* orders;
   bool with_constant;
   RobustLoss loss;
   double delta;
+  double radius = 1;
 
   template <class T>
   bool operator()(T const* const* parameters, T* residuals) const {
@@ -64,7 +67,11 @@ struct WindowResidual {
       kappa[std::size_t(i)] = tanh(p[i]);
     }
     rom::polynomial_from_reflection(kappa.data(), na, a.data());
-    for (auto& v : a) v = -v;
+    double scale = 1;
+    for (auto& v : a) {
+      scale *= radius;
+      v = -scale * v;
+    }
     const T c = with_constant ? p[orders->parameters(true) - 1] : T(0.0);
     const auto& y = w.run->y;
     const auto& u = w.run->u;
@@ -89,10 +96,12 @@ struct WindowResidual {
   }
 };
 
-Eigen::VectorXd to_internal(const rom::ArxModel& m, bool with_constant, double max_kappa, bool& clamped) {
+Eigen::VectorXd to_internal(const rom::ArxModel& m, bool with_constant, double max_kappa, double radius, bool& clamped) {
   const int na = m.orders().na;
   Eigen::VectorXd theta = m.parameters(with_constant);
-  Eigen::VectorXd kappa = rom::reflection_from_polynomial(-m.a());
+  Eigen::VectorXd alpha = -m.a();
+  for (int i = 0; i < na; ++i) alpha(i) /= std::pow(radius, i + 1);
+  Eigen::VectorXd kappa = rom::reflection_from_polynomial(alpha);
   clamped = false;
   for (int i = 0; i < na; ++i) {
     if (std::abs(kappa(i)) > max_kappa) clamped = true;
@@ -102,14 +111,15 @@ Eigen::VectorXd to_internal(const rom::ArxModel& m, bool with_constant, double m
 }
 
 // The model and ∂θ/∂θ_param (identity except the a-block: through tanh and the step-up).
-rom::ArxModel to_model(const rom::ArxOrders& o, const Eigen::VectorXd& internal, bool with_constant,
+rom::ArxModel to_model(const rom::ArxOrders& o, const Eigen::VectorXd& internal, bool with_constant, double radius,
                        Eigen::MatrixXd* jacobian) {
   const int na = o.na, P = int(internal.size());
   Eigen::VectorXd kappa(na), alpha(na);
   for (int i = 0; i < na; ++i) kappa(i) = std::tanh(internal(i));
   rom::polynomial_from_reflection(kappa.data(), na, alpha.data());
-  Eigen::VectorXd theta = internal;
-  theta.head(na) = -alpha;
+  Eigen::VectorXd theta = internal, scale(na);
+  for (int i = 0; i < na; ++i) scale(i) = std::pow(radius, i + 1);
+  theta.head(na) = -scale.cwiseProduct(alpha);
   if (jacobian) {
     *jacobian = Eigen::MatrixXd::Identity(P, P);
     using J1 = ceres::Jet<double, 1>;
@@ -120,7 +130,7 @@ rom::ArxModel to_model(const rom::ArxOrders& o, const Eigen::VectorXd& internal,
         if (i == col) k[std::size_t(i)].v(0) = 1.0 - kappa(i) * kappa(i);  // d tanh ρ / dρ
       }
       rom::polynomial_from_reflection(k.data(), na, a.data());
-      for (int i = 0; i < na; ++i) (*jacobian)(i, col) = -a[std::size_t(i)].v(0);
+      for (int i = 0; i < na; ++i) (*jacobian)(i, col) = -scale(i) * a[std::size_t(i)].v(0);
     }
   }
   return rom::ArxModel::from_parameters(o, theta, with_constant);
@@ -170,16 +180,18 @@ OeResult fit_arx_oe(const TrainingSet& set, int output, const rom::ArxModel& sta
   if (orders.inputs() != int(set.inputs().size()))
     throw InputError("fit.start.nb", std::to_string(orders.inputs()) + " inputs",
                      "expected one per input of the training set (" + std::to_string(set.inputs().size()) + ")");
+  const double R = s.max_pole_radius;
+  if (!(R > 0 && R <= 1)) throw InputError("fit.max_pole_radius", format_value(R), "a radius in (0, 1]");
   OeResult r;
   r.with_constant = with_constant;
-  Eigen::VectorXd internal = to_internal(start, with_constant, s.max_start_reflection, r.start_clamped);
+  Eigen::VectorXd internal = to_internal(start, with_constant, s.max_start_reflection, R, r.start_clamped);
   const int P = int(internal.size());
 
   // Warm-up: samples for the start's slowest pole (clamped) to decay to 1 %.
   int warmup = s.warmup_samples;
   if (warmup < 0) {
     double radius = 0;
-    const rom::ArxModel clamped = to_model(orders, internal, with_constant, nullptr);
+    const rom::ArxModel clamped = to_model(orders, internal, with_constant, R, nullptr);
     for (Eigen::Index i = 0; i < clamped.poles().size(); ++i) radius = std::max(radius, std::abs(clamped.poles()(i)));
     warmup = radius > 0 ? int(std::min(2000.0, std::ceil(std::log(0.01) / std::log(std::min(radius, 0.9999))))) : 0;
   }
@@ -197,7 +209,7 @@ OeResult fit_arx_oe(const TrainingSet& set, int output, const rom::ArxModel& sta
   auto plain_residuals = [&](const Eigen::VectorXd& theta) {
     std::vector<double> all;
     for (const auto& w : windows) {
-      WindowResidual f{w, &orders, with_constant, RobustLoss::kL2, 1.0};
+      WindowResidual f{w, &orders, with_constant, RobustLoss::kL2, 1.0, R};
       std::vector<double> res(std::size_t(w.counted));
       const double* p[] = {theta.data()};
       f(p, res.data());
@@ -220,7 +232,7 @@ OeResult fit_arx_oe(const TrainingSet& set, int output, const rom::ArxModel& sta
   std::vector<ceres::CostFunction*> costs;
   for (const auto& w : windows) {
     auto* cost = new ceres::DynamicAutoDiffCostFunction<WindowResidual, kStride>(
-        new WindowResidual{w, &orders, with_constant, s.loss, delta});
+        new WindowResidual{w, &orders, with_constant, s.loss, delta, R});
     cost->AddParameterBlock(P);
     cost->SetNumResiduals(int(w.counted));
     problem.AddResidualBlock(cost, nullptr, internal.data());
@@ -239,7 +251,7 @@ OeResult fit_arx_oe(const TrainingSet& set, int output, const rom::ArxModel& sta
   ceres::Solve(options, &problem, &summary);
 
   Eigen::MatrixXd G;
-  r.model = to_model(orders, internal, with_constant, &G);
+  r.model = to_model(orders, internal, with_constant, R, &G);
   r.summary.termination = ceres::TerminationTypeToString(summary.termination_type);
   r.summary.message = summary.message;
   r.summary.iterations = summary.num_successful_steps + summary.num_unsuccessful_steps;

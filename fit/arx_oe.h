@@ -11,7 +11,9 @@
 // Stability by construction: the denominator is parameterised by reflection coefficients
 // κ_m = tanh ρ_m (ρ free), A from the Levinson step-up (rom/reflection.h), so every iterate has
 // its poles strictly inside the unit circle (Schur–Cohn). A start with |κ| ≥ 1 (an unstable
-// least-squares start) is clamped to `max_start_reflection`.
+// least-squares start) is clamped to `max_start_reflection`. With max_pole_radius R < 1 the
+// denominator is that of the reflection coefficients with z scaled by R (a_i = R^i a'_i): every
+// pole inside |z| < R.
 //
 // Robust loss per sample: Huber, ρ(r) = r² for |r| ≤ δ, 2δ|r| − δ² beyond; Cauchy,
 // ρ(r) = δ² ln(1 + r²/δ²) (Ceres' HuberLoss/CauchyLoss conventions, δ = loss_scale). Ceres
@@ -51,6 +53,10 @@ struct OeSettings {
   double gradient_tolerance = 1e-12;
   double parameter_tolerance = 1e-10;
   double max_start_reflection = 0.99;  ///< |κ| of the start are clamped to this
+  /// Every pole inside |z| < max_pole_radius (1: stability alone). A bound below 1 keeps the
+  /// model from near-integrators that a long, noisy record can favour: the time constant
+  /// −Ts / ln R bounds its memory.
+  double max_pole_radius = 1;
   bool covariance = true;   ///< compute ceres::Covariance
   bool sandwich = true;     ///< and the window-cluster sandwich
   int threads = 1;

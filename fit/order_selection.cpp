@@ -21,7 +21,7 @@ OrderSelection select_orders(const TrainingSet& train, const TrainingSet* valida
       c.orders = rom::ArxOrders{na, std::vector<int>(train.inputs().size(), nb), grid.delay};
       const ArxLsResult ls = fit_arx_ls(train, output, c.orders, with_constant);
       c.aic = ls.aic;
-      c.stable = ls.model.is_stable();
+      c.stable = ls.model.is_stable(1.0 - grid.max_pole_radius);
       if (validation && c.stable) {
         std::vector<double> y, yhat;
         const int n0 = c.orders.first_free_sample();

@@ -20,6 +20,7 @@ struct OrderGrid {
   std::vector<int> na;     ///< e.g. {1, 2, 3, 4}
   std::vector<int> nb;     ///< taps, the same for every input
   std::vector<int> delay;  ///< one per input, fixed over the grid
+  double max_pole_radius = 1;  ///< candidates with a pole at or beyond it count as unstable
 };
 
 struct OrderCandidate {

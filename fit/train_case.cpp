@@ -101,6 +101,12 @@ const KeyTable& train_key_table() {
                .doc("orders chosen by AIC on the training runs, or by the fit on the validation runs")
                .source("Akaike 1974; Ljung 1999 §16")
                .kinds(all),
+           K::number("model.max_pole_radius")
+               .def(1.0)
+               .in(Range::between(0.5, 1))
+               .doc("every pole of the deterministic part inside |z| < this (1: stability alone); the time constant -Ts/ln R bounds the model's memory")
+               .source("numerical choice: keeps near-integrators out of fits to noisy records")
+               .kinds(all),
            K::choice("model.loss", {"huber", "cauchy", "l2"})
                .def("huber")
                .doc("the output-error refinement's loss")
@@ -236,6 +242,7 @@ TrainSpec TrainSpec::from_file(const fs::path& file, bool check_runs) {
   if (s.validation_criterion && s.validation_runs.empty())
     m.fail("criterion", "train.validation_runs to choose the orders on (or \"aic\")");
   s.loss = m.string("loss");
+  s.max_pole_radius = m.number("max_pole_radius");
   s.noise_order = int(m.integer("noise_order"));
   s.band_Hz = m.number("band_Hz");
   s.check_bands_Hz = m.numbers("check_bands_Hz");
@@ -543,7 +550,9 @@ TrainReport train_surrogate(const TrainSpec& spec, const std::function<void(cons
   grid.na = spec.na;
   grid.nb = spec.nb;
   grid.delay = spec.delays;
+  grid.max_pole_radius = spec.max_pole_radius;
   OeSettings oe;
+  oe.max_pole_radius = spec.max_pole_radius;
   oe.loss = spec.loss == "l2" ? RobustLoss::kL2 : spec.loss == "cauchy" ? RobustLoss::kCauchy : RobustLoss::kHuber;
   std::vector<OutputFit> fits;
   TrainReport report;

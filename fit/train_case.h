@@ -11,7 +11,7 @@
 //   [[input]] name, unit, column (of timeseries/motion.csv), minus (a column subtracted: a gap)
 //   [[output]] name, unit, column (of motion.csv or forces.csv)
 //   [model]   na, nb (grids of orders), delays (one per input), criterion = "aic" |
-//             "validation", loss = "huber" | "cauchy" | "l2", noise_order, band_Hz (the
+//             "validation", loss = "huber" | "cauchy" | "l2", max_pole_radius, noise_order, band_Hz (the
 //             periodic part's band), check_bands_Hz (edges of the PSD bands checked)
 //   [pod]     optional POD-ARX (fit/pod_training.h), physical form only: runs and
 //             validation_runs with sampled fields, window_s and validation_window_s ([start,
@@ -78,6 +78,7 @@ struct TrainSpec {
   std::vector<int> delays;          ///< one per input
   bool validation_criterion = false;  ///< orders by the validation fit (else AIC)
   std::string loss = "huber";
+  double max_pole_radius = 1;       ///< of the deterministic part's poles
   int noise_order = 20;
   std::optional<PodSpec> pod;  ///< [pod]: POD-ARX after the force model
 

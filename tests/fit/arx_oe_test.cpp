@@ -122,6 +122,24 @@ TEST(ArxOe, PolesStayInsideTheUnitCircle) {
   EXPECT_NEAR(r.model.a()(1), -0.7, 0.02);
 }
 
+// A bound on the pole radius: above the true poles' (√0.7 ≈ 0.837) the fit finds the system as
+// before; below them the optimum lies on the bound, and no pole passes it.
+TEST(ArxOe, PolesStayInsideTheMaximumRadius) {
+  const TrainingSet set = testing::make_set(5000, 4, Disturbance::kOutputColoured, 0.5);
+  const rom::ArxModel start = fit_arx_ls(set, 0, testing::true_orders()).model;
+  OeSettings s = with_loss(RobustLoss::kL2);
+  s.max_pole_radius = 0.9;
+  const OeResult wide = fit_arx_oe(set, 0, start, false, s);
+  EXPECT_NEAR(wide.model.a()(0), 1.5, 0.02);
+  EXPECT_NEAR(wide.model.a()(1), -0.7, 0.02);
+  s.max_pole_radius = 0.8;
+  const OeResult tight = fit_arx_oe(set, 0, start, false, s);
+  for (Eigen::Index i = 0; i < tight.model.poles().size(); ++i) EXPECT_LE(std::abs(tight.model.poles()(i)), 0.8 + 1e-12);
+  EXPECT_TRUE(tight.summary.usable) << tight.summary.message;
+  s.max_pole_radius = 1.5;
+  EXPECT_THROW(fit_arx_oe(set, 0, start, false, s), InputError);
+}
+
 // The outcome is data: Ceres' essentials, the windows used, timings.
 TEST(ArxOe, SummaryHoldsTheSolverEssentials) {
   const TrainingSet set = testing::make_set(3000, 5, Disturbance::kOutputColoured, 1.0, 2);
