@@ -16,6 +16,15 @@ namespace {
 // lines 1, 5, 9 and the gap on 3, 7, 11 of 10 Hz, from 0.024 s with a 10 ms ramp.
 Multisine heave() { return Multisine::schroeder(0.1, {1, 5, 9}, 3e-3, 0.024, 0.01); }
 Multisine gap() { return Multisine::schroeder(0.1, {3, 7, 11}, 0.5e-3, 0.024, 0.01); }
+// The strong set (linearity): the same lines at twice the heave and four times the gap, other
+// phases (the README's table).
+Multisine with_phases(Multisine m, double amplitude, std::vector<double> phases) {
+  m.amplitude.assign(m.harmonics.size(), amplitude);
+  m.phase_rad = std::move(phases);
+  return m;
+}
+Multisine strong_heave() { return with_phases(heave(), 6e-3, {0.7, 2.9, 4.4}); }
+Multisine strong_gap() { return with_phases(gap(), 2e-3, {1.9, 5.3, 0.4}); }
 
 TEST(Multisine, IsPeriodicPastItsRampWithItsLinesAloneAndTheirAmplitudes) {
   const Multisine m = heave();
@@ -58,12 +67,15 @@ TEST(Multisine, BadDesignNamesTheField) {
   }
 }
 
-// The committed tables of studies/surrogate_training are this design, sampled every 50 µs to
+// The committed tables of studies/surrogate_training are these designs, sampled every 50 µs to
 // 0.424 s (support: the heave; strip: heave + gap), to the 12 digits they were written with.
 TEST(Multisine, TheTrainingTablesAreThisDesign) {
   const std::filesystem::path dir = std::filesystem::path(PANTO_SOURCE_DIR) / "studies/surrogate_training";
-  const std::vector<std::pair<const char*, std::vector<Multisine>>> bodies = {{"support_motion.csv", {heave()}},
-                                                                               {"strip_motion.csv", {heave(), gap()}}};
+  const std::vector<std::pair<const char*, std::vector<Multisine>>> bodies = {
+      {"support_motion.csv", {heave()}},
+      {"strip_motion.csv", {heave(), gap()}},
+      {"strong_support_motion.csv", {strong_heave()}},
+      {"strong_strip_motion.csv", {strong_heave(), strong_gap()}}};
   for (const auto& [file, parts] : bodies) {
     SCOPED_TRACE(file);
     const CsvTable committed = read_csv(dir / file);
@@ -71,7 +83,7 @@ TEST(Multisine, TheTrainingTablesAreThisDesign) {
     ASSERT_EQ(committed.rows(), made.rows());
     for (std::size_t r = 0; r < made.rows(); ++r) {
       ASSERT_NEAR(committed.column("time_s")[r], made.column("time_s")[r], 1e-12);
-      ASSERT_NEAR(committed.column("y_m")[r], made.column("y_m")[r], 1e-14);
+      ASSERT_NEAR(committed.column("y_m")[r], made.column("y_m")[r], 1e-13);
       ASSERT_NEAR(committed.column("v_mps")[r], made.column("v_mps")[r], 1e-10);
     }
   }
