@@ -147,6 +147,8 @@ Eigen::VectorXd FrameAero::mean_forces(double t0, double t1, int dof) const {
 
 void FrameAero::commit(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v) { inner_.commit(t, q, v); }
 
+void FrameAero::start(const Eigen::VectorXd& q, const Eigen::VectorXd& v) { inner_.start(q, v); }
+
 void FrameAero::save(std::ostream& o) const { inner_.save(o); }
 
 void FrameAero::load(std::istream& i) { inner_.load(i); }

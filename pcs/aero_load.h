@@ -45,7 +45,8 @@ class AeroLoad {
   virtual void commit(double /*t_s*/, const Eigen::VectorXd& /*q_m*/, const Eigen::VectorXd& /*v_mps*/) {}
   /// The structure's start state (its static equilibrium, at rest), once, before the first
   /// step of a run that starts afresh (not of one loaded from a checkpoint): a model whose
-  /// inputs are measured from where the structure starts takes its origin here.
+  /// inputs are measured from where the structure starts takes its origin here. A load that
+  /// wraps another forwards it, as it forwards commit, save and load.
   virtual void start(const Eigen::VectorXd& /*q_m*/, const Eigen::VectorXd& /*v_mps*/) {}
   virtual void save(std::ostream& /*o*/) const {}
   /// Throws std::runtime_error for a record that is not this model's.
@@ -180,6 +181,7 @@ class FrameAero final : public AeroLoad {
   Eigen::VectorXd mean_forces(double t0_s, double t1_s, int dof) const override;
   /// The frame lift has no state of its own: these are the inner model's.
   void commit(double t_s, const Eigen::VectorXd& q_m, const Eigen::VectorXd& v_mps) override;
+  void start(const Eigen::VectorXd& q_m, const Eigen::VectorXd& v_mps) override;
   void save(std::ostream& o) const override;
   void load(std::istream& i) override;
   std::string describe() const override;

@@ -121,6 +121,35 @@ TEST(FrameAero, LiftsTheLowerArmLoadsTheUpperFrameAndDampsTheirMotion) {
   }
 }
 
+// A load that wraps another (the frame loads around the section's, the sum) passes the start
+// state on: a surrogate measuring its inputs from the start position must see it.
+class StartRecorder final : public AeroLoad {
+ public:
+  void forces(double, const Eigen::VectorXd&, const Eigen::VectorXd&, Eigen::VectorXd& out) const override { out.setZero(); }
+  Eigen::VectorXd mean_forces(double, double, int dof) const override { return Eigen::VectorXd::Zero(dof); }
+  void start(const Eigen::VectorXd& q, const Eigen::VectorXd&) override { q0 = q; }
+  std::string describe() const override { return "start recorder"; }
+  Eigen::VectorXd q0;
+};
+
+TEST(AeroLoad, WrappersPassTheStartStateOn) {
+  Config c = Config::from_string(
+      "[pantograph]\npreset = \"li2025_table1\"\n[catenary]\nk0_from = \"midspan_string\"\n"
+      "[run]\nspeed_kmh = 450\nevaluation = 0.01\n[frame_aero]\nmodel = \"quasi_steady\"\n",
+      "case.toml");
+  const PcsCase pc = PcsCase::from_config(c.root(), c);
+  StartRecorder inner, second;
+  auto frame = pc.make_frame_aero(inner);
+  run_pcs(pc, *frame);
+  ASSERT_EQ(inner.q0.size(), 4);
+  EXPECT_GT(inner.q0.norm(), 0.0);  // the static equilibrium under the uplift
+  SumAero sum(inner, second);
+  const Eigen::VectorXd q = Eigen::VectorXd::LinSpaced(4, 1.0, 4.0);
+  sum.start(q, Eigen::VectorXd::Zero(4));
+  EXPECT_EQ(inner.q0, q);
+  EXPECT_EQ(second.q0, q);
+}
+
 // The sum evaluates both models, commits both and saves both, in turn.
 TEST(SumAero, AddsTheForcesAndCommitsAndSavesBothModels) {
   ConstantAero constant((Eigen::VectorXd(4) << 1.0, 2.0, 3.0, 4.0).finished());
