@@ -67,8 +67,10 @@ SurrogateAero::SurrogateAero(SurrogateModel model, SurrogateAeroSettings setting
     const auto& out = m_.outputs[o];
     arx_.push_back(out.model.rest_state(u_held_));
     y_held_(Eigen::Index(o)) = out.model.steady_state_output(u_held_);
+    // The residual enters from the first model step on: at t = 0 the load is its deterministic
+    // part, so the static equilibrium a run starts from (PcsSimulator::initialise) is that of
+    // the mean load, as a hifi-coupled run's is that of its hold, not of one 1 kHz sample.
     noise_.push_back(out.noise.start(noise_engine(s_.seed, o)));
-    if (s_.noise) e_held_(Eigen::Index(o)) = out.noise.step(noise_.back());
   }
 }
 
