@@ -5,6 +5,7 @@
 
 #include "app/model_report.h"
 #include "app/rom_commands.h"
+#include "app/coupled_compare.h"
 #include "fit/train_case.h"
 #include "app/run_case.h"
 #include "core/error.h"
@@ -122,6 +123,20 @@ int main(int argc, char** argv) {
   rom_thin->add_option("--every", thin_every, "keep every N-th row")->required()->check(CLI::PositiveNumber);
   rom_thin->add_option("--out,-o", thin_out, "directory to write")->required();
 
+  auto* compare = app.add_subcommand(
+      "compare", "Two pantograph-coupled runs of one set-up (e.g. surrogate-coupled pcs against hifi-coupled): "
+                 "contact-force mean (within 2 %), contact-force and strip-displacement sigma (within 10 % or the "
+                 "reference run's half-to-half spread) over a window after the release. Prints a table, writes "
+                 "--json, exits 0 when every statistic passes and 3 when one does not.");
+  std::string compare_reference, compare_candidate, compare_json;
+  panto::app::CoupledCompareSettings compare_settings;
+  compare->add_option("reference", compare_reference, "the reference run directory (e.g. the hifi-coupled run)")
+      ->required()->check(CLI::ExistingDirectory);
+  compare->add_option("candidate", compare_candidate, "the run compared with it")->required()->check(CLI::ExistingDirectory);
+  compare->add_option("--from", compare_settings.from_s, "window start, s after the release (default 0)");
+  compare->add_option("--to", compare_settings.to_s, "window end, s after the release (default: the end of the shorter run)");
+  compare->add_option("--json", compare_json, "write the comparison here (stable keys; see app/coupled_compare.h)");
+
   auto* render = app.add_subcommand(
       "render", "Write the images a run calls for into RUN/images/ (off-screen, no display needed).");
   std::string render_dir;
@@ -147,6 +162,12 @@ int main(int argc, char** argv) {
     if (*rom_thin)
       std::cout << "rom thin: " << panto::fit::thin_run(thin_run, thin_out, thin_every) << " rows into " << thin_out << "\n";
     if (*rom_check) std::cout << panto::app::rom_check(check_model, check_train, check_run).dump(2) << "\n";
+    if (*compare) {
+      const panto::Json j = panto::app::compare_coupled_runs(compare_reference, compare_candidate, compare_settings);
+      std::cout << j["table"].get<std::string>();
+      if (!compare_json.empty()) panto::write_json_atomic(compare_json, j);
+      if (!j["pass"].get<bool>()) return 3;
+    }
     if (*render)
       for (const auto& image : panto::render::render_run(render_dir)) std::cout << image.string() << "\n";
     if (*report)
