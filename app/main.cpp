@@ -1,4 +1,5 @@
 // panto — the command line. Only this file (and tests) catch exceptions.
+#include <cmath>
 #include <iostream>
 
 #include <CLI/CLI.hpp>
@@ -122,6 +123,9 @@ int main(int argc, char** argv) {
   rom_thin->add_option("run", thin_run, "hifi run directory")->required()->check(CLI::ExistingDirectory);
   rom_thin->add_option("--every", thin_every, "keep every N-th row")->required()->check(CLI::PositiveNumber);
   rom_thin->add_option("--out,-o", thin_out, "directory to write")->required();
+  double frames_from = NAN, frames_to = 1e300;
+  rom_thin->add_option("--frames-from", frames_from, "also copy the sampled frames (POD) from this time, s");
+  rom_thin->add_option("--frames-to", frames_to, "... up to this time, s (default: the last)");
 
   auto* compare = app.add_subcommand(
       "compare", "Two pantograph-coupled runs of one set-up (e.g. surrogate-coupled pcs against hifi-coupled): "
@@ -159,8 +163,12 @@ int main(int argc, char** argv) {
     if (*keys) std::cout << (markdown ? panto::case_key_table().markdown() : panto::case_key_table().help_text());
     if (*rom_train) panto::app::rom_train(train_file, model_out, rom_quiet);
     if (*rom_info) std::cout << panto::app::rom_info(info_dir);
-    if (*rom_thin)
+    if (*rom_thin) {
       std::cout << "rom thin: " << panto::fit::thin_run(thin_run, thin_out, thin_every) << " rows into " << thin_out << "\n";
+      if (!std::isnan(frames_from))
+        std::cout << "rom thin: " << panto::fit::copy_sampled_frames(thin_run, thin_out, frames_from, frames_to)
+                  << " sampled frames into " << thin_out << "/sampled\n";
+    }
     if (*rom_check) std::cout << panto::app::rom_check(check_model, check_train, check_run).dump(2) << "\n";
     if (*compare) {
       const panto::Json j = panto::app::compare_coupled_runs(compare_reference, compare_candidate, compare_settings);

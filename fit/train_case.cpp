@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <fstream>
 #include <iterator>
+#include <regex>
+#include <sstream>
 
 #include "core/config.h"
 #include "core/csv.h"
@@ -419,6 +421,33 @@ std::size_t thin_run(const fs::path& run_dir, const fs::path& out_dir, int every
   if (fs::exists(run_dir / "case.resolved.toml"))
     fs::copy_file(run_dir / "case.resolved.toml", out_dir / "case.resolved.toml", fs::copy_options::overwrite_existing);
   return (n + std::size_t(every) - 1) / std::size_t(every);
+}
+
+std::size_t copy_sampled_frames(const fs::path& run_dir, const fs::path& out_dir, double from_s, double to_s) {
+  const fs::path index = run_dir / "sampled" / "sampled.pvd";
+  if (!fs::exists(index))
+    throw InputError("run", "\"" + run_dir.string() + "\"", "a hifi run directory with sampled/sampled.pvd (output.sampled_every > 0)");
+  std::ifstream in(index);
+  const std::regex entry(R"re(<DataSet\s+timestep="([^"]+)"[^>]*file="([^"]+)")re");
+  std::vector<std::pair<std::string, std::string>> kept;
+  for (std::string line; std::getline(in, line);) {
+    std::smatch m;
+    if (!std::regex_search(line, m, entry)) continue;
+    const double t = std::stod(m[1].str());
+    if (t >= from_s - 1e-12 && t <= to_s + 1e-12) kept.emplace_back(m[1].str(), m[2].str());
+  }
+  if (kept.empty())
+    throw InputError("--frames-from", format_value(from_s) + " s", "a window holding frames of " + index.string());
+  fs::create_directories(out_dir / "sampled");
+  std::ostringstream pvd;
+  pvd << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n<Collection>\n";
+  for (const auto& [t, file] : kept) {
+    fs::copy_file(run_dir / "sampled" / file, out_dir / "sampled" / file, fs::copy_options::overwrite_existing);
+    pvd << "<DataSet timestep=\"" << t << "\" part=\"0\" file=\"" << file << "\"/>\n";
+  }
+  pvd << "</Collection>\n</VTKFile>\n";
+  write_text_atomic(out_dir / "sampled" / "sampled.pvd", pvd.str());
+  return kept.size();
 }
 
 namespace {

@@ -117,6 +117,13 @@ TrainingRun model_units(const HifiRun& run, const TrainSpec& spec);
 std::size_t thin_run(const std::filesystem::path& run_dir, const std::filesystem::path& out_dir, int every,
                      double cutoff_fraction = 0.8);
 
+/// The composite sampled frames of a hifi run (RUN/sampled/*.vti) whose time lies in [from_s,
+/// to_s], copied into out_dir/sampled/ with their own sampled.pvd: the frame set a study ships
+/// for its POD. Returns the frames copied; InputError for a run without frames or a window
+/// holding none.
+std::size_t copy_sampled_frames(const std::filesystem::path& run_dir, const std::filesystem::path& out_dir, double from_s,
+                                double to_s);
+
 struct TrainReport {
   rom::SurrogateModel model;
   Json summary;  ///< per output: the chosen orders, fit %, σ ratio, solver summary; timings

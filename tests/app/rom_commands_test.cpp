@@ -76,6 +76,15 @@ TEST(RomCommands, TrainInfoAndCheckOnASmallForcedRun) {
   ASSERT_EQ(pm.pod.size(), 1u);
   EXPECT_EQ(pm.pod[0].arx.coefficients.size(), 4u);
   EXPECT_GT(pm.pod[0].raster.nx, 0);
+  // the frame set a study ships: the frames of a window, with their own index, read as the run's
+  fs::remove_all(tmp("frames"));
+  EXPECT_EQ(fit::copy_sampled_frames(run, tmp("frames"), 1.0, 21.0), 101u);
+  const fit::SampledFrames copied = fit::load_sampled_frames(tmp("frames"), {"u_mps"});
+  const fit::SampledFrames original = fit::load_sampled_frames(run, {"u_mps"}, 1.0, 1, 21.0);
+  EXPECT_EQ(copied.frames(), 101);
+  EXPECT_EQ(copied.snapshots, original.snapshots);
+  EXPECT_THROW(fit::copy_sampled_frames(run, tmp("frames"), 40.0, 50.0), InputError);
+
   // a dimensionless model cannot carry it (its frames are of one speed), refused by name
   std::string pod_dimless = pod;
   pod_dimless.replace(pod_dimless.find("sample_time_s = 0.1"), 19, "form = \"dimensionless\"\nreduced_sample_time = 0.1");
