@@ -155,7 +155,9 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // --help and --version exit 0; every command-line error exits 2, as the README says
+    // (CLI11's own codes, 105 and 106 for a file or directory that does not exist, are not ours)
+    return app.exit(e) == 0 ? 0 : 2;
   }
 
   try {

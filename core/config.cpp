@@ -133,6 +133,8 @@ std::string ConfigSection::key_path(const std::string& key) const {
 }
 
 std::string ConfigSection::where(const std::string& key) const {
+  const auto o = config_->overrides_.find(key_path(key));
+  if (o != config_->overrides_.end()) return "--set " + o->second + ": ";
   const toml::node* n = find_node(config_->doc_->table, key_path(key));
   if (!n) n = find_node(config_->doc_->table, path_);
   return position(n, config_->source_);
@@ -404,11 +406,16 @@ Config& Config::operator=(Config&&) noexcept = default;
 Config::~Config() = default;
 
 Config Config::from_file(const std::filesystem::path& path, const KeyTable& keys) {
+  if (std::filesystem::is_directory(path))
+    throw InputError("case file", "'" + path.string() + "'", "a TOML file, not a directory");
   std::ifstream in(path);
   if (!in) throw IoError("cannot open case file '" + path.string() + "'");
   std::stringstream ss;
   ss << in.rdbuf();
   Config c = from_string(ss.str(), path.string(), keys);
+  if (c.doc_->table.empty())
+    throw InputError("case file", "'" + path.string() + "'",
+                     "at least one section (the file is empty or holds only comments; `panto run --help` lists the keys)");
   c.base_dir_ = std::filesystem::absolute(path).parent_path();
   return c;
 }
@@ -428,6 +435,7 @@ Config Config::clone() const {
   c.keys_ = keys_;
   c.source_ = source_;
   c.base_dir_ = base_dir_;
+  c.overrides_ = overrides_;
   return c;
 }
 
@@ -490,10 +498,11 @@ void Config::erase(const std::string& key) { doc_->table.erase(key); }
 void Config::apply_override(const std::string& assignment) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
-    throw InputError("--set '" + assignment + "': expected key=value, e.g. --set run.duration_s=5");
+    throw InputError("--set '" + assignment + "': expected key=value, e.g. --set run.speed_kmh=350");
   std::string key = assignment.substr(0, eq);
   while (!key.empty() && key.back() == ' ') key.pop_back();
   set(key, assignment.substr(eq + 1));
+  overrides_[key] = assignment;
 }
 
 void Config::check_all_keys_used() const {
@@ -515,7 +524,8 @@ void Config::check_all_keys_used() const {
             continue;
           }
           const std::string parent = prefix.empty() ? "the top level" : "[" + prefix + "]";
-          throw InputError(position(&node, source_) + "unknown key '" + path + "' in " + parent +
+          const auto o = overrides_.find(path);
+          throw InputError((o != overrides_.end() ? "--set " + o->second + ": " : position(&node, source_)) + "unknown key '" + path + "' in " + parent +
                            ": check the spelling against `panto run --help`");
         }
       };

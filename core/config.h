@@ -13,6 +13,7 @@
 #include <initializer_list>
 #include <memory>
 #include <optional>
+#include <map>
 #include <set>
 #include <string>
 #include <vector>
@@ -141,6 +142,8 @@ class Config {
   struct Doc;
   std::unique_ptr<Doc> doc_;
   std::set<std::string> used_;
+  /// key path → the --set assignment that wrote it: errors about it name the --set, not the file
+  std::map<std::string, std::string> overrides_;
   const KeyTable* keys_ = nullptr;
   std::string source_;
   std::filesystem::path base_dir_;

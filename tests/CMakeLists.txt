@@ -42,6 +42,13 @@ add_test(NAME cli.bad_case COMMAND panto run ${CMAKE_CURRENT_SOURCE_DIR}/data/ba
 set_tests_properties(cli.bad_case PROPERTIES WILL_FAIL FALSE
   PASS_REGULAR_EXPRESSION "pantograph.masses_kg\\[2\\] = -1: must be > 0")
 
+# Every command-line error exits 2 (the argument parser's own codes included) with one line.
+add_test(NAME cli.missing_case_exits_2
+         COMMAND sh -c "$<TARGET_FILE:panto> run ${CMAKE_CURRENT_BINARY_DIR}/no_such_case.toml --out ${CMAKE_CURRENT_BINARY_DIR}/cli_missing; test $? -eq 2")
+add_test(NAME cli.set_error_exits_2_naming_the_set
+         COMMAND sh -c "$<TARGET_FILE:panto> run ${PROJECT_SOURCE_DIR}/studies/pombo2012_table2/case.toml --out ${CMAKE_CURRENT_BINARY_DIR}/cli_set --set run.speed_kmh=abc 2>&1; test $? -eq 2")
+set_tests_properties(cli.set_error_exits_2_naming_the_set PROPERTIES PASS_REGULAR_EXPRESSION "--set run.speed_kmh=abc: ")
+
 foreach(layer rom hifi fit render)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt AND TARGET panto_${layer})
     add_subdirectory(${layer})

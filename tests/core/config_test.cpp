@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <filesystem>
+#include <fstream>
 #include <string_view>
 
 #include "core/error.h"
@@ -173,6 +175,31 @@ TEST(Config, OverridesSetNestedAndIndexedValues) {
   EXPECT_EQ(c.root().section("case").string("name"), "my_case");
   EXPECT_NE(error_of([&] { c.apply_override("p.m[7]=1"); }).find("no element 7"), std::string::npos);
   EXPECT_NE(error_of([&] { c.apply_override("novalue"); }).find("expected key=value"), std::string::npos);
+}
+
+// An error about a value a --set wrote names the --set, not the case file it was not in.
+TEST(Config, ErrorsAboutOverriddenValuesNameTheSet) {
+  Config c = parse("[run]\nspeed_kmh = 300\n");
+  c.apply_override("run.speed_kmh=abc");
+  const std::string msg = error_of([&] { c.root().section("run").number("speed_kmh"); });
+  EXPECT_EQ(msg.find("--set run.speed_kmh=abc: run.speed_kmh = \"abc\""), 0u) << msg;
+  Config d = parse("[run]\nspeed_kmh = 300\n");
+  d.apply_override("run.speedy=3");
+  d.root().section("run").number("speed_kmh");
+  const std::string unknown = error_of([&] { d.check_all_keys_used(); });
+  EXPECT_EQ(unknown.find("--set run.speedy=3: unknown key 'run.speedy'"), 0u) << unknown;
+  EXPECT_NE(error_of([&] { c.apply_override("novalue"); }).find("e.g. --set run.speed_kmh=350"), std::string::npos);
+}
+
+// An empty case file (or one of comments alone) and a directory are refused by name.
+TEST(Config, AnEmptyFileOrADirectoryIsNotACase) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "panto_config_test_empty";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "empty.toml") << "# nothing but a comment\n";
+  const std::string empty = error_of([&] { Config::from_file(dir / "empty.toml", test_keys()); });
+  EXPECT_NE(empty.find("empty.toml': at least one section"), std::string::npos) << empty;
+  const std::string directory = error_of([&] { Config::from_file(dir, test_keys()); });
+  EXPECT_NE(directory.find("a TOML file, not a directory"), std::string::npos) << directory;
 }
 
 TEST(Config, SyntaxErrorHasPosition) {
