@@ -112,6 +112,8 @@ int main(int argc, char** argv) {
   std::string check_model, check_run, check_train;
   rom_check->add_option("model", check_model, "model directory")->required()->check(CLI::ExistingDirectory);
   rom_check->add_option("--against", check_run, "hifi run directory")->required()->check(CLI::ExistingDirectory);
+  double check_from = NAN;
+  rom_check->add_option("--from", check_from, "the samples from this time on, s (default: the training file's start for the run)");
   rom_check->add_option("--train", check_train, "the training file that names the columns")
       ->required()->check(CLI::ExistingFile);
 
@@ -171,7 +173,7 @@ int main(int argc, char** argv) {
         std::cout << "rom thin: " << panto::fit::copy_sampled_frames(thin_run, thin_out, frames_from, frames_to)
                   << " sampled frames into " << thin_out << "/sampled\n";
     }
-    if (*rom_check) std::cout << panto::app::rom_check(check_model, check_train, check_run).dump(2) << "\n";
+    if (*rom_check) std::cout << panto::app::rom_check(check_model, check_train, check_run, check_from).dump(2) << "\n";
     if (*compare) {
       const panto::Json j = panto::app::compare_coupled_runs(compare_reference, compare_candidate, compare_settings);
       std::cout << j["table"].get<std::string>();

@@ -56,9 +56,13 @@ std::string rom_info(const fs::path& model_dir) {
   return s.str();
 }
 
-Json rom_check(const fs::path& model_dir, const fs::path& train_file, const fs::path& run_dir) {
+Json rom_check(const fs::path& model_dir, const fs::path& train_file, const fs::path& run_dir, double from_s) {
   const rom::SurrogateModel m = rom::read_surrogate(model_dir);
-  const fit::TrainSpec spec = fit::TrainSpec::from_file(train_file, /*check_runs=*/false);
+  fit::TrainSpec spec = fit::TrainSpec::from_file(train_file, /*check_runs=*/false);
+  if (!std::isnan(from_s)) {
+    spec.run_starts_s.clear();
+    spec.start_s = from_s;
+  }
   if ((m.form == rom::SurrogateForm::kDimensionless) != spec.dimensionless)
     throw InputError("train.form", spec.dimensionless ? "\"dimensionless\"" : "\"physical\"", "the model's form");
   const fit::HifiRun h = fit::load_hifi_run(run_dir, spec);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <filesystem>
+#include <limits>
 #include <string>
 
 #include "core/json.h"
@@ -18,9 +19,10 @@ Json rom_train(const std::filesystem::path& train_file, const std::filesystem::p
 std::string rom_info(const std::filesystem::path& model_dir);
 
 /// The model's free run against a hifi run's own motion (the columns the training file named):
-/// fit %, σ ratio per output. `train_file` says which columns are the inputs and outputs.
+/// fit %, σ ratio per output. `train_file` says which columns are the inputs and outputs;
+/// the samples from `from_s` on (NaN: the training file's start for that run).
 Json rom_check(const std::filesystem::path& model_dir, const std::filesystem::path& train_file,
-               const std::filesystem::path& run_dir);
+               const std::filesystem::path& run_dir, double from_s = std::numeric_limits<double>::quiet_NaN());
 
 /// The training file's keys, for `panto rom train --help`.
 std::string rom_train_help();

@@ -319,6 +319,34 @@ FlowScales read_flow_scales(const fs::path& run_dir) {
   return f;
 }
 
+namespace {
+
+// The run's case says its bodies are held ([motion] type = "fixed", or no [motion]).
+bool held_run(const fs::path& run_dir) {
+  const fs::path file = run_dir / "case.resolved.toml";
+  if (!fs::exists(file)) return false;
+  try {
+    const toml::table t = toml::parse_file(file.string());
+    return t["motion"]["type"].value_or(std::string("fixed")) == "fixed";
+  } catch (const toml::parse_error&) {
+    return false;
+  }
+}
+
+// The motion columns the spec reads, all 0, on the forces' time axis.
+CsvTable zero_motion(const CsvTable& forces, const TrainSpec& spec) {
+  CsvTable m;
+  m.add_column("time_s", forces.column("time_s"));
+  const std::vector<double> zero(forces.rows(), 0.0);
+  for (const auto* cols : {&spec.inputs, &spec.outputs})
+    for (const auto& c : *cols)
+      for (const std::string& name : {c.column, c.minus})
+        if (!name.empty() && !forces.has(name) && !m.has(name)) m.add_column(name, zero);
+  return m;
+}
+
+}  // namespace
+
 double TrainSpec::start_of(const fs::path& dir) const {
   if (run_starts_s.empty()) return start_s;
   for (std::size_t i = 0; i < runs.size(); ++i)
@@ -330,9 +358,13 @@ double TrainSpec::start_of(const fs::path& dir) const {
 
 HifiRun load_hifi_run(const fs::path& run_dir, const TrainSpec& spec) {
   const fs::path motion_file = run_dir / "timeseries" / "motion.csv", forces_file = run_dir / "timeseries" / "forces.csv";
-  for (const fs::path& f : {motion_file, forces_file})
-    if (!fs::exists(f)) throw InputError("train.runs", "\"" + run_dir.string() + "\"", "a hifi run directory with " + f.string());
-  const CsvTable motion = read_csv(motion_file), forces = read_csv(forces_file);
+  if (!fs::exists(forces_file)) throw InputError("train.runs", "\"" + run_dir.string() + "\"", "a hifi run directory with " + forces_file.string());
+  const CsvTable forces = read_csv(forces_file);
+  // A held section (motion "fixed") writes no motion.csv: every motion column is 0 there.
+  const bool held = !fs::exists(motion_file);
+  if (held && !held_run(run_dir))
+    throw InputError("train.runs", "\"" + run_dir.string() + "\"", "a hifi run directory with " + motion_file.string());
+  const CsvTable motion = held ? zero_motion(forces, spec) : read_csv(motion_file);
   if (motion.rows() != forces.rows())
     throw InputError("train.runs", "\"" + run_dir.string() + "\"", "motion.csv and forces.csv of the same steps (a complete run)");
   const std::vector<double>& t = motion.column("time_s");
@@ -392,15 +424,20 @@ TrainingRun model_units(const HifiRun& run, const TrainSpec& spec) {
 std::size_t thin_run(const fs::path& run_dir, const fs::path& out_dir, int every, double cutoff_fraction) {
   if (every < 1) throw InputError("--every", std::to_string(every), "a whole number >= 1");
   const fs::path in = run_dir / "timeseries";
+  const bool held = !fs::exists(in / "motion.csv") && held_run(run_dir);  // a held section has no motion.csv
   for (const char* f : {"motion.csv", "forces.csv"})
-    if (!fs::exists(in / f)) throw InputError("run", "\"" + run_dir.string() + "\"", "a hifi run directory with timeseries/" + std::string(f));
-  const CsvTable motion = read_csv_whole_lines(in / "motion.csv"), forces = read_csv_whole_lines(in / "forces.csv");
+    if (!fs::exists(in / f) && !(held && std::string(f) == "motion.csv"))
+      throw InputError("run", "\"" + run_dir.string() + "\"", "a hifi run directory with timeseries/" + std::string(f));
+  const CsvTable forces = read_csv_whole_lines(in / "forces.csv");
+  const CsvTable motion = held ? forces : read_csv_whole_lines(in / "motion.csv");
   const std::size_t n = std::min(motion.rows(), forces.rows());
   if (n < 3) throw InputError("run", "\"" + run_dir.string() + "\"", "a run of more than two steps");
   const double dt = motion.columns[0][1] - motion.columns[0][0];
   const double fc = cutoff_fraction * 0.5 / (dt * every);
   fs::create_directories(out_dir / "timeseries");
-  for (const auto& [name, t] : {std::pair<std::string, const CsvTable*>{"motion.csv", &motion}, {"forces.csv", &forces}}) {
+  std::vector<std::pair<std::string, const CsvTable*>> tables{{"forces.csv", &forces}};
+  if (!held) tables.insert(tables.begin(), {"motion.csv", &motion});
+  for (const auto& [name, t] : tables) {
     CsvTable o;
     o.metadata = t->metadata;
     o.metadata.emplace_back("thinned_from", (run_dir / "timeseries" / name).string());
