@@ -291,9 +291,10 @@ std::vector<rom::OutputModel> fit_coefficient_models(const TrainingSet& set, con
   }
   const TrainingSet nt = set.normalised(scaling);
   const TrainingSet nv = validation ? validation->normalised(scaling) : TrainingSet(set.sample_time_s(), set.inputs(), set.outputs());
-  OrderGrid grid{s.na, s.nb, s.delays.empty() ? std::vector<int>(inputs.size(), 0) : s.delays};
+  OrderGrid grid{s.na, s.nb, s.delays.empty() ? std::vector<int>(inputs.size(), 0) : s.delays, s.max_pole_radius};
   OeSettings oe;
   oe.loss = s.loss;
+  oe.max_pole_radius = s.max_pole_radius;
   Eigen::Index longest = 0;
   for (const auto& run : set.runs()) longest = std::max(longest, run.samples());
   std::vector<rom::OutputModel> models;

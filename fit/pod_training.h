@@ -132,6 +132,7 @@ struct PodArxSettings {
   bool output_error = true;                       ///< refine by the Ceres output-error fit
   RobustLoss loss = RobustLoss::kHuber;           ///< of the output-error fit
   int noise_order = 0;                            ///< AR residual per coefficient (0: none)
+  double max_pole_radius = 1;                     ///< as OeSettings::max_pole_radius
 };
 
 /// One rom::OutputModel per output of `coefficients` (a set in physical units: the model's input

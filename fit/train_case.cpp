@@ -282,6 +282,7 @@ TrainSpec TrainSpec::from_file(const fs::path& file, bool check_runs) {
     pod.settings.arx.output_error = p.boolean("output_error");
     pod.settings.arx.loss = s.loss == "l2" ? RobustLoss::kL2 : s.loss == "cauchy" ? RobustLoss::kCauchy : RobustLoss::kHuber;
     pod.settings.arx.noise_order = int(p.integer("noise_order"));
+    pod.settings.arx.max_pole_radius = s.max_pole_radius;  // model.max_pole_radius
     s.pod = std::move(pod);
   }
   config.check_all_keys_used();
@@ -560,7 +561,7 @@ Json train_pod(const TrainSpec& spec, rom::SurrogateModel& model, const std::fun
     for (const auto& d : dirs) {
       TrainSpec one = spec;  // the motion from the window's start, at the model's sample time
       one.run_starts_s.clear();
-      one.start_s = start_s;
+      one.start_s = std::max(0.0, start_s - 2 * spec.sample_time_s);  // inputs that cover the first frame
       const HifiRun h = load_hifi_run(d, one);
       PodRun r;
       r.dir = d;
