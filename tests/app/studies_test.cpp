@@ -13,9 +13,12 @@
 
 #include <Eigen/Dense>
 
+#include "app/coupled_compare.h"
+#include "app/rom_commands.h"
 #include "app/run_case.h"
 #include "core/csv.h"
 #include "core/error.h"
+#include "core/json.h"
 #include "core/units.h"
 #include "pcs/contact_summary.h"
 #include "render/vts_reader.h"
@@ -487,6 +490,46 @@ TEST(Studies, PanHeadCoupledShortForm) {
   // the frame's quasi-steady lift is in: the lower arm lifted, the upper frame pushed down
   EXPECT_NEAR(p["lower_arm_lift_at_rest_N"].get<double>(), 161.6, 0.5);
   EXPECT_NEAR(p["upper_frame_lift_at_rest_N"].get<double>(), -101.6, 0.5);
+}
+
+}  // namespace
+}  // namespace panto::app
+
+namespace panto::app {
+namespace {
+
+// studies/surrogate_training end to end on its committed histories: `panto rom train
+// surrogate.toml` rebuilds the shipped model (the same orders, the same held-back checks),
+// the model reads back, and its surrogate-coupled twin of the hifi-coupled run stays within
+// the README's measured distance of it (`panto compare`; the acceptance itself is not met).
+TEST(Studies, SurrogateTrainingRebuildsTheShippedModelAndItsCoupledCheck) {
+  const fs::path dir = fs::path(PANTO_SOURCE_DIR) / "studies" / "surrogate_training";
+  const fs::path model = out("surrogate_model");
+  const Json s = rom_train(dir / "surrogate.toml", model, true);
+  EXPECT_LT(s["wall_s"].get<double>(), 60.0);
+  const Json shipped = read_json(dir / "model" / "train_summary.json");
+  for (const char* o : {"strip_lift", "support_lift"}) {
+    SCOPED_TRACE(o);
+    EXPECT_EQ(s["outputs"][o]["na"], shipped["outputs"][o]["na"]);
+    EXPECT_EQ(s["outputs"][o]["nb"], shipped["outputs"][o]["nb"]);
+    const Json& c = s["outputs"][o]["checks"][0];
+    EXPECT_NEAR(c["fit_percent"].get<double>(), shipped["outputs"][o]["checks"][0]["fit_percent"].get<double>(), 0.5);
+    // the stochastic part on the held-back run: σ within 12 % (the strip's is −7.6 % or −10.4 %
+    // by the noise seed, docs/VALIDATION.md), shedding within 3 %
+    EXPECT_NEAR(c["sigma"]["model"].get<double>() / c["sigma"]["measured"].get<double>(), 1.0, 0.12);
+    EXPECT_NEAR(c["peak_Hz"]["model"].get<double>() / c["peak_Hz"]["measured"].get<double>(), 1.0, 0.03);
+  }
+  std::ifstream in(dir / "coupled_450_surrogate.toml");
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  text.replace(text.find("surrogate = \"model\""), 19, "surrogate = \"" + model.string() + "\"");
+  const fs::path case_file = out("surrogate_coupled_case.toml");
+  std::ofstream(case_file) << text;
+  const fs::path run = out("surrogate_coupled");
+  run_case_file(case_file, run, {.quiet = true});
+  const Json c = compare_coupled_runs(dir / "data" / "coupled_450_hifi", run, {.from_s = 0.05});
+  EXPECT_NEAR(c["statistics"]["contact_force_mean_N"]["relative_error"].get<double>(), 0.044, 0.03) << c["table"];
+  EXPECT_NEAR(c["statistics"]["contact_force_std_N"]["relative_error"].get<double>(), 0.108, 0.05) << c["table"];
+  EXPECT_TRUE(c["statistics"]["strip_displacement_std_mm"]["pass"].get<bool>()) << c["table"];
 }
 
 }  // namespace
