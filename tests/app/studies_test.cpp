@@ -498,10 +498,10 @@ TEST(Studies, PanHeadCoupledShortForm) {
 namespace panto::app {
 namespace {
 
-// studies/surrogate_training end to end on its committed histories: `panto rom train
-// surrogate.toml` rebuilds the shipped model (the same orders, the same held-back checks),
-// the model reads back, and its surrogate-coupled twin of the hifi-coupled run stays within
-// the README's measured distance of it (`panto compare`; the acceptance itself is not met).
+// studies/surrogate_training end to end on its committed histories: `panto rom train`
+// rebuilds the shipped models (the same orders, the same held-back checks, the same POD-ARX),
+// and the surrogate-coupled twin of the hifi-coupled run meets the coupled acceptance
+// (`panto compare`).
 TEST(Studies, SurrogateTrainingRebuildsTheShippedModelAndItsCoupledCheck) {
   const fs::path dir = fs::path(PANTO_SOURCE_DIR) / "studies" / "surrogate_training";
   const fs::path model = out("surrogate_model");
@@ -519,17 +519,21 @@ TEST(Studies, SurrogateTrainingRebuildsTheShippedModelAndItsCoupledCheck) {
     EXPECT_NEAR(c["sigma"]["model"].get<double>() / c["sigma"]["measured"].get<double>(), 1.0, 0.12);
     EXPECT_NEAR(c["peak_Hz"]["model"].get<double>() / c["peak_Hz"]["measured"].get<double>(), 1.0, 0.03);
   }
-  std::ifstream in(dir / "coupled_450_surrogate.toml");
-  std::string text((std::istreambuf_iterator<char>(in)), {});
-  text.replace(text.find("surrogate = \"model\""), 19, "surrogate = \"" + model.string() + "\"");
-  const fs::path case_file = out("surrogate_coupled_case.toml");
-  std::ofstream(case_file) << text;
+  // the 450 km/h model with POD-ARX rebuilds too
+  const Json s450 = rom_train(dir / "surrogate_450_pod.toml", out("surrogate_model_450"), true);
+  const Json shipped450 = read_json(dir / "model_450" / "train_summary.json");
+  EXPECT_EQ(s450["pod"]["modes_kept"], shipped450["pod"]["modes_kept"]);
+  EXPECT_NEAR(s450["pod"]["field_error"].get<double>(), shipped450["pod"]["field_error"].get<double>(), 1e-6);
+  // the shipped coupled case (model_450, seed 1) against the hifi-coupled run: all three
+  // statistics within the acceptance; the dimensionless model misses the mean by 4.4 %
   const fs::path run = out("surrogate_coupled");
-  run_case_file(case_file, run, {.quiet = true});
+  run_case_file(dir / "coupled_450_surrogate.toml", run, {.quiet = true});
   const Json c = compare_coupled_runs(dir / "data" / "coupled_450_hifi", run, {.from_s = 0.05});
-  EXPECT_NEAR(c["statistics"]["contact_force_mean_N"]["relative_error"].get<double>(), 0.044, 0.03) << c["table"];
-  EXPECT_NEAR(c["statistics"]["contact_force_std_N"]["relative_error"].get<double>(), 0.108, 0.05) << c["table"];
-  EXPECT_TRUE(c["statistics"]["strip_displacement_std_mm"]["pass"].get<bool>()) << c["table"];
+  EXPECT_TRUE(c["pass"].get<bool>()) << c["table"];
+  const fs::path pooled = out("surrogate_coupled_pooled");
+  run_case_file(dir / "coupled_450_surrogate.toml", pooled, {.overrides = {"aero.surrogate=model"}, .quiet = true});
+  const Json d = compare_coupled_runs(dir / "data" / "coupled_450_hifi", pooled, {.from_s = 0.05});
+  EXPECT_NEAR(d["statistics"]["contact_force_mean_N"]["relative_error"].get<double>(), 0.044, 0.01) << d["table"];
 }
 
 }  // namespace
