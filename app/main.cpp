@@ -87,6 +87,7 @@ int main(int argc, char** argv) {
   run->add_option("--jobs,-j", opt.jobs, "parallel sweep points (default: all cores)")
       ->check(CLI::NonNegativeNumber);
   run->add_flag("--quiet,-q", opt.quiet, "no terminal output (log.txt is still written)");
+  run->add_flag("--force", opt.force, "clear an earlier run in --out first (without it such a directory is refused)");
 
   auto* keys = app.add_subcommand("keys", "List every case-file key: section, type, unit, default, range or choices, "
                                           "doc, source and case kinds.");

@@ -1,5 +1,6 @@
 #include "app/run_case.h"
 
+#include "app/run_dir.h"
 #include <unistd.h>
 
 #include <atomic>
@@ -169,7 +170,12 @@ Json run_case_file(const fs::path& case_file, const fs::path& out_dir, const Run
     plan = plan_sweep(base, pristine);
   else
     validate_case_in_place(base);
-  fs::create_directories(out_dir);
+  // One run per directory: an earlier run is continued (a restart), cleared (--force) or refused.
+  Config probe = pristine.clone();
+  ConfigSection p = probe.root();
+  const bool continuing = p.has("output") && p.section("output").has("restart");
+  prepare_run_directory(out_dir, continuing, opt.force);
+  const RunLock lock(out_dir);
   // A fresh log per run: what the terminal showed.
   std::error_code ec;
   fs::remove(out_dir / "log.txt", ec);

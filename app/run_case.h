@@ -15,6 +15,7 @@ struct RunOptions {
   std::vector<std::string> overrides;  ///< --set a.b=value, in order
   int jobs = 0;                        ///< parallel sweep points; 0 = all cores
   bool quiet = false;                  ///< no terminal output (log.txt still written)
+  bool force = false;                  ///< clear an earlier run in out_dir first (app/run_dir.h)
 };
 
 /// Runs the case file into `out_dir` and returns its summary.json. Throws InputError for bad

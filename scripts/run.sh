@@ -7,4 +7,4 @@ cd "$(dirname "$0")/.."
 ./scripts/build.sh >/dev/null
 case_file=${1:-studies/pombo2012_table2/case.toml}
 run_dir=${2:-runs/$(basename "$(dirname "$case_file")")}
-./build/app/panto run "$case_file" --out "$run_dir"
+./build/app/panto run "$case_file" --out "$run_dir" --force   # the main job replaces its last run

@@ -83,6 +83,44 @@ TEST(RunCase, SweepWritesPointsInParallelAndTheSweepTable) {
   EXPECT_NEAR(p0["contact_force"]["mean_N"].get<double>(), 130.625, 0.01 * 130.625);
 }
 
+// One run per directory: a second run into it refuses by name, --force clears the earlier run
+// (its images and report too) and runs, and a directory another live run holds is refused.
+TEST(RunCase, ARunDirectoryIsNeverMixed) {
+  const fs::path dir = out("never_mixed");
+  const fs::path c = write_case("never_mixed", kShortCase);
+  run_case_file(c, dir, {.quiet = true});
+  EXPECT_FALSE(fs::exists(dir / ".panto.lock"));  // released at the end
+  try {
+    run_case_file(c, dir, {.quiet = true});
+    FAIL() << "a second run into the directory was accepted";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("--out = \"" + dir.string() + "\""), std::string::npos) << m;
+    EXPECT_NE(m.find("--force"), std::string::npos) << m;
+  }
+  fs::create_directories(dir / "images");
+  std::ofstream(dir / "images" / "old_sweep.png") << "old";
+  std::ofstream(dir / "notes.txt") << "the user's own file";
+  run_case_file(c, dir, {.quiet = true, .force = true});
+  EXPECT_FALSE(fs::exists(dir / "images" / "old_sweep.png"));
+  EXPECT_TRUE(fs::exists(dir / "summary.json"));
+  EXPECT_TRUE(fs::exists(dir / "notes.txt"));  // not a run's entry: left alone
+
+  const fs::path held = out("held_by_another");
+  fs::create_directories(held);
+  std::ofstream(held / ".panto.lock") << 1 << "\n";  // pid 1 is alive
+  try {
+    run_case_file(c, held, {.quiet = true});
+    FAIL() << "a directory another process holds was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("pid 1 holds"), std::string::npos) << e.what();
+  }
+  std::ofstream(held / ".panto.lock") << 2147483000 << "\n";  // no such process: stale
+  run_case_file(c, held, {.quiet = true});
+  EXPECT_TRUE(fs::exists(held / "summary.json"));
+  EXPECT_FALSE(fs::exists(held / ".panto.lock"));
+}
+
 TEST(RunCase, OverrideOfUnknownKeyIsAnError) {
   try {
     run_case_file(write_case("override", kShortCase), out("override"),
