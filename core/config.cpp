@@ -99,7 +99,18 @@ std::string node_text(const toml::node& n) {
     else
       s << v;
   });
-  return s.str();
+  // one line, as every message: an array or table prints over several, a string may hold
+  // control characters
+  std::string out;
+  for (const char c : s.str()) {
+    const bool space = c == '\n' || c == '\r' || c == '\t' || (static_cast<unsigned char>(c) < 0x20);
+    if (space) {
+      if (!out.empty() && out.back() != ' ') out += ' ';
+    } else if (!(c == ' ' && !out.empty() && out.back() == ' ')) {
+      out += c;
+    }
+  }
+  return out;
 }
 
 std::optional<double> as_number(const toml::node& n) {
