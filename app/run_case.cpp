@@ -3,11 +3,14 @@
 #include "app/run_dir.h"
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <iomanip>
+#include <iterator>
 #include <mutex>
 #include <sstream>
 #include <thread>
@@ -152,7 +155,16 @@ SweepPlan plan_sweep(Config& base, const Config& pristine) {
 }
 
 Json run_sweep(const fs::path& case_file, const fs::path& out_dir, const RunOptions& opt, Config& base,
-               SweepPlan& plan, const std::optional<CompareSpec>& spec, Log& log);
+               SweepPlan& plan, const std::optional<CompareSpec>& spec, Log& log, bool resume);
+
+// The directory holds this very sweep (the same resolved case): run it again and only the
+// points that did not finish run.
+bool same_sweep(const fs::path& out_dir, const Config& base) {
+  std::ifstream in(out_dir / "case.resolved.toml");
+  if (!in || !fs::exists(out_dir / "points")) return false;
+  const std::string text((std::istreambuf_iterator<char>(in)), {});
+  return text == base.resolved_toml() + "\n";
+}
 
 }  // namespace
 
@@ -173,7 +185,8 @@ Json run_case_file(const fs::path& case_file, const fs::path& out_dir, const Run
   // One run per directory: an earlier run is continued (a restart), cleared (--force) or refused.
   Config probe = pristine.clone();
   ConfigSection p = probe.root();
-  const bool continuing = p.has("output") && p.section("output").has("restart");
+  const bool resume = sweep && !opt.force && same_sweep(out_dir, base);
+  const bool continuing = resume || (p.has("output") && p.section("output").has("restart"));
   prepare_run_directory(out_dir, continuing, opt.force);
   const RunLock lock(out_dir);
   // A fresh log per run: what the terminal showed.
@@ -182,7 +195,7 @@ Json run_case_file(const fs::path& case_file, const fs::path& out_dir, const Run
   Log log(out_dir / "log.txt");
   log.set_quiet(opt.quiet);
   log.info("panto run " + case_file.string() + " -> " + out_dir.string());
-  if (sweep) return run_sweep(case_file, out_dir, opt, base, plan, spec, log);
+  if (sweep) return run_sweep(case_file, out_dir, opt, base, plan, spec, log, resume);
 
   const Json j = run_single(base, out_dir, opt.quiet, Json::object(), log);
   const std::string table = CaseKinds::instance().of(base).report(j);
@@ -199,7 +212,7 @@ Json run_case_file(const fs::path& case_file, const fs::path& out_dir, const Run
 namespace {
 
 Json run_sweep(const fs::path& case_file, const fs::path& out_dir, const RunOptions& opt, Config& base,
-               SweepPlan& plan, const std::optional<CompareSpec>& spec, Log& log) {
+               SweepPlan& plan, const std::optional<CompareSpec>& spec, Log& log, bool resume) {
   std::error_code ec;
   ConfigSection root = base.root();
   const std::vector<SweepParameter>& params = plan.params;
@@ -217,10 +230,37 @@ Json run_sweep(const fs::path& case_file, const fs::path& out_dir, const RunOpti
   std::atomic<std::size_t> next{0}, done{0};
   Progress progress("sweep", double(points.size()), opt.quiet);
   std::mutex progress_mutex;
+  // A resumed sweep keeps the points that finished (their summary.json says "ok").
+  std::vector<bool> kept(points.size(), false);
+  if (resume)
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const fs::path f = out_dir / "points" / point_dir_name(i) / "summary.json";
+      if (!fs::exists(f)) continue;
+      try {
+        Json j = read_json(f);
+        if (j.value("status", std::string()) == "ok") {
+          results[i] = std::move(j);
+          kept[i] = true;
+        }
+      } catch (const std::exception&) {
+        // unreadable: the point runs again
+      }
+    }
+  if (resume) {
+    const long n = long(std::count(kept.begin(), kept.end(), true));
+    log.info("sweep: resuming: " + std::to_string(n) + " of " + std::to_string(points.size()) +
+             " points finished before, running the other " + std::to_string(long(points.size()) - n));
+  }
   auto worker = [&] {
     for (std::size_t i; (i = next++) < points.size();) {
       const fs::path dir = out_dir / "points" / point_dir_name(i);
+      if (kept[i]) {
+        std::lock_guard lock(progress_mutex);
+        progress.update(double(++done));
+        continue;
+      }
       try {
+        fs::remove_all(dir);  // what an unfinished point left
         fs::create_directories(dir);
         fs::remove(dir / "log.txt", ec);
         Log plog(dir / "log.txt");
@@ -266,6 +306,17 @@ Json run_sweep(const fs::path& case_file, const fs::path& out_dir, const RunOpti
   for (std::size_t i = 0; i < points.size(); ++i)
     en_pass.push_back(errors[i].empty() && results[i]["en50367"]["pass"].get<bool>() ? 1.0 : 0.0);
   sweep.add_column("en50367.pass", en_pass);
+  // a point that failed: ok = 0, its statistics empty (NaN), its reason in the header
+  std::vector<double> ok;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    ok.push_back(errors[i].empty() ? 1.0 : 0.0);
+    if (!errors[i].empty()) {
+      std::string reason = errors[i];
+      std::replace(reason.begin(), reason.end(), '\n', ' ');
+      sweep.metadata.emplace_back("point " + point_dir_name(i) + " failed", reason);
+    }
+  }
+  sweep.add_column("ok", ok);
   write_csv(out_dir / "sweep.csv", sweep);
 
   Json summary;

@@ -81,6 +81,22 @@ TEST(RunCase, SweepWritesPointsInParallelAndTheSweepTable) {
   EXPECT_NEAR(p1["contact_force"]["mean_N"].get<double>(), 157.3, 0.01 * 157.3);
   const Json p0 = read_json(dir / "points" / "000" / "summary.json");
   EXPECT_NEAR(p0["contact_force"]["mean_N"].get<double>(), 130.625, 0.01 * 130.625);
+  EXPECT_EQ(t.column("ok"), std::vector<double>(4, 1.0));
+
+  // The same command again after a stop: the finished points stay, the others run.
+  std::ofstream(dir / "points" / "000" / "kept.txt") << "a finished point is not run again";
+  fs::remove(dir / "points" / "002" / "summary.json");  // as a sweep killed while point 2 ran
+  const Json again = run_case_file(write_case("sweep", text), dir, {.jobs = 2, .quiet = true});
+  EXPECT_TRUE(fs::exists(dir / "points" / "000" / "kept.txt"));
+  EXPECT_TRUE(fs::exists(dir / "points" / "002" / "summary.json"));
+  EXPECT_EQ(again["points"].size(), 4u);
+  EXPECT_EQ(read_csv(dir / "sweep.csv").column("contact_force.mean_N"), t.column("contact_force.mean_N"));
+  // another sweep into the directory is refused; --force starts it afresh
+  const std::string other = std::string(kShortCase) +
+      "[sweep]\n[[sweep.parameter]]\nkey = \"pantograph.pan_head_mass_kg\"\nvalues = [7.5]\n";
+  EXPECT_THROW(run_case_file(write_case("sweep_other", other), dir, {.quiet = true}), InputError);
+  run_case_file(write_case("sweep_other", other), dir, {.quiet = true, .force = true});
+  EXPECT_FALSE(fs::exists(dir / "points" / "003"));
 }
 
 // One run per directory: a second run into it refuses by name, --force clears the earlier run
