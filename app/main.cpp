@@ -1,5 +1,6 @@
 // panto — the command line. Only this file (and tests) catch exceptions.
 #include <cmath>
+#include <csignal>
 #include <iostream>
 
 #include <CLI/CLI.hpp>
@@ -155,6 +156,9 @@ int main(int argc, char** argv) {
       ->required()->check(CLI::ExistingDirectory);
 
   panto::install_interrupt_handlers();
+  // A file-size limit (ulimit -f, a scheduler's) then fails the write with EFBIG, which the
+  // writers report by file and error, instead of killing the run without a word.
+  std::signal(SIGXFSZ, SIG_IGN);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,5 +1,8 @@
 #include "core/csv.h"
 
+#include <cerrno>
+#include <cstring>
+
 #include <charconv>
 #include <cstdio>
 #include <iterator>
@@ -135,7 +138,8 @@ void write_csv(const std::filesystem::path& path, const CsvTable& table) {
       out << (j ? "," : "") << format_number(table.columns[j][i]);
     out << "\n";
   }
-  if (!out) throw IoError("error while writing '" + path.string() + "'");
+  out.close();
+  if (!out) throw IoError("cannot write '" + path.string() + "': " + std::strerror(errno));
 }
 
 CsvWriter::CsvWriter(const std::filesystem::path& path, const std::vector<std::string>& names,
@@ -155,9 +159,27 @@ void CsvWriter::row(const std::vector<double>& values) {
   for (std::size_t j = 0; j < values.size(); ++j) out_ << (j ? "," : "") << format_number(values[j]);
   out_ << "\n";
   if (++since_flush_ >= flush_every_) {
-    out_.flush();
+    flush();
     since_flush_ = 0;
+  } else if (!out_) {
+    fail();
   }
+}
+
+void CsvWriter::flush() {
+  out_.flush();
+  if (!out_) fail();
+}
+
+void CsvWriter::close() {
+  flush();
+  out_.close();
+  if (!out_) fail();
+}
+
+void CsvWriter::fail() const {
+  // errno of the write that failed: EFBIG (a file-size limit), ENOSPC (disk full), EROFS, EACCES
+  throw IoError("cannot write '" + path_.string() + "': " + std::strerror(errno));
 }
 
 }  // namespace panto

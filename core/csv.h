@@ -46,10 +46,16 @@ class CsvWriter {
   CsvWriter(const std::filesystem::path& path, const std::vector<std::string>& names,
             const std::vector<std::pair<std::string, std::string>>& metadata = {},
             int flush_every = 1000);
+  /// Throws IoError naming the file and the OS error when a write fails (a full disk, a
+  /// file-size limit, a read-only file system).
   void row(const std::vector<double>& values);
-  void flush() { out_.flush(); }
+  void flush();
+  /// Flushes and closes; a writer left open flushes in its destructor, where a failure
+  /// cannot be reported: close() is the end of a table whose writes must be known good.
+  void close();
 
  private:
+  [[noreturn]] void fail() const;
   std::filesystem::path path_;
   std::ofstream out_;
   std::size_t width_;

@@ -1,5 +1,7 @@
 #include "core/json.h"
 
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 
 #include "core/error.h"
@@ -13,7 +15,8 @@ void write_text_atomic(const std::filesystem::path& path, const std::string& tex
     std::ofstream out(tmp, std::ios::binary);
     if (!out) throw IoError("cannot write '" + tmp + "'");
     out << text;
-    if (!out) throw IoError("error while writing '" + tmp + "'");
+    out.close();
+    if (!out) throw IoError("cannot write '" + tmp + "': " + std::strerror(errno));
   }
   std::filesystem::rename(tmp, path);
 }

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <vector>
 
@@ -64,7 +66,8 @@ void write_checkpoint(const fs::path& run_dir, long step, const FlowSolver& flow
       write_bytes(o, name);
       write_bytes(o, bytes);
     }
-    if (!o) throw IoError("cannot write checkpoint '" + tmp.string() + "'");
+    o.close();
+    if (!o) throw IoError("cannot write checkpoint '" + tmp.string() + "': " + std::strerror(errno));
   }
   fs::rename(tmp, path);
   std::vector<fs::path> all = checkpoints_in(run_dir);

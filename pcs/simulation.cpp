@@ -413,6 +413,7 @@ void PcsResult::write_timeseries(const std::filesystem::path& path, int stride) 
     row[j++] = upper_frame_angle_deg[kk];
     w.row(row);
   }
+  w.close();
 }
 
 }  // namespace panto::pcs

@@ -2,6 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <cstdlib>
+
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -135,6 +142,40 @@ TEST(RunCase, ARunDirectoryIsNeverMixed) {
   run_case_file(c, held, {.quiet = true});
   EXPECT_TRUE(fs::exists(held / "summary.json"));
   EXPECT_FALSE(fs::exists(held / ".panto.lock"));
+}
+
+// A write that fails (here a file-size limit, as a scheduler sets; a full disk or a read-only
+// file system take the same path) stops the run with one line naming the file and the OS error.
+TEST(RunCase, AFailedWriteNamesTheFileAndTheError) {
+  const fs::path dir = out("write_fails");
+  const fs::path c = write_case("write_fails", kShortCase);
+  const fs::path message = fs::temp_directory_path() / "panto_run_case_write_fails.txt";
+  fs::remove(message);
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {  // the child: 20 kB per file, EFBIG instead of SIGXFSZ
+    rlimit limit{20000, 20000};
+    ::setrlimit(RLIMIT_FSIZE, &limit);
+    std::signal(SIGXFSZ, SIG_IGN);
+    int code = 0;
+    try {
+      run_case_file(c, dir, {.quiet = true});
+    } catch (const IoError& e) {
+      std::ofstream(message) << e.what();
+      code = 1;
+    } catch (...) {
+      code = 3;
+    }
+    std::_Exit(code);
+  }
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 1);
+  std::ifstream in(message);
+  const std::string m((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_NE(m.find((dir / "timeseries" / "pcs.csv").string()), std::string::npos) << m;
+  EXPECT_NE(m.find("File too large"), std::string::npos) << m;
 }
 
 TEST(RunCase, OverrideOfUnknownKeyIsAnError) {
