@@ -22,6 +22,7 @@
 #include "core/config.h"
 #include "core/csv.h"
 #include "core/error.h"
+#include "core/interrupt.h"
 #include "core/log.h"
 #include "core/progress.h"
 #include "pcs/pcs_case.h"
@@ -251,8 +252,11 @@ Json run_sweep(const fs::path& case_file, const fs::path& out_dir, const RunOpti
     log.info("sweep: resuming: " + std::to_string(n) + " of " + std::to_string(points.size()) +
              " points finished before, running the other " + std::to_string(long(points.size()) - n));
   }
+  std::vector<bool> started(points.size(), false);
   auto worker = [&] {
-    for (std::size_t i; (i = next++) < points.size();) {
+    // SIGINT/SIGTERM: no new point starts; the running ones finish (a flow run checkpoints)
+    for (std::size_t i; !interrupt_requested() && (i = next++) < points.size();) {
+      started[i] = true;
       const fs::path dir = out_dir / "points" / point_dir_name(i);
       if (kept[i]) {
         std::lock_guard lock(progress_mutex);
@@ -277,6 +281,16 @@ Json run_sweep(const fs::path& case_file, const fs::path& out_dir, const RunOpti
   for (int t = 0; t < jobs; ++t) threads.emplace_back(worker);
   for (auto& t : threads) t.join();
   progress.finish();
+  if (const int signal = interrupt_requested()) {
+    long finished = 0;
+    for (std::size_t i = 0; i < points.size(); ++i) finished += kept[i] || (started[i] && errors[i].empty()) ? 1 : 0;
+    Json j = {{"kind", "sweep"}, {"status", "interrupted"}, {"points_finished", finished}, {"points", long(points.size())}};
+    write_json_atomic(out_dir / "summary.json", j);
+    const std::string how = std::to_string(finished) + " of " + std::to_string(points.size()) +
+                            " points finished; run the same command to run the others";
+    log.warn("sweep interrupted: " + how);
+    throw Interrupted("sweep interrupted: " + how, signal);
+  }
 
   // ---- sweep.csv and the sweep summary
   const std::vector<std::string> stat_keys = {

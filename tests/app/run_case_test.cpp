@@ -18,6 +18,7 @@
 
 #include "core/csv.h"
 #include "core/error.h"
+#include "core/interrupt.h"
 #include "fit/train_case.h"
 
 namespace panto::app {
@@ -98,6 +99,20 @@ TEST(RunCase, SweepWritesPointsInParallelAndTheSweepTable) {
   EXPECT_TRUE(fs::exists(dir / "points" / "002" / "summary.json"));
   EXPECT_EQ(again["points"].size(), 4u);
   EXPECT_EQ(read_csv(dir / "sweep.csv").column("contact_force.mean_N"), t.column("contact_force.mean_N"));
+  // SIGTERM before any point: the sweep stops, says so, and the same command runs it all
+  fs::remove(dir / "points" / "001" / "summary.json");
+  request_interrupt(SIGTERM);
+  try {
+    run_case_file(write_case("sweep", text), dir, {.jobs = 2, .quiet = true});
+    ADD_FAILURE() << "an interrupted sweep returned";
+  } catch (const Interrupted& e) {
+    EXPECT_EQ(e.signal(), SIGTERM);
+    EXPECT_NE(std::string(e.what()).find("3 of 4 points finished; run the same command"), std::string::npos) << e.what();
+  }
+  clear_interrupt();
+  EXPECT_EQ(read_json(dir / "summary.json")["status"], "interrupted");
+  run_case_file(write_case("sweep", text), dir, {.jobs = 2, .quiet = true});
+  EXPECT_TRUE(fs::exists(dir / "points" / "001" / "summary.json"));
   // another sweep into the directory is refused; --force starts it afresh
   const std::string other = std::string(kShortCase) +
       "[sweep]\n[[sweep.parameter]]\nkey = \"pantograph.pan_head_mass_kg\"\nvalues = [7.5]\n";
