@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
@@ -50,6 +51,25 @@ std::string checkpoint_file_name(long step) {
   return b;
 }
 
+namespace {
+
+long fault_step(const char* variable) {
+  const char* v = std::getenv(variable);  // read each time: a forked test child sets it late
+  return v ? std::atol(v) : -1L;
+}
+
+}  // namespace
+
+void fault_kill_after_step(long step) {
+  if (step == fault_step("PANTO_FAULT_KILL_AFTER_STEP")) std::_Exit(137);  // as SIGKILL: nothing flushed, nothing closed
+}
+
+void fault_kill_in_checkpoint_write(std::ostream& o, long step) {
+  if (step != fault_step("PANTO_FAULT_KILL_IN_CHECKPOINT")) return;
+  o.flush();  // the first part of the file is on disk, the rest never comes
+  std::_Exit(137);
+}
+
 void write_checkpoint(const fs::path& run_dir, long step, const FlowSolver& flow, const SstModel* sst,
                       const std::map<std::string, std::string>& records, int keep) {
   fs::create_directories(run_dir / "checkpoint");
@@ -61,6 +81,7 @@ void write_checkpoint(const fs::path& run_dir, long step, const FlowSolver& flow
     const std::int64_t s = step;
     o.write(reinterpret_cast<const char*>(&s), sizeof s);
     flow.save(o);
+    fault_kill_in_checkpoint_write(o, step);
     if (sst) sst->save(o);
     for (const auto& [name, bytes] : records) {
       write_bytes(o, name);

@@ -13,6 +13,7 @@
 #pragma once
 
 #include <filesystem>
+#include <iosfwd>
 #include <map>
 #include <string>
 
@@ -30,6 +31,12 @@ struct Checkpoint {
 
 /// "state_00000120.bin"
 std::string checkpoint_file_name(long step);
+
+/// Test-only fault injection from the environment: PANTO_FAULT_KILL_AFTER_STEP=K ends the
+/// process as a kill would (no flush) after step K; PANTO_FAULT_KILL_IN_CHECKPOINT=K ends it
+/// midway through writing the checkpoint of step K. Unset: nothing.
+void fault_kill_after_step(long step);
+void fault_kill_in_checkpoint_write(std::ostream& o, long step);
 
 /// Writes RUN/checkpoint/state_<step>.bin atomically and keeps the newest `keep` files.
 void write_checkpoint(const std::filesystem::path& run_dir, long step, const FlowSolver& flow, const SstModel* sst,

@@ -176,9 +176,17 @@ FlowRunSummary run_flow(const HifiCase& c, const fs::path& dir, const FlowRunOpt
   const std::unique_ptr<MotionDriver> driver = make_motion_driver(c);
   const std::vector<std::string>& walls = system.grid().walls;
 
-  // ---- a continued run
+  // ---- a continued run ("latest" with none yet, as a run killed before its first: from rest)
   Checkpoint restart;
-  if (!c.restart.empty()) {
+  const bool none_yet = c.restart == "latest" && [&] {
+    std::error_code ec;
+    if (!fs::is_directory(dir / "checkpoint", ec)) return true;
+    for (const auto& e : fs::directory_iterator(dir / "checkpoint"))
+      if (e.path().extension() == ".bin") return false;
+    return true;
+  }();
+  if (none_yet) log.info("restart: no checkpoint in " + (dir / "checkpoint").string() + " yet: the run starts from rest");
+  if (!c.restart.empty() && !none_yet) {
     const fs::path cp = c.restart == "latest" ? latest_checkpoint(dir) : fs::path(c.restart);
     restart = read_checkpoint(cp, system.flow(), system.sst());
     const std::string& state = restart.record("driver");
@@ -213,6 +221,9 @@ FlowRunSummary run_flow(const HifiCase& c, const fs::path& dir, const FlowRunOpt
   driver->open_series(rec, log);
 
   auto checkpoint = [&](long at_step) {
+    // the time series first: a kill after the checkpoint leaves every row up to it on disk
+    // (perhaps more, and a torn last line, which a restart cuts back)
+    rec.flush();
     std::ostringstream ds;
     driver->save(ds);
     write_checkpoint(dir, at_step, system.flow(), system.sst(), {{"driver", ds.str()}, {"recorder", rec.save()}},
@@ -288,6 +299,7 @@ FlowRunSummary run_flow(const HifiCase& c, const fs::path& dir, const FlowRunOpt
     if (c.snapshots_every > 0 && step % c.snapshots_every == 0) rec.write_snapshot(system, step);
     if (c.sampled_every > 0 && step % c.sampled_every == 0) rec.write_sampled(system, step);
     if (c.checkpoint_every > 0 && step % c.checkpoint_every == 0) checkpoint(step);
+    fault_kill_after_step(step);
     progress.update(double(step));
     if (interrupted) break;  // after the step's rows: the checkpoint below continues from here
   }

@@ -2,6 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+
 #include <cmath>
 #include <csignal>
 #include <filesystem>
@@ -114,6 +119,41 @@ TEST(RunHifi, InterruptedRunCheckpointsAndContinues) {
   run_case_file(write_case("interrupt", small_case("sst")), b, {.overrides = {"output.restart=\"latest\""}, .quiet = true});
   EXPECT_TRUE(bytes(a / "checkpoint" / "state_00000020.bin") == bytes(b / "checkpoint" / "state_00000020.bin"));
   EXPECT_TRUE(bytes(a / "timeseries" / "forces.csv") == bytes(b / "timeseries" / "forces.csv"));
+}
+
+// A kill at any moment (SIGKILL, a power cut: here the test-only fault switches of
+// hifi/checkpoint.h in a child process) loses nothing the latest complete checkpoint holds:
+// the same command with output.restart=latest finishes the run byte for byte as the
+// uninterrupted one, from rest when the kill came before the first checkpoint, from step 10
+// when it came between the checkpoints or in the middle of writing the second.
+TEST(RunHifi, AKilledRunContinuesFromItsLatestCompleteCheckpoint) {
+  const fs::path a = out("kill_reference");
+  run_case_file(write_case("kill", small_case("sst")), a, {.quiet = true});
+  const std::vector<std::pair<const char*, const char*>> kills = {
+      {"PANTO_FAULT_KILL_AFTER_STEP", "5"}, {"PANTO_FAULT_KILL_AFTER_STEP", "15"}, {"PANTO_FAULT_KILL_IN_CHECKPOINT", "20"}};
+  for (const auto& [variable, value] : kills) {
+    SCOPED_TRACE(std::string(variable) + "=" + value);
+    const fs::path b = out(std::string("killed_") + value);
+    const pid_t pid = ::fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      ::setenv(variable, value, 1);
+      try {
+        run_case_file(write_case("kill", small_case("sst")), b, {.quiet = true});
+      } catch (...) {
+        std::_Exit(3);
+      }
+      std::_Exit(0);
+    }
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    ASSERT_TRUE(WIFEXITED(status));
+    ASSERT_EQ(WEXITSTATUS(status), 137) << "the fault did not stop the run";
+    EXPECT_FALSE(fs::exists(b / "summary.json"));
+    run_case_file(write_case("kill", small_case("sst")), b, {.overrides = {"output.restart=\"latest\""}, .quiet = true});
+    EXPECT_TRUE(bytes(a / "checkpoint" / "state_00000020.bin") == bytes(b / "checkpoint" / "state_00000020.bin"));
+    EXPECT_TRUE(bytes(a / "timeseries" / "forces.csv") == bytes(b / "timeseries" / "forces.csv"));
+  }
 }
 
 TEST(RunHifi, DivergenceStopsWithAMessageAndKeepsTheFiles) {
