@@ -74,7 +74,16 @@ TimeSeries& Recorder::open(const std::string& name, const std::vector<std::strin
   path += ".csv";
   // Read before the writer opens (and truncates) the file: the rows up to the checkpoint.
   CsvTable earlier;
-  if (step0_ > 0 && fs::exists(path)) {
+  // A file without a whole header line was never flushed: it was opened after the checkpoint
+  // (every checkpoint flushes the open series) and holds nothing the continued run keeps.
+  const auto has_header = [](const fs::path& p) {
+    std::ifstream in(p);
+    std::string line;
+    while (std::getline(in, line))
+      if (!in.eof() && !line.empty() && line[0] != '#') return true;  // a complete non-comment line
+    return false;
+  };
+  if (step0_ > 0 && fs::exists(path) && has_header(path)) {
     const CsvTable t = read_csv_whole_lines(path);  // a killed run may have left half a row
     if (t.names != columns)
       throw InputError("output.restart", std::string(1, '"').append(path.string()).append(1, '"'),

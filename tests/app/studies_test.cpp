@@ -1,6 +1,9 @@
 // The studies as regression tests (short forms where the full form is long).
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -389,6 +392,45 @@ TEST(Studies, PantographCoupledRestartContinuesBitIdentically) {
 // where both heave. The strip follows its 250 Hz table, the support its 160 Hz one, and the
 // composite raster of a step (the default window and spacing) is a tenth of the cell snapshot
 // of the same step or less.
+// The pantograph-coupled overset run killed (test-only fault switches, hifi/checkpoint.h) after
+// step 7 (before its first checkpoint), after step 22 (between two) and midway through writing
+// the step-30 checkpoint: the same command with output.restart=latest ends as the uninterrupted
+// run, its pcs state taken from the checkpoint, byte for byte.
+TEST(Studies, PantographCoupledRunKilledAnywhereContinues) {
+  const fs::path case_file = fs::path(PANTO_SOURCE_DIR) / "tests/data/pantograph_overset.toml";
+  const std::vector<std::string> o = {"solver.end_time_s=2.0", "solver.spin_up_s=1.0", "output.checkpoint_every=10"};
+  const fs::path a = out("pantograph_kill_reference");
+  run_case_file(case_file, a, {.overrides = o, .quiet = true});
+  for (const auto& [variable, value] : std::vector<std::pair<const char*, const char*>>{
+           {"PANTO_FAULT_KILL_AFTER_STEP", "7"}, {"PANTO_FAULT_KILL_AFTER_STEP", "22"}, {"PANTO_FAULT_KILL_IN_CHECKPOINT", "30"}}) {
+    SCOPED_TRACE(std::string(variable) + "=" + value);
+    const fs::path b = out(std::string("pantograph_killed_") + value);
+    const pid_t pid = ::fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      ::setenv(variable, value, 1);
+      try {
+        run_case_file(case_file, b, {.overrides = o, .quiet = true});
+      } catch (...) {
+        std::_Exit(3);
+      }
+      std::_Exit(0);
+    }
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    ASSERT_TRUE(WIFEXITED(status));
+    ASSERT_EQ(WEXITSTATUS(status), 137);
+    std::vector<std::string> restart = o;
+    restart.push_back("output.restart=latest");
+    run_case_file(case_file, b, {.overrides = restart, .quiet = true});
+    for (const char* f : {"forces.csv", "motion.csv", "pantograph.csv"}) {
+      std::ifstream ia(a / "timeseries" / f), ib(b / "timeseries" / f);
+      const std::string sa((std::istreambuf_iterator<char>(ia)), {}), sb((std::istreambuf_iterator<char>(ib)), {});
+      EXPECT_TRUE(!sa.empty() && sa == sb) << f;
+    }
+  }
+}
+
 TEST(Studies, PanHeadForcedShortForm) {
   const fs::path dir = out("panhead_forced_short");
   const Json j = run_case_file(study("panhead_450_forced"), dir,
