@@ -2,11 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <cstdlib>
-
 #include <cmath>
 #include <csignal>
 #include <filesystem>
@@ -20,6 +15,7 @@
 #include "core/units.h"
 #include "hifi/sampled_field.h"
 #include "hifi/snapshot_io.h"
+#include "tests/app/killed_run.h"
 
 namespace panto::app {
 namespace {
@@ -134,21 +130,8 @@ TEST(RunHifi, AKilledRunContinuesFromItsLatestCompleteCheckpoint) {
   for (const auto& [variable, value] : kills) {
     SCOPED_TRACE(std::string(variable) + "=" + value);
     const fs::path b = out(std::string("killed_") + value);
-    const pid_t pid = ::fork();
-    ASSERT_GE(pid, 0);
-    if (pid == 0) {
-      ::setenv(variable, value, 1);
-      try {
-        run_case_file(write_case("kill", small_case("sst")), b, {.quiet = true});
-      } catch (...) {
-        std::_Exit(3);
-      }
-      std::_Exit(0);
-    }
-    int status = 0;
-    ::waitpid(pid, &status, 0);
-    ASSERT_TRUE(WIFEXITED(status));
-    ASSERT_EQ(WEXITSTATUS(status), 137) << "the fault did not stop the run";
+    const auto run = [&] { run_case_file(write_case("kill", small_case("sst")), b, {.quiet = true}); };
+    ASSERT_EQ(testing::run_killed(run, variable, value), 137) << "the fault did not stop the run";
     EXPECT_FALSE(fs::exists(b / "summary.json"));
     run_case_file(write_case("kill", small_case("sst")), b, {.overrides = {"output.restart=\"latest\""}, .quiet = true});
     EXPECT_TRUE(bytes(a / "checkpoint" / "state_00000020.bin") == bytes(b / "checkpoint" / "state_00000020.bin"));

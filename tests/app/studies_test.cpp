@@ -1,9 +1,6 @@
 // The studies as regression tests (short forms where the full form is long).
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -25,6 +22,7 @@
 #include "core/units.h"
 #include "pcs/contact_summary.h"
 #include "render/vts_reader.h"
+#include "tests/app/killed_run.h"
 
 namespace panto::app {
 namespace {
@@ -405,21 +403,8 @@ TEST(Studies, PantographCoupledRunKilledAnywhereContinues) {
            {"PANTO_FAULT_KILL_AFTER_STEP", "7"}, {"PANTO_FAULT_KILL_AFTER_STEP", "22"}, {"PANTO_FAULT_KILL_IN_CHECKPOINT", "30"}}) {
     SCOPED_TRACE(std::string(variable) + "=" + value);
     const fs::path b = out(std::string("pantograph_killed_") + value);
-    const pid_t pid = ::fork();
-    ASSERT_GE(pid, 0);
-    if (pid == 0) {
-      ::setenv(variable, value, 1);
-      try {
-        run_case_file(case_file, b, {.overrides = o, .quiet = true});
-      } catch (...) {
-        std::_Exit(3);
-      }
-      std::_Exit(0);
-    }
-    int status = 0;
-    ::waitpid(pid, &status, 0);
-    ASSERT_TRUE(WIFEXITED(status));
-    ASSERT_EQ(WEXITSTATUS(status), 137);
+    const auto run = [&] { run_case_file(case_file, b, {.overrides = o, .quiet = true}); };
+    ASSERT_EQ(testing::run_killed(run, variable, value), 137) << "the fault did not stop the run";
     std::vector<std::string> restart = o;
     restart.push_back("output.restart=latest");
     run_case_file(case_file, b, {.overrides = restart, .quiet = true});
