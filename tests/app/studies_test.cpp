@@ -390,30 +390,50 @@ TEST(Studies, PantographCoupledRestartContinuesBitIdentically) {
 // where both heave. The strip follows its 250 Hz table, the support its 160 Hz one, and the
 // composite raster of a step (the default window and spacing) is a tenth of the cell snapshot
 // of the same step or less.
-// The pantograph-coupled overset run killed (test-only fault switches, hifi/checkpoint.h) after
-// step 7 (before its first checkpoint), after step 22 (between two) and midway through writing
-// the step-30 checkpoint: the same command with output.restart=latest ends as the uninterrupted
-// run, its pcs state taken from the checkpoint, byte for byte.
-TEST(Studies, PantographCoupledRunKilledAnywhereContinues) {
-  const fs::path case_file = fs::path(PANTO_SOURCE_DIR) / "tests/data/pantograph_overset.toml";
-  const std::vector<std::string> o = {"solver.end_time_s=2.0", "solver.spin_up_s=1.0", "output.checkpoint_every=10"};
-  const fs::path a = out("pantograph_kill_reference");
+// A coupled run killed (test-only fault switches, hifi/checkpoint.h) at each of `kills` — after
+// a step before its first checkpoint, after one between two, midway through writing one —
+// continues with the same command and output.restart=latest to the uninterrupted run's `files`,
+// byte for byte: its structure's state comes from the checkpoint.
+void expect_kills_continue(const fs::path& case_file, const std::vector<std::string>& o, const std::string& name,
+                           const std::vector<std::pair<const char*, const char*>>& kills,
+                           const std::vector<std::string>& files) {
+  const fs::path a = out(name + "_reference");
   run_case_file(case_file, a, {.overrides = o, .quiet = true});
-  for (const auto& [variable, value] : std::vector<std::pair<const char*, const char*>>{
-           {"PANTO_FAULT_KILL_AFTER_STEP", "7"}, {"PANTO_FAULT_KILL_AFTER_STEP", "22"}, {"PANTO_FAULT_KILL_IN_CHECKPOINT", "30"}}) {
+  for (const auto& [variable, value] : kills) {
     SCOPED_TRACE(std::string(variable) + "=" + value);
-    const fs::path b = out(std::string("pantograph_killed_") + value);
+    const fs::path b = out(name + "_killed_" + value);
     const auto run = [&] { run_case_file(case_file, b, {.overrides = o, .quiet = true}); };
     ASSERT_EQ(testing::run_killed(run, variable, value), 137) << "the fault did not stop the run";
     std::vector<std::string> restart = o;
     restart.push_back("output.restart=latest");
     run_case_file(case_file, b, {.overrides = restart, .quiet = true});
-    for (const char* f : {"forces.csv", "motion.csv", "pantograph.csv"}) {
+    for (const auto& f : files) {
       std::ifstream ia(a / "timeseries" / f), ib(b / "timeseries" / f);
       const std::string sa((std::istreambuf_iterator<char>(ia)), {}), sb((std::istreambuf_iterator<char>(ib)), {});
       EXPECT_TRUE(!sa.empty() && sa == sb) << f;
     }
   }
+}
+
+TEST(Studies, PantographCoupledRunKilledAnywhereContinues) {
+  expect_kills_continue(fs::path(PANTO_SOURCE_DIR) / "tests/data/pantograph_overset.toml",
+                        {"solver.end_time_s=2.0", "solver.spin_up_s=1.0", "output.checkpoint_every=10"}, "pantograph_kill",
+                        {{"PANTO_FAULT_KILL_AFTER_STEP", "7"},
+                         {"PANTO_FAULT_KILL_AFTER_STEP", "22"},
+                         {"PANTO_FAULT_KILL_IN_CHECKPOINT", "30"}},
+                        {"forces.csv", "motion.csv", "pantograph.csv"});
+}
+
+// The same for the spring-coupled (VIV) overset run.
+TEST(Studies, SpringCoupledRunKilledAnywhereContinues) {
+  expect_kills_continue(study("viv_cylinder_chang"),
+                        coarse_chang({"solver.end_time_s=0.4", "solver.spin_up_s=0.1", "motion.start_s=0.1",
+                                      "output.checkpoint_every=20"}),
+                        "viv_kill",
+                        {{"PANTO_FAULT_KILL_AFTER_STEP", "5"},
+                         {"PANTO_FAULT_KILL_AFTER_STEP", "50"},
+                         {"PANTO_FAULT_KILL_IN_CHECKPOINT", "60"}},
+                        {"forces.csv", "motion.csv", "overset.csv"});
 }
 
 TEST(Studies, PanHeadForcedShortForm) {
