@@ -164,7 +164,9 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     // --help and --version exit 0; every command-line error exits 2, as the README says
     // (CLI11's own codes, 105 and 106 for a file or directory that does not exist, are not ours)
-    return app.exit(e) == 0 ? 0 : 2;
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+    std::cerr << "panto: error: " << e.what() << " (see --help)" << std::endl;  // one line
+    return 2;
   }
 
   try {

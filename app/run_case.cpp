@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iomanip>
 #include <iterator>
@@ -158,6 +159,13 @@ SweepPlan plan_sweep(Config& base, const Config& pristine) {
 Json run_sweep(const fs::path& case_file, const fs::path& out_dir, const RunOptions& opt, Config& base,
                SweepPlan& plan, const std::optional<CompareSpec>& spec, Log& log, bool resume);
 
+// Test-only fault injection: PANTO_FAULT_KILL_BEFORE_POINT=K ends the process as a kill would
+// when point K is about to start (the points before it finished).
+void fault_kill_before_point(std::size_t i) {
+  const char* v = std::getenv("PANTO_FAULT_KILL_BEFORE_POINT");
+  if (v && std::atol(v) == long(i)) std::_Exit(137);
+}
+
 // The directory holds this very sweep (the same resolved case): run it again and only the
 // points that did not finish run.
 bool same_sweep(const fs::path& out_dir, const Config& base) {
@@ -263,6 +271,7 @@ Json run_sweep(const fs::path& case_file, const fs::path& out_dir, const RunOpti
         progress.update(double(++done));
         continue;
       }
+      fault_kill_before_point(i);
       try {
         fs::remove_all(dir);  // what an unfinished point left
         fs::create_directories(dir);
@@ -317,8 +326,11 @@ Json run_sweep(const fs::path& case_file, const fs::path& out_dir, const RunOpti
     sweep.add_column(key, col);
   }
   std::vector<double> en_pass;
-  for (std::size_t i = 0; i < points.size(); ++i)
-    en_pass.push_back(errors[i].empty() && results[i]["en50367"]["pass"].get<bool>() ? 1.0 : 0.0);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    // a flow run's point has no EN 50367 verdict: NaN there
+    const Json* pass = errors[i].empty() && results[i].contains("en50367") ? &results[i]["en50367"]["pass"] : nullptr;
+    en_pass.push_back(pass && pass->is_boolean() ? (pass->get<bool>() ? 1.0 : 0.0) : (errors[i].empty() ? std::nan("") : 0.0));
+  }
   sweep.add_column("en50367.pass", en_pass);
   // a point that failed: ok = 0, its statistics empty (NaN), its reason in the header
   std::vector<double> ok;

@@ -10,6 +10,7 @@
 
 #include "core/csv.h"
 #include "core/error.h"
+#include "core/json.h"
 #include "core/interrupt.h"
 #include "core/npy.h"
 #include "core/units.h"
@@ -136,6 +137,30 @@ TEST(RunHifi, AKilledRunContinuesFromItsLatestCompleteCheckpoint) {
     run_case_file(write_case("kill", small_case("sst")), b, {.overrides = {"output.restart=\"latest\""}, .quiet = true});
     EXPECT_TRUE(bytes(a / "checkpoint" / "state_00000020.bin") == bytes(b / "checkpoint" / "state_00000020.bin"));
     EXPECT_TRUE(bytes(a / "timeseries" / "forces.csv") == bytes(b / "timeseries" / "forces.csv"));
+  }
+}
+
+// A sweep of flow runs killed inside its first point, between points and midway through a
+// point's checkpoint write: the same command keeps the points that finished, runs the others,
+// and every point ends as in the uninterrupted sweep.
+TEST(RunHifi, AKilledSweepContinuesWithTheSameCommand) {
+  const std::string text = small_case("sst") + "[sweep]\n[[sweep.parameter]]\nkey = \"flow.speed_mps\"\nvalues = [1.0, 1.2, 1.4]\n";
+  const fs::path c = write_case("sweep_kill", text);
+  const fs::path a = out("sweep_kill_reference");
+  run_case_file(c, a, {.jobs = 1, .quiet = true});
+  const std::vector<std::pair<const char*, const char*>> kills = {
+      {"PANTO_FAULT_KILL_AFTER_STEP", "5"}, {"PANTO_FAULT_KILL_BEFORE_POINT", "1"}, {"PANTO_FAULT_KILL_IN_CHECKPOINT", "20"}};
+  for (const auto& [variable, value] : kills) {
+    SCOPED_TRACE(std::string(variable) + "=" + value);
+    const fs::path b = out(std::string("sweep_killed_") + value);
+    const auto run = [&] { run_case_file(c, b, {.jobs = 1, .quiet = true}); };
+    ASSERT_EQ(testing::run_killed(run, variable, value), 137) << "the fault did not stop the sweep";
+    run_case_file(c, b, {.jobs = 1, .quiet = true});
+    for (const char* p : {"000", "001", "002"}) {
+      const std::string fa = bytes(a / "points" / p / "timeseries" / "forces.csv");
+      EXPECT_TRUE(!fa.empty() && fa == bytes(b / "points" / p / "timeseries" / "forces.csv")) << p;
+    }
+    EXPECT_EQ(read_json(b / "summary.json")["points"].size(), 3u);
   }
 }
 
