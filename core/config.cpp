@@ -1,5 +1,7 @@
 #include "core/config.h"
 
+#include <cerrno>
+#include <cstring>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -420,7 +422,7 @@ Config Config::from_file(const std::filesystem::path& path, const KeyTable& keys
   if (std::filesystem::is_directory(path))
     throw InputError("case file", "'" + path.string() + "'", "a TOML file, not a directory");
   std::ifstream in(path);
-  if (!in) throw IoError("cannot open case file '" + path.string() + "'");
+  if (!in) throw InputError("file", "'" + path.string() + "'", std::string("a readable file (") + std::strerror(errno) + ")");
   std::stringstream ss;
   ss << in.rdbuf();
   Config c = from_string(ss.str(), path.string(), keys);

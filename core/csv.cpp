@@ -69,13 +69,13 @@ CsvTable parse_csv(std::istream& in, const std::filesystem::path& path);
 
 CsvTable read_csv(const std::filesystem::path& path) {
   std::ifstream in(path);
-  if (!in) throw IoError("cannot open CSV file '" + path.string() + "'");
+  if (!in) throw InputError("file", "'" + path.string() + "'", std::string("a readable file (") + std::strerror(errno) + ")");
   return parse_csv(in, path);
 }
 
 CsvTable read_csv_whole_lines(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw IoError("cannot open CSV file '" + path.string() + "'");
+  if (!in) throw InputError("file", "'" + path.string() + "'", std::string("a readable file (") + std::strerror(errno) + ")");
   std::string text((std::istreambuf_iterator<char>(in)), {});
   if (!text.empty() && text.back() != '\n') text.erase(text.find_last_of('\n') == std::string::npos ? 0 : text.find_last_of('\n') + 1);
   std::istringstream lines(text);

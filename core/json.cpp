@@ -27,7 +27,7 @@ void write_json_atomic(const std::filesystem::path& path, const Json& value) {
 
 Json read_json(const std::filesystem::path& path) {
   std::ifstream in(path);
-  if (!in) throw IoError("cannot open '" + path.string() + "'");
+  if (!in) throw InputError("file", "'" + path.string() + "'", std::string("a readable file (") + std::strerror(errno) + ")");
   try {
     return Json::parse(in);
   } catch (const Json::parse_error& e) {

@@ -1,5 +1,7 @@
 #include "hifi/polygon.h"
 
+#include <cerrno>
+#include <cstring>
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -168,7 +170,7 @@ Polygon Polygon::rounded_rectangle(double width_m, double height_m, double corne
 
 Polygon Polygon::from_csv(const std::filesystem::path& path) {
   std::ifstream in(path);
-  if (!in) throw IoError("cannot open polygon file " + path.string());
+  if (!in) throw InputError("file", "'" + path.string() + "'", std::string("a readable file (") + std::strerror(errno) + ")");
   const std::string file = path.string();
   Polygon p;
   std::vector<int> line_of;

@@ -2,8 +2,8 @@
 // (deleted lines, swapped values, random bytes, huge and tiny numbers, NaN and inf) through the
 // parser and the validation `panto run` does before it writes anything (docs/VALIDATION.md
 // has the counts). None may crash or
-// escape as anything but an InputError of one line (exit 2 on the command line), or an
-// IoError for a file the mutation named and that does not exist.
+// escape as anything but an InputError of one line (exit 2 on the command line; a file the
+// mutation named and that does not exist is one too).
 #include "app/run_case.h"
 
 #include <gtest/gtest.h>

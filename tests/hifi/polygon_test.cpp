@@ -141,7 +141,7 @@ TEST(Polygon, FromCsvErrorsNameFileLineAndValue) {
   const std::string header = input_error_of("polygon_bad_header.csv");
   EXPECT_NE(header.find("polygon_bad_header.csv:1"), std::string::npos) << header;
   EXPECT_NE(header.find("x_m,y_m"), std::string::npos) << header;
-  EXPECT_THROW(Polygon::from_csv(data("no_such_file.csv")), IoError);
+  EXPECT_THROW(Polygon::from_csv(data("no_such_file.csv")), InputError);  // an input that is not there
 }
 
 }  // namespace
