@@ -177,8 +177,21 @@ bool same_sweep(const fs::path& out_dir, const Config& base) {
 
 }  // namespace
 
+namespace {
+
+// A case file says what it is: its [case] table (name; kind "pcs", the default, or "hifi").
+Config read_case_file(const fs::path& case_file) {
+  Config c = Config::from_file(case_file);
+  if (!c.root().has("case"))
+    throw InputError("case file", "'" + case_file.string() + "'",
+                     "a [case] table (name = \"...\", kind = \"pcs\" or \"hifi\"; pcs when kind is left out)");
+  return c;
+}
+
+}  // namespace
+
 Json run_case_file(const fs::path& case_file, const fs::path& out_dir, const RunOptions& opt) {
-  Config base = Config::from_file(case_file);
+  Config base = read_case_file(case_file);
   for (const auto& o : opt.overrides) base.apply_override(o);
   const Config pristine = base.clone();  // before any default is written into `base`
   // Everything the case says is checked before any file is written: a bad case, or a bad
@@ -384,7 +397,7 @@ Json run_sweep(const fs::path& case_file, const fs::path& out_dir, const RunOpti
 }  // namespace
 
 void validate_case_file(const fs::path& case_file, const std::vector<std::string>& overrides) {
-  Config base = Config::from_file(case_file);
+  Config base = read_case_file(case_file);
   for (const auto& o : overrides) base.apply_override(o);
   const Config pristine = base.clone();
   ConfigSection root = base.root();

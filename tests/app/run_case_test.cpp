@@ -193,6 +193,19 @@ TEST(RunCase, AFailedWriteNamesTheFileAndTheError) {
   EXPECT_NE(m.find("File too large"), std::string::npos) << m;
 }
 
+// A case file says what it is: without a [case] table it is refused by name, and no run
+// directory is made.
+TEST(RunCase, ACaseFileWithoutItsCaseTableIsRefused) {
+  const fs::path dir = out("no_case_table");
+  try {
+    run_case_file(write_case("no_case_table", "[run]\nspeed_kmh = 300\n"), dir, {.quiet = true});
+    FAIL() << "a file without [case] ran";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("a [case] table"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(dir));
+}
+
 TEST(RunCase, OverrideOfUnknownKeyIsAnError) {
   try {
     run_case_file(write_case("override", kShortCase), out("override"),
@@ -272,7 +285,7 @@ TEST(RunCase, DivergingRunStopsWithAMessageAndKeepsItsFiles) {
   // β = 0.01 makes Newmark conditionally stable (ω Δt < 2.04); with a 10 MN/m contact the
   // head mode has ω Δt ≈ 11.
   const std::string text =
-      "[pantograph]\npreset = \"pombo2012\"\n[catenary]\nk0_N_per_m = 1e7\n"
+      "[case]\nname = \"diverge\"\n[pantograph]\npreset = \"pombo2012\"\n[catenary]\nk0_N_per_m = 1e7\n"
       "[run]\ntime_step_s = 0.01\nnewmark_beta = 0.01\n";
   const fs::path dir = out("diverge");
   try {

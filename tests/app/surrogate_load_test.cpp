@@ -24,7 +24,7 @@ std::string file_text(const fs::path& p) {
 // The two-body test model (strip heave and velocity in, strip and support lift out) on the
 // Table 1 pantograph at 300 km/h, over one period of its catenary.
 std::string surrogate_case(const fs::path& model, const std::string& more = "") {
-  return "[pantograph]\npreset = \"li2025_table1\"\n[catenary]\nk0_from = \"midspan_string\"\n"
+  return "[case]\nname = \"surrogate\"\n[pantograph]\npreset = \"li2025_table1\"\n[catenary]\nk0_from = \"midspan_string\"\n"
          "[run]\nspeed_kmh = 300\nevaluation = 1\n[aero]\nmodel = \"surrogate\"\nsurrogate = \"" + model.string() +
          "\"\n" + more +
          "[[aero.input]]\nmass = \"contact_strip\"\n[[aero.input]]\nquantity = \"velocity\"\nmass = \"contact_strip\"\n"
