@@ -5,18 +5,12 @@
 
 #include "core/config.h"
 #include "pcs/pcs_case.h"
+#include "bench/pcs_450_case.h"
 #include "pcs/simulation.h"
 
 namespace {
 
-panto::pcs::PcsCase case_450() {
-  // Table 1 pantograph, k(t) of Eq. 8 (L = 50 m, L1 = 8 m: 200 m period), 1250 m = 10 s.
-  panto::Config c = panto::Config::from_string(
-      "[pantograph]\npreset = \"li2025_table1\"\n[catenary]\nk0_from = \"midspan_string\"\n"
-      "[run]\nspeed_kmh = 450\ntime_step_s = 1e-4\nrun_in = 0.25\nevaluation = 6\n",
-      "bench");
-  return panto::pcs::PcsCase::from_config(c.root(), c);
-}
+using panto::bench::case_450;
 
 // The time loop alone: Newmark steps with the contact law, histories recorded.
 void BM_Pcs450_10s_Dynamics(benchmark::State& state) {

@@ -16,6 +16,7 @@
 
 #include "core/config.h"
 #include "pcs/pcs_case.h"
+#include "bench/pcs_450_case.h"
 #include "pcs/simulation.h"
 #include "rom/pod.h"
 #include "rom/reflection.h"
@@ -30,14 +31,7 @@ using panto::rom::SurrogateInputBinding;
 // step per 8 µs simulated (studies/panhead_450_coupled/README.md).
 constexpr double kHifiCoupledWall_s_per_simulated_s = 2.95e-6 * 31064 / 8e-6;
 
-panto::pcs::PcsCase case_450() {
-  // As bench/pcs_bench.cpp: Table 1 pantograph, k(t) of Eq. 8, 1250 m = 10 s.
-  panto::Config c = panto::Config::from_string(
-      "[pantograph]\npreset = \"li2025_table1\"\n[catenary]\nk0_from = \"midspan_string\"\n"
-      "[run]\nspeed_kmh = 450\ntime_step_s = 1e-4\nrun_in = 0.25\nevaluation = 6\n",
-      "bench");
-  return panto::pcs::PcsCase::from_config(c.root(), c);
-}
+using panto::bench::case_450;
 
 // A surrogate of the shipped model's size, made up (plausible, not fitted): inputs the pan-head
 // heave and the strip–pan-head gap, outputs the strip's and the support's lift per span, ARX
