@@ -93,7 +93,7 @@ const std::vector<KeySpec>& case_keys() {
           .required()
           .in(Range::positive())
           .doc("the span the 2D section stands for: N/m x span = N")
-          .source("the pantograph's geometry (hifi/coupling.h: 1.2 m strip, 1.94 m pan head)")
+          .source("the pantograph's geometry (hifi/coupling/coupling.h: 1.2 m strip, 1.94 m pan head)")
           .kinds(kAllCases),
 
       // ---- [compare]

@@ -8,7 +8,7 @@
 #include "core/csv.h"
 #include "core/error.h"
 #include "core/progress.h"
-#include "hifi/hifi_case.h"
+#include "hifi/run/hifi_case.h"
 #include "pcs/pcs_case.h"
 #include "pcs/simulation.h"
 

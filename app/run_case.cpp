@@ -19,7 +19,7 @@
 #include "app/case_kinds.h"
 #include "app/compare.h"
 #include "app/run_hifi.h"
-#include "hifi/hifi_case.h"
+#include "hifi/run/hifi_case.h"
 #include "core/config.h"
 #include "core/csv.h"
 #include "core/error.h"

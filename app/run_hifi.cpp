@@ -4,8 +4,8 @@
 
 #include "app/case_kinds.h"
 #include "core/interrupt.h"
-#include "hifi/hifi_case.h"
-#include "hifi/run.h"
+#include "hifi/run/hifi_case.h"
+#include "hifi/run/run.h"
 
 namespace panto::app {
 namespace fs = std::filesystem;

@@ -3,7 +3,7 @@
 // (`ConfigSection::number("speed_kmh")`, ...) take type, range, choices and default from here,
 // so the call sites do not repeat them; `panto run --help` and docs/case_reference.md list it.
 //
-// Each layer declares its keys beside its reader (pcs/case_keys.cpp, hifi/case_keys.cpp,
+// Each layer declares its keys beside its reader (pcs/case_keys.cpp, hifi/run/case_keys.cpp,
 // app/case_keys.cpp) and registers them into the process-wide `case_key_table()` with a
 // `KeyRegistration` defined inline in the layer's keys header, which the reader's header
 // includes: whatever can read a layer's keys has registered them before `main`. [case] is

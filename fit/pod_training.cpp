@@ -13,7 +13,7 @@
 #include "fit/order_selection.h"
 #include "fit/surrogate_fit.h"
 #include "fit/validation.h"
-#include "hifi/sampled_field.h"
+#include "hifi/run/sampled_field.h"
 #include "rom/pod_arx.h"
 
 namespace panto::fit {

@@ -1,5 +1,5 @@
 // POD-ARX from hifi runs: the POD of their composite sampled fields (RUN/sampled/*.vti,
-// hifi/sampled_field.h) and one ARX model per kept mode's temporal coefficient, driven by the
+// hifi/run/sampled_field.h) and one ARX model per kept mode's temporal coefficient, driven by the
 // motion inputs of the surrogate's force model (rom/pod_arx.h), with its field error on
 // held-back runs.
 //

@@ -20,7 +20,7 @@
 namespace panto::pcs {
 
 /// The contract between a load model and the time integrator that calls it (PcsSimulator;
-/// through it the coupling loop of hifi/coupling.h):
+/// through it the coupling loop of hifi/coupling/coupling.h):
 ///  - `forces` and `mean_forces` are evaluations. They may be called any number of times per
 ///    step — every coupling sub-iteration solves the step again — and leave the model as it
 ///    was (const; a cache such as TableAero's search hint is not state).
@@ -77,7 +77,7 @@ class ConstantAero final : public AeroLoad {
 };
 
 /// Forces set from outside before each step and held until set again: the door through which
-/// a flow solver coupled step by step (hifi/coupling.h) loads the pantograph. `mean_forces`
+/// a flow solver coupled step by step (hifi/coupling/coupling.h) loads the pantograph. `mean_forces`
 /// returns the forces set at the time it is asked, so an uplift target set at initialisation
 /// takes the forces given then as the mean.
 class SettableAero final : public AeroLoad {

@@ -44,7 +44,7 @@ Eigen::MatrixXd simulate_pod_coefficients(const SurrogateModel& model, const Pod
 Eigen::MatrixXd reconstruct_fields(const PodField& field, const Eigen::MatrixXd& coefficients);
 
 /// Writes one field of `field`'s points (e.g. a column of reconstruct_fields) as a .vti in the
-/// layout of hifi's composite sampled frames (hifi/sampled_field.h), so that
+/// layout of hifi's composite sampled frames (hifi/run/sampled_field.h), so that
 /// hifi::read_sampled_frame and ParaView read it: each component (PodField::components, or the
 /// field's own name) as a float32 point array, a uint8 "mask" (0 flow, 1 a point the POD
 /// excluded: inside a body in some training frame, or uncovered), FieldData TimeValue (s), step

@@ -134,7 +134,7 @@ struct TrainingRunRecord {
   long samples = 0;       ///< at the model's sample time
 };
 
-/// The raster a POD field lives on, as a hifi composite sampled frame's (hifi/sampled_field.h):
+/// The raster a POD field lives on, as a hifi composite sampled frame's (hifi/run/sampled_field.h):
 /// nx × ny points x_ij = origin + (i Δx, j Δy) in the world (train) frame, numbered i fastest.
 struct PodRaster {
   int nx = 0, ny = 0;  ///< 0: the field is not on a raster

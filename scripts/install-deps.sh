@@ -8,7 +8,6 @@ packages=(
   libeigen3-dev libceres-dev libnlopt-cxx-dev libnlopt-dev
   libopencv-dev libopencv-contrib-dev
   libosmesa6-dev libegl-dev libgl-dev mesa-utils
-  libhypre-dev libopenmpi-dev
   libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   fonts-dejavu-core

@@ -7,8 +7,7 @@ build_dir=$(./scripts/build.sh "$@" | tail -n 1)
 if [[ "${1:-}" != "--sanitize" ]]; then
   exec ctest --test-dir "$build_dir" --output-on-failure -j "$(nproc)"
 fi
-# Sanitized: leaks checked with full malloc stacks, so that scripts/lsan.supp can match the
-# start-up allocations Open MPI keeps until exit. The GL tests run without the leak check
+# Sanitized: leaks checked with full malloc stacks. The GL tests run without the leak check
 # (Mesa and LLVM keep theirs, from stacks too deep to unwind at every allocation).
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS="suppressions=$PWD/scripts/lsan.supp:fast_unwind_on_malloc=0" \

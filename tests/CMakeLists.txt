@@ -33,6 +33,9 @@ set_tests_properties(cli.report_help PROPERTIES PASS_REGULAR_EXPRESSION "panto r
 add_test(NAME cli.run_help_lists_keys COMMAND panto run --help)
 set_tests_properties(cli.run_help_lists_keys PROPERTIES
   PASS_REGULAR_EXPRESSION "pan_head_mass_kg.*turbulence_length_scale_m.*parameter\\[\\]\\.count")
+# Every project #include follows the layer arrows (DESIGN.md, hifi/CMakeLists.txt).
+add_test(NAME layers.includes_follow_design
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.cmake)
 # docs/case_reference.md is what the binary generates from the key table.
 add_test(NAME cli.case_reference
          COMMAND ${CMAKE_COMMAND} -DPANTO=$<TARGET_FILE:panto> -DREFERENCE=${PROJECT_SOURCE_DIR}/docs/case_reference.md

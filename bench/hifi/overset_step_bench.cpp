@@ -16,12 +16,12 @@
 
 #include <benchmark/benchmark.h>
 
-#include "hifi/face_matrix_solve.h"
-#include "hifi/grid_gen.h"
-#include "hifi/mesh.h"
-#include "hifi/multigrid.h"
-#include "hifi/overset.h"
-#include "hifi/polygon.h"
+#include "hifi/linalg/face_matrix_solve.h"
+#include "hifi/grid/grid_gen.h"
+#include "hifi/grid/mesh.h"
+#include "hifi/linalg/multigrid.h"
+#include "hifi/overset/overset.h"
+#include "hifi/grid/polygon.h"
 #include "test_grids.h"  // tests/hifi: the benchmark's grids and the Dirichlet Laplacian
 
 namespace {

@@ -14,10 +14,10 @@
 
 #include <benchmark/benchmark.h>
 
-#include "hifi/grid_gen.h"
-#include "hifi/mesh.h"
-#include "hifi/polygon.h"
-#include "hifi/pressure_solver.h"
+#include "hifi/grid/grid_gen.h"
+#include "hifi/grid/mesh.h"
+#include "hifi/grid/polygon.h"
+#include "hifi/linalg/pressure_solver.h"
 #include "test_grids.h"  // tests/hifi: the Dirichlet Laplacian of the multigrid tests
 
 namespace {

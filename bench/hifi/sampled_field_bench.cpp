@@ -16,8 +16,8 @@
 
 #include <benchmark/benchmark.h>
 
-#include "hifi/overset.h"
-#include "hifi/sampled_field.h"
+#include "hifi/overset/overset.h"
+#include "hifi/run/sampled_field.h"
 #include "test_grids.h"  // tests/hifi: the study's composite
 
 namespace {

@@ -12,9 +12,9 @@
 
 #include "core/config.h"
 #include "core/error.h"
-#include "hifi/grid_gen.h"
-#include "hifi/hifi_case.h"
-#include "hifi/sst.h"
+#include "hifi/grid/grid_gen.h"
+#include "hifi/run/hifi_case.h"
+#include "hifi/flow/sst.h"
 
 namespace fs = std::filesystem;
 using panto::hifi::StructuredBlock;

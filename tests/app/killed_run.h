@@ -1,4 +1,4 @@
-// A run in a child process that the test-only fault switches of hifi/checkpoint.h end as a
+// A run in a child process that the test-only fault switches of hifi/run/checkpoint.h end as a
 // kill would (exit 137): the kill-and-restart tests' one way of stopping a run midway.
 #pragma once
 

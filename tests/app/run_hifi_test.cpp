@@ -14,8 +14,8 @@
 #include "core/interrupt.h"
 #include "core/npy.h"
 #include "core/units.h"
-#include "hifi/sampled_field.h"
-#include "hifi/snapshot_io.h"
+#include "hifi/run/sampled_field.h"
+#include "hifi/run/snapshot_io.h"
 #include "tests/app/killed_run.h"
 
 namespace panto::app {
@@ -119,7 +119,7 @@ TEST(RunHifi, InterruptedRunCheckpointsAndContinues) {
 }
 
 // A kill at any moment (SIGKILL, a power cut: here the test-only fault switches of
-// hifi/checkpoint.h in a child process) loses nothing the latest complete checkpoint holds:
+// hifi/run/checkpoint.h in a child process) loses nothing the latest complete checkpoint holds:
 // the same command with output.restart=latest finishes the run byte for byte as the
 // uninterrupted one, from rest when the kill came before the first checkpoint, from step 10
 // when it came between the checkpoints or in the middle of writing the second.

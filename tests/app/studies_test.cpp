@@ -390,7 +390,7 @@ TEST(Studies, PantographCoupledRestartContinuesBitIdentically) {
 // where both heave. The strip follows its 250 Hz table, the support its 160 Hz one, and the
 // composite raster of a step (the default window and spacing) is a tenth of the cell snapshot
 // of the same step or less.
-// A coupled run killed (test-only fault switches, hifi/checkpoint.h) at each of `kills` — after
+// A coupled run killed (test-only fault switches, hifi/run/checkpoint.h) at each of `kills` — after
 // a step before its first checkpoint, after one between two, midway through writing one —
 // continues with the same command and output.restart=latest to the uninterrupted run's `files`,
 // byte for byte: its structure's state comes from the checkpoint.

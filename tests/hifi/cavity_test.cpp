@@ -5,7 +5,7 @@
 #include <cstdio>
 
 #include "core/csv.h"
-#include "hifi/flow_solver.h"
+#include "hifi/flow/flow_solver.h"
 #include "test_grids.h"
 
 namespace panto::hifi {

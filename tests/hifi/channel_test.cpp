@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "hifi/flow_solver.h"
+#include "hifi/flow/flow_solver.h"
 #include "test_grids.h"
 
 namespace panto::hifi {

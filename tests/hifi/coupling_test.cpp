@@ -1,4 +1,4 @@
-#include "hifi/coupling.h"
+#include "hifi/coupling/coupling.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "hifi/derived_fields.h"
+#include "hifi/flow/derived_fields.h"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // Verification of the incompressible solver: Taylor–Green vortex (analytic decay) for the
 // observed order in space and time; lid-driven cavity against Ghia, Ghia & Shin (1982).
-#include "hifi/flow_solver.h"
+#include "hifi/flow/flow_solver.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "hifi/grid_gen.h"
+#include "hifi/grid/grid_gen.h"
 
 #include <gtest/gtest.h>
 

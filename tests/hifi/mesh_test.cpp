@@ -1,4 +1,4 @@
-#include "hifi/mesh.h"
+#include "hifi/grid/mesh.h"
 
 #include <gtest/gtest.h>
 

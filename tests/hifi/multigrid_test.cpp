@@ -1,4 +1,4 @@
-#include "hifi/multigrid.h"
+#include "hifi/linalg/multigrid.h"
 
 #include <gtest/gtest.h>
 
@@ -8,12 +8,12 @@
 #include <random>
 
 
-#include "hifi/face_matrix_solve.h"
-#include "hifi/grid_gen.h"
-#include "hifi/mesh.h"
-#include "hifi/overset.h"
-#include "hifi/polygon.h"
-#include "hifi/pressure_solver.h"
+#include "hifi/linalg/face_matrix_solve.h"
+#include "hifi/grid/grid_gen.h"
+#include "hifi/grid/mesh.h"
+#include "hifi/overset/overset.h"
+#include "hifi/grid/polygon.h"
+#include "hifi/linalg/pressure_solver.h"
 #include "test_grids.h"
 
 namespace panto::hifi {

@@ -10,10 +10,10 @@
 #include <string>
 
 #include "core/units.h"
-#include "hifi/flow_solver.h"
-#include "hifi/grid_gen.h"
-#include "hifi/overset.h"
-#include "hifi/sst.h"
+#include "hifi/flow/flow_solver.h"
+#include "hifi/grid/grid_gen.h"
+#include "hifi/overset/overset.h"
+#include "hifi/flow/sst.h"
 #include "test_grids.h"
 
 namespace panto::hifi {

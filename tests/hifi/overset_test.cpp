@@ -1,4 +1,4 @@
-#include "hifi/overset.h"
+#include "hifi/overset/overset.h"
 
 #include <gtest/gtest.h>
 

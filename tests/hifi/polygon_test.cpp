@@ -1,4 +1,4 @@
-#include "hifi/polygon.h"
+#include "hifi/grid/polygon.h"
 
 #include <gtest/gtest.h>
 

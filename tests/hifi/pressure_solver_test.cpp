@@ -1,4 +1,4 @@
-#include "hifi/pressure_solver.h"
+#include "hifi/linalg/pressure_solver.h"
 
 #include <gtest/gtest.h>
 

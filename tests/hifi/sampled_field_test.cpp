@@ -1,4 +1,4 @@
-#include "hifi/sampled_field.h"
+#include "hifi/run/sampled_field.h"
 
 #include <gtest/gtest.h>
 
@@ -10,8 +10,8 @@
 
 #include "core/error.h"
 #include "core/vtk.h"
-#include "hifi/csr_matrix.h"
-#include "hifi/snapshot_io.h"
+#include "hifi/linalg/csr_matrix.h"
+#include "hifi/run/snapshot_io.h"
 #include "test_grids.h"
 
 namespace panto::hifi {

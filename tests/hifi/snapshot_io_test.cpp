@@ -1,4 +1,4 @@
-#include "hifi/snapshot_io.h"
+#include "hifi/run/snapshot_io.h"
 
 #include <gtest/gtest.h>
 

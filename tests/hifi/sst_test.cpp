@@ -1,12 +1,12 @@
-#include "hifi/sst.h"
+#include "hifi/flow/sst.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 
-#include "hifi/overset.h"
-#include "hifi/scalar_transport.h"
+#include "hifi/overset/overset.h"
+#include "hifi/flow/scalar_transport.h"
 #include "test_grids.h"
 
 namespace panto::hifi {

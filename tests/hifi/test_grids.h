@@ -6,13 +6,13 @@
 #include <string>
 
 #include "core/config.h"
-#include "hifi/grid_gen.h"
-#include "hifi/hifi_case.h"
-#include "hifi/mesh.h"
-#include "hifi/overset.h"
-#include "hifi/polygon.h"
-#include "hifi/pressure_solver.h"
-#include "hifi/structured_block.h"
+#include "hifi/grid/grid_gen.h"
+#include "hifi/run/hifi_case.h"
+#include "hifi/grid/mesh.h"
+#include "hifi/overset/overset.h"
+#include "hifi/grid/polygon.h"
+#include "hifi/linalg/pressure_solver.h"
+#include "hifi/grid/structured_block.h"
 
 namespace panto::hifi::testing {
 
