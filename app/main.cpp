@@ -106,6 +106,14 @@ int main(int argc, char** argv) {
   rom_train->add_option("train", train_file, "training file (TOML)")->required()->check(CLI::ExistingFile);
   rom_train->add_option("--out,-o", model_out, "model directory to write")->required();
   rom_train->add_flag("--quiet,-q", rom_quiet, "no progress lines");
+  auto* rom_calibrate = rom->add_subcommand(
+      "calibrate", "Calibrate a fitted model's loads to another source (e.g. a 3D CFD run of the whole pantograph): "
+                   "the dynamics stay the fitted ones, each named output's mean and sigma on its body's span become "
+                   "the source's (fit/calibration.h). Keys of the calibration file:\n\n" + panto::app::rom_calibrate_help());
+  std::string calibration_file, calibrated_out;
+  rom_calibrate->add_option("calibration", calibration_file, "calibration file (TOML)")->required()->check(CLI::ExistingFile);
+  rom_calibrate->add_option("--out,-o", calibrated_out, "model directory to write")->required();
+  rom_calibrate->add_flag("--quiet,-q", rom_quiet, "no progress lines");
   auto* rom_info = rom->add_subcommand("info", "Show a model directory: inputs, outputs, orders, poles, fit, noise, runs.");
   std::string info_dir;
   rom_info->add_option("model", info_dir, "model directory")->required()->check(CLI::ExistingDirectory);
@@ -173,6 +181,7 @@ int main(int argc, char** argv) {
     if (*run) panto::app::run_case_file(case_file, out_dir, opt);
     if (*keys) std::cout << (markdown ? panto::case_key_table().markdown() : panto::case_key_table().help_text());
     if (*rom_train) panto::app::rom_train(train_file, model_out, rom_quiet);
+    if (*rom_calibrate) panto::app::rom_calibrate(calibration_file, calibrated_out, rom_quiet);
     if (*rom_info) std::cout << panto::app::rom_info(info_dir);
     if (*rom_thin) {
       std::cout << "rom thin: " << panto::fit::thin_run(thin_run, thin_out, thin_every) << " rows into " << thin_out << "\n";

@@ -7,6 +7,7 @@
 
 #include "core/config.h"
 #include "core/error.h"
+#include "fit/calibration.h"
 #include "fit/surrogate_check.h"
 #include "fit/train_case.h"
 #include "fit/validation.h"
@@ -26,6 +27,32 @@ Json rom_train(const fs::path& train_file, const fs::path& model_dir, bool quiet
   if (!quiet) std::cout << "rom train: wrote " << model_dir.string() << std::endl;
   return r.summary;
 }
+
+Json rom_calibrate(const fs::path& calibration_file, const fs::path& model_dir, bool quiet) {
+  const fit::CalibrationSpec spec = fit::CalibrationSpec::from_file(calibration_file);
+  const rom::SurrogateModel fitted = rom::read_surrogate(spec.model);
+  const rom::SurrogateModel m = fit::calibrate(fitted, spec.targets, spec.source, spec.name);
+  if (fs::weakly_canonical(spec.model) == fs::weakly_canonical(model_dir))
+    throw InputError("--out " + model_dir.string() + ": the fitted model itself (expected another directory)");
+  rom::write_surrogate(model_dir, m);
+  if (fs::exists(spec.model / "fit")) fs::copy(spec.model / "fit", model_dir / "fit", fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+  if (fs::exists(spec.model / "train_summary.json"))
+    fs::copy_file(spec.model / "train_summary.json", model_dir / "train_summary.json", fs::copy_options::overwrite_existing);
+  Json j = Json::array();
+  for (const auto& o : m.calibration->outputs) {
+    j.push_back({{"name", o.name}, {"span_m", o.span_m}, {"target_mean_N", o.target_mean_N},
+                 {"target_std_N", o.target_std_N}, {"mean_before", o.mean_before}, {"sigma_before", o.sigma_before},
+                 {"noise_scale", o.noise_scale}});
+    if (!quiet)
+      std::cout << "rom calibrate: " << o.name << ": mean " << format_value(o.mean_before) << " -> "
+                << format_value(o.target_mean_N / o.span_m) << " N/m, noise sigma " << format_value(o.sigma_before)
+                << " -> " << format_value(o.target_std_N / o.span_m) << " N/m (x" << format_value(o.noise_scale) << ")\n";
+  }
+  if (!quiet) std::cout << "rom calibrate: wrote " << model_dir.string() << std::endl;
+  return j;
+}
+
+std::string rom_calibrate_help() { return fit::calibration_key_table().help_text(); }
 
 std::string rom_info(const fs::path& model_dir) {
   const rom::SurrogateModel m = rom::read_surrogate(model_dir);
@@ -49,6 +76,13 @@ std::string rom_info(const fs::path& model_dir) {
                   pole, int(o.noise.coefficients().size()), o.noise.sigma() * o.scale, o.unit.c_str(),
                   o.validation.fit_percent, o.validation.sigma_ratio, o.fit.termination.c_str());
     s << line;
+  }
+  if (m.calibration) {
+    s << "  calibrated to " << m.calibration->source << " (from " << m.calibration->base_model << "):";
+    for (const auto& o : m.calibration->outputs)
+      s << " " << o.name << " " << format_value(o.target_mean_N) << " +- " << format_value(o.target_std_N) << " N on "
+        << format_value(o.span_m) << " m;";
+    s << "\n";
   }
   s << "  trained on:";
   for (const auto& r : m.training_runs) s << " " << r.name << " (" << r.samples << " samples, " << r.case_hash << ")";

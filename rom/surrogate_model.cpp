@@ -488,6 +488,14 @@ void write_surrogate(const fs::path& dir, const SurrogateModel& m) {
                                    {"projection_error", number_or_null(p.arx.projection_error)}}}};
     }
   }
+  if (m.calibration) {
+    Json outputs = Json::array();
+    for (const auto& o : m.calibration->outputs)
+      outputs.push_back({{"name", o.name}, {"span_m", o.span_m}, {"target_mean_N", o.target_mean_N},
+                         {"target_std_N", o.target_std_N}, {"mean_before", o.mean_before},
+                         {"sigma_before", o.sigma_before}, {"noise_scale", o.noise_scale}});
+    j["calibration"] = {{"source", m.calibration->source}, {"base_model", m.calibration->base_model}, {"outputs", outputs}};
+  }
   write_json_atomic(dir / "surrogate.json", j);
 }
 
@@ -504,7 +512,7 @@ SurrogateModel read_surrogate(const fs::path& dir) {
     root.at("schema_version").fail_value("this build reads surrogate files up to version " +
                                          std::to_string(SurrogateModel::kSchemaVersion) + ": update panto");
   root.object({"format", "schema_version", "description", "form", "sample_time_s", "reduced_sample_time",
-               "reference_length_m", "inputs", "outputs", "training_runs", "pod"});
+               "reference_length_m", "inputs", "outputs", "training_runs", "pod", "calibration"});
   SurrogateModel m;
   m.description = root.at("description").string();
   const std::string form = root.has("form") ? root.at("form").string() : "physical";
@@ -531,6 +539,21 @@ SurrogateModel read_surrogate(const fs::path& dir) {
   }
   const Node pod = root.at("pod");
   for (std::size_t p = 0; p < pod.size(); ++p) m.pod.push_back(read_pod(pod[p], dir, int(m.inputs.size())));
+  if (root.has("calibration")) {
+    const Node c = root.at("calibration").object({"source", "base_model", "outputs"});
+    CalibrationRecord rec;
+    rec.source = c.at("source").string();
+    rec.base_model = c.at("base_model").string();
+    const Node outs = c.at("outputs");
+    for (std::size_t o = 0; o < outs.size(); ++o) {
+      const Node n = outs[o].object({"name", "span_m", "target_mean_N", "target_std_N", "mean_before", "sigma_before",
+                                     "noise_scale"});
+      rec.outputs.push_back({n.at("name").string(), n.at("span_m").number(), n.at("target_mean_N").number(),
+                             n.at("target_std_N").number(), n.at("mean_before").number(), n.at("sigma_before").number(),
+                             n.at("noise_scale").number()});
+    }
+    m.calibration = rec;
+  }
   try {
     m.check("surrogate");
   } catch (const InputError& e) {

@@ -19,7 +19,8 @@
 // unit, points, modes, energies[], fluctuating_energy, modes_90_percent, modes_99_percent,
 // mean_file, modes_file, weights_file, and optionally components[], raster {nx, ny, origin_m[2],
 // spacing_m[2]}, arx {sample_time_s, coefficients [as outputs], validation {runs[], field_error,
-// projection_error}}}] (an absent optional key: none). docs/surrogate.md has every key with its unit.
+// projection_error}}}]; calibration {source, base_model, outputs [{name, span_m, target_mean_N,
+// target_std_N, mean_before, sigma_before, noise_scale}]} (an absent optional key: none). docs/surrogate.md has every key with its unit.
 #pragma once
 
 #include <filesystem>
@@ -128,6 +129,27 @@ struct OutputModel {
   std::vector<SpeedPoint> by_speed;  ///< dimensionless models: one per training speed (may be empty)
 };
 
+/// A model whose loads were calibrated to another source (e.g. a 3D CFD run of the whole
+/// pantograph) after the fit: its dynamics (G and the noise's spectrum) stay those identified
+/// from the training runs, each calibrated output's mean and noise level are the source's
+/// (fit/calibration.h). The outputs' validation records stay those of the fitted model.
+struct CalibrationRecord {
+  struct Output {
+    std::string name;
+    double span_m = 0;         ///< the span the sectional output stands for (N/m × span = N)
+    double target_mean_N = 0;  ///< the source's mean load on that span
+    double target_std_N = 0;   ///< the source's σ of the load on that span (the body held fixed)
+    double mean_before = 0;    ///< the output's mean before calibration (its unit)
+    double sigma_before = 0;   ///< the noise's σ before calibration (its unit)
+    double noise_scale = 1;    ///< the factor on the noise's innovation σ
+    bool operator==(const Output&) const = default;
+  };
+  std::string source;      ///< where the targets come from (a publication, a run)
+  std::string base_model;  ///< the fitted model the calibration started from (its description)
+  std::vector<Output> outputs;
+  bool operator==(const CalibrationRecord&) const = default;
+};
+
 struct TrainingRunRecord {
   std::string name;
   std::string case_hash;  ///< of the case file that produced the run, as its library gives it
@@ -187,6 +209,7 @@ struct SurrogateModel {
   std::vector<OutputModel> outputs;
   std::vector<TrainingRunRecord> training_runs;
   std::vector<PodField> pod;
+  std::optional<CalibrationRecord> calibration;  ///< none: the loads are the fitted model's
   /// InputError naming the field for: Ts ≤ 0, no output, a model whose input count differs,
   /// a scale ≤ 0, an unstable model, a covariance of another size; for a POD field, a raster
   /// or a POD-ARX that does not match its points or modes.
