@@ -71,6 +71,13 @@ ContactStatistics contact_statistics(const ContactRecord& r, const ContactSettin
     m.aero_std_N = std_dev(r.aero_N[i], m.aero_mean_N);
     out.masses.push_back(m);
   }
+  if (!r.aero_N.empty()) {
+    std::vector<double> total(r.aero_N[0].size(), 0.0);
+    for (const auto& series : r.aero_N)
+      for (std::size_t k = 0; k < total.size() && k < series.size(); ++k) total[k] += series[k];
+    out.aero_total_mean_N = mean(total);
+    out.aero_total_std_N = std_dev(total, out.aero_total_mean_N);
+  }
   return out;
 }
 
@@ -98,11 +105,12 @@ void ContactStatistics::write_json(Json& j) const {
   }
   j["masses"] = masses_j;
   j["accelerations"] = acc;
+  j["aero"] = {{"total_mean_N", aero_total_mean_N}, {"total_std_N", aero_total_std_N}};
 }
 
 const std::vector<std::string>& contact_summary_keys() {
   static const std::vector<std::string> keys = {"contact_force", "contact_force_filtered", "uplift", "contact_point",
-                                                "en50367", "frequencies", "masses", "accelerations"};
+                                                "en50367", "frequencies", "masses", "accelerations", "aero"};
   return keys;
 }
 

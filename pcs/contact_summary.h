@@ -55,8 +55,11 @@ struct ContactStatistics {
   double f_contact_force_Hz = 0, f_contact_point_Hz = 0, f_lower_arm_Hz = 0;
   std::vector<std::string> mass_names;
   std::vector<MassStatistics> masses;
+  /// The aerodynamic load of the whole pantograph, Σ over the masses per sample (as a CFD
+  /// run's lift of all its parts is): mean and σ.
+  double aero_total_mean_N = 0, aero_total_std_N = 0;
   /// Writes contact_force, contact_force_filtered, uplift, contact_point, en50367,
-  /// frequencies, masses and accelerations into `j`.
+  /// frequencies, masses, accelerations and aero (the whole pantograph's load) into `j`.
   void write_json(Json& j) const;
 };
 
