@@ -583,5 +583,32 @@ TEST(Studies, SurrogateTrainingRebuildsTheShippedModelAndItsCoupledCheck) {
   EXPECT_NEAR(d["statistics"]["contact_force_mean_N"]["relative_error"].get<double>(), 0.044, 0.01) << d["table"];
 }
 
+// studies/paper_450kmh_coupled: calibration.toml rebuilds the committed model, and the run
+// carries the calibrated loads into the coupled pantograph and compares every §5 number.
+TEST(Studies, Paper450CalibratedModelIsRebuiltAndPredicts) {
+  const fs::path dir = fs::path(PANTO_SOURCE_DIR) / "studies" / "paper_450kmh_coupled";
+  const fs::path model = out("paper_450_model");
+  fs::remove_all(model);
+  rom_calibrate(dir / "calibration.toml", model, true);
+  EXPECT_EQ(read_json(model / "surrogate.json"), read_json(dir / "model" / "surrogate.json"));
+  const fs::path run = out("paper_450");
+  run_case_file(dir / "case.toml", run, {.overrides = {"run.evaluation=4"}, .quiet = true});
+  const Json s = read_json(run / "summary.json");
+  // The loads are the paper's CFD-only ones where the bodies hardly move: the strip's mean
+  // and the whole pantograph's (0.01 N) within 1 % of the strip's; sigma at least the fixed body's.
+  EXPECT_NEAR(s["masses"]["contact_strip"]["aero_mean_N"].get<double>(), -181.15, 0.01 * 181.15);
+  EXPECT_NEAR(s["aero"]["total_mean_N"].get<double>(), 0.01, 0.01 * 181.15);
+  EXPECT_GT(s["masses"]["contact_strip"]["aero_std_N"].get<double>(), 10.60);
+  // F_t = 70 N with the loads on top: the mean contact force is the static uplift plus the
+  // whole pantograph's lift less what the lowest spring carries (a few N)
+  const double lift_N = s["aero"]["total_mean_N"].get<double>();
+  EXPECT_EQ(s["uplift"]["static_uplift_N"].get<double>(), 70.0);
+  EXPECT_LT(s["contact_force"]["mean_N"].get<double>(), 70.0 + lift_N);
+  EXPECT_GT(s["contact_force"]["mean_N"].get<double>(), 70.0 + lift_N - 15.0);
+  // every number of section 5 is in the comparison
+  const Json& per = s["comparison"]["paper"]["per_statistic"];
+  EXPECT_EQ(per.size(), 13u) << per.dump();
+}
+
 }  // namespace
 }  // namespace panto::app
