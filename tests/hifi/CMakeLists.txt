@@ -1,4 +1,4 @@
-set(PANTO_HIFI_TESTS mesh_test.cpp forces_test.cpp overset_test.cpp overset_flow_test.cpp multigrid_test.cpp pressure_solver_test.cpp flow_solver_test.cpp cavity_test.cpp sst_test.cpp channel_test.cpp derived_fields_test.cpp sampled_field_test.cpp snapshot_io_test.cpp)
+set(PANTO_HIFI_TESTS mesh_test.cpp csr_matrix_test.cpp forces_test.cpp overset_test.cpp overset_flow_test.cpp multigrid_test.cpp pressure_solver_test.cpp flow_solver_test.cpp cavity_test.cpp sst_test.cpp channel_test.cpp derived_fields_test.cpp sampled_field_test.cpp snapshot_io_test.cpp)
 foreach(optional grid_gen_test.cpp polygon_test.cpp coupling_test.cpp)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${optional})
     list(APPEND PANTO_HIFI_TESTS ${optional})
