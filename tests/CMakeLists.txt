@@ -13,7 +13,8 @@ function(panto_test name)
 endfunction()
 
 panto_test(core_tests LABEL core LIBS panto::core
-  SOURCES core/case_keys_test.cpp core/config_test.cpp core/csv_test.cpp core/signal_test.cpp core/vtk_test.cpp)
+  SOURCES core/case_keys_test.cpp core/config_test.cpp core/csv_test.cpp core/json_test.cpp core/npy_test.cpp core/signal_test.cpp
+          core/vtk_test.cpp)
 panto_test(pcs_tests LABEL pcs LIBS panto::pcs
   SOURCES pcs/newmark_test.cpp pcs/catenary_test.cpp pcs/contact_test.cpp pcs/kinematics_test.cpp
           pcs/pcs_case_test.cpp pcs/statistics_test.cpp pcs/aero_load_test.cpp pcs/simulation_test.cpp)
