@@ -16,11 +16,14 @@
 #include "app/coupled_compare.h"
 #include "app/rom_commands.h"
 #include "app/run_case.h"
+#include "core/config.h"
 #include "core/csv.h"
 #include "core/error.h"
 #include "core/json.h"
 #include "core/units.h"
+#include "pcs/aero_load.h"
 #include "pcs/contact_summary.h"
+#include "pcs/pcs_case.h"
 #include "render/vts_reader.h"
 #include "tests/app/killed_run.h"
 
@@ -51,6 +54,26 @@ TEST(Studies, Pombo2012Table2) {
   EXPECT_TRUE(fs::exists(dir / "points" / "003" / "summary.json"));
 }
 
+// The static uplift F_up that gives the mean contact force F_t, from the model's static
+// balance rather than from the chain sum of pcs::uplift_for_mean_force: the pantograph's
+// stiffness matrix K with the strip pressed against the mean wire (mean stiffness k̄, mean
+// height ȳ_c), loaded by the mean aero forces f̄ and F_up on the lowest mass e_0,
+//   (K + k̄ e_t e_tᵀ) q = f̄ + F_up e_0 + k̄ ȳ_c e_t,   k̄ (q_t − ȳ_c) = F_t.
+// q is affine in F_up, so F_up = (F_t − k̄ (q_a,t − ȳ_c)) / (k̄ q_b,t) with q_a the solution
+// for F_up = 0 and q_b that for f̄ = 0, ȳ_c = 0, F_up = 1.
+double uplift_from_static_balance(const pcs::PcsCase& c, const Eigen::VectorXd& mean_aero_N) {
+  const int t = c.pantograph.top();
+  const double k = c.mean_stiffness_N_per_m, yc = c.mean_wire_height_m;
+  Eigen::MatrixXd K = c.pantograph.stiffness_matrix();
+  K(t, t) += k;
+  const auto lu = K.partialPivLu();
+  Eigen::VectorXd rhs = mean_aero_N;
+  rhs(t) += k * yc;
+  const Eigen::VectorXd q_a = lu.solve(rhs);
+  const Eigen::VectorXd q_b = lu.solve(Eigen::VectorXd::Unit(c.pantograph.dof(), 0));
+  return (c.target_mean_force_N - k * (q_a(t) - yc)) / (k * q_b(t));
+}
+
 // Table 1 pantograph at 250 km/h: the EN 50367 checks are evaluated and the mean meets the
 // target 0.00097 · 250² + 70 = 130.6 N.
 TEST(Studies, En50367At250kmh) {
@@ -60,9 +83,22 @@ TEST(Studies, En50367At250kmh) {
   EXPECT_TRUE(j["en50367"]["mean_ok"].get<bool>());
   EXPECT_TRUE(j["en50367"].contains("pass"));
   EXPECT_GT(j["frequencies"]["contact_force_Hz"].get<double>(), 0);
-  // The aerodynamic loads are in: their mean (strip +105 N, pan head −71 N, frame +18 N) lowers
-  // the uplift that meets the target from 139.4 N without them to 84.3 N.
-  EXPECT_NEAR(j["uplift"]["static_uplift_N"].get<double>(), 84.3, 1.0);
+  // The uplift the run used is the one the static balance asks for with the case's mean aero
+  // loads over the evaluation window (the window the mean force is judged on; strip, pan head
+  // and frame lifts, pcs/simulation.cpp); two solutions of the same linear balance, so they
+  // agree to rounding.
+  Config config = Config::from_file(study("en50367_250kmh"));
+  const pcs::PcsCase c = pcs::PcsCase::from_config(config.root(), config);
+  const auto table_aero = c.aero.make(c);
+  const auto frame_aero = c.make_frame_aero(*table_aero);
+  const pcs::AeroLoad& aero = frame_aero ? *frame_aero : *table_aero;
+  const Eigen::VectorXd mean_aero_N = aero.mean_forces(c.run_in_m / c.speed_mps(), c.duration_s(), c.pantograph.dof());
+  const double uplift_N = uplift_from_static_balance(c, mean_aero_N);
+  EXPECT_NEAR(j["uplift"]["static_uplift_N"].get<double>(), uplift_N, 1e-9 * c.target_mean_force_N);
+  // The loads are in and they matter: their mean lifts the pantograph (Σ f̄ > 0), so the
+  // uplift is well below the one without them.
+  EXPECT_GT(mean_aero_N.sum(), 10.0);
+  EXPECT_LT(uplift_N, uplift_from_static_balance(c, Eigen::VectorXd::Zero(c.pantograph.dof())) - 10.0);
 }
 
 }  // namespace
