@@ -9,8 +9,13 @@
 //   BM_Colouring/1           greedy_colouring_nonsymmetric (A + Aᵀ coloured afresh)
 //   BM_HierarchySetup/0      AggregationMultigrid::setup of the stand-in (matching)
 //   BM_HierarchySetup/1      setup_keeping_aggregates, chained from step to step
+//   BM_ReassemblyTurningBody reassembly of a circle's O-grid 256 × 32 (r 0.25–0.75 m) over a
+//                            uniform 150 × 150 background (3 m square; 30 692 cells) while
+//                            the body drifts, heaves and turns (0.003 m, up to 0.015 m and
+//                            0.01 rad a step), the donor walk seeded by the previous step
 // Run with
 //   build/bench/hifi/bench_overset_step --benchmark_repetitions=5 --benchmark_out=bench_overset_step.json --benchmark_out_format=json
+#include <cmath>
 #include <memory>
 #include <vector>
 
@@ -143,6 +148,55 @@ void BM_HierarchySetup(benchmark::State& state) {
   state.counters["levels"] = mg.levels();
 }
 BENCHMARK(BM_HierarchySetup)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+// The composite of tests/hifi/overset_test.cpp's moving-body checks at 30 000 cells: a
+// Cartesian background and a circle's O-grid, the body at pose(x, y, θ) of step s of
+// x = 0.003 s, y = 0.05 sin(0.3 s), θ = 0.01 s. Iterations run s = 1…20 and back, so every
+// step is a small move and the walks those of a moving body.
+struct TurningBodyScene {
+  static constexpr int kPoses = 20;
+  CompositeMesh reference;
+  Mesh mesh;
+  Polygon wall_G;
+  std::unique_ptr<OversetAssembler> assembler;
+  std::vector<Eigen::Isometry2d> pose;
+
+  TurningBodyScene() {
+    const auto background = testing::uniform_block(-1.5, 1.5, -1.5, 1.5, 150, 150,
+                                                   {"farfield", "farfield", "farfield", "farfield"}, "background");
+    const auto body = testing::polar_block(Eigen::Vector2d::Zero(), 0.25, 0.75, 256, 32);
+    reference = composite_mesh({{background}, {body}});
+    mesh = reference.mesh;
+    wall_G = testing::wall_polygon(body);
+    assembler = std::make_unique<OversetAssembler>(mesh, reference.block_component,
+                                                   std::vector<OversetComponent>{{"background", 0}, {"body", 1}});
+    for (int s = 0; s <= kPoses; ++s) pose.push_back(testing::pose(0.003 * s, 0.05 * std::sin(0.3 * s), 0.01 * s));
+  }
+  std::vector<std::vector<Polygon>> walls(int s) const { return {{}, {transformed(wall_G, pose[std::size_t(s)])}}; }
+};
+
+void BM_ReassemblyTurningBody(benchmark::State& state) {
+  static TurningBodyScene sc;
+  Mesh mesh = sc.reference.mesh;
+  move_component(sc.reference.mesh, sc.reference.block_component, 1, sc.pose[0], mesh);
+  OversetAssembly previous = sc.assembler->assemble(mesh, sc.walls(0));
+  int s = 0, direction = 1;
+  long orphans = 0;
+  for (auto _ : state) {
+    if (s + direction < 0 || s + direction > TurningBodyScene::kPoses) direction = -direction;
+    s += direction;
+    move_component(sc.reference.mesh, sc.reference.block_component, 1, sc.pose[std::size_t(s)], mesh);
+    OversetAssembly a = sc.assembler->assemble(mesh, sc.walls(s), &previous);
+    orphans += long(a.orphans.size());
+    benchmark::DoNotOptimize(a.type.data());
+    previous = std::move(a);
+  }
+  state.counters["cells"] = mesh.n_cells;
+  state.counters["fringe"] = previous.stats.n_fringe;
+  state.counters["walks"] = previous.stats.n_walks;
+  state.counters["orphans"] = double(orphans);
+}
+BENCHMARK(BM_ReassemblyTurningBody)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -284,29 +284,24 @@ TEST(Overset, PoissonManufacturedSolutionIsSecondOrderWithAMovedBodyGrid) {
   expect_second_order(pose(0.0731, -0.0412, 0.3), "moved");
 }
 
-// Re-assembly cost for a ~30 000-cell composite moving a little each step (the walk seeded by
-// the previous donors). Printed for docs/overset.md; the bound only catches gross regressions
-// on a shared machine.
-TEST(Overset, ReassemblyOfAThirtyThousandCellCompositeIsFast) {
+// Re-assembly of a ~30 000-cell composite moving a little each step (the walk seeded by the
+// previous donors) finds a donor cell for every receptor, none of them a receptor itself. Its
+// cost is a benchmark: BM_ReassemblyTurningBody (bench/hifi/overset_step_bench.cpp), the
+// same grids and motion.
+TEST(Overset, ReassemblyOfAMovingThirtyThousandCellCompositeFindsEveryDonor) {
   Scene s(150, 1.5, 0.25, 0.75, 256, 32);
   const OversetAssembler assembler(s.mesh, s.reference.block_component, kTwoComponents);
   OversetAssembly a = assembler.assemble(s.mesh, s.walls());
-  const double first_s = a.stats.time_s;
-  double total_s = 0, max_s = 0;
   const int steps = 20;
   for (int step = 1; step <= steps; ++step) {
     s.move(pose(0.003 * step, 0.05 * std::sin(0.3 * step), 0.01 * step));
     a = assembler.assemble(s.mesh, s.walls(), &a);
-    EXPECT_TRUE(a.orphans.empty());
-    EXPECT_EQ(a.stats.n_interpolated_donors, 0);
-    total_s += a.stats.time_s;
-    max_s = std::max(max_s, a.stats.time_s);
+    EXPECT_TRUE(a.orphans.empty()) << "step " << step;
+    EXPECT_EQ(a.stats.n_interpolated_donors, 0) << "step " << step;
+    EXPECT_GT(a.stats.n_walks, 0) << "step " << step;
   }
-  std::cout << s.mesh.n_cells << " cells: first assembly " << 1e3 * first_s << " ms, re-assembly mean "
-            << 1e3 * total_s / steps << " ms, max " << 1e3 * max_s << " ms; " << a.stats.n_fringe << " fringe, "
-            << a.stats.n_hole << " holes, " << a.stats.n_walks << " walks, " << a.stats.n_bucket_searches
-            << " bucket searches, max walk " << a.stats.max_walk_steps << " steps\n";
-  EXPECT_LT(total_s / steps, 0.1);
+  EXPECT_GT(a.stats.n_fringe, 0);
+  EXPECT_GT(a.stats.n_hole, 0);
 }
 
 TEST(Overset, ColouringOfAMovingBodySeparatesEveryCoupling) {
