@@ -20,6 +20,7 @@ add_executable(render_tests
   synthetic_run.cpp)
 target_link_libraries(render_tests PRIVATE panto::render GTest::gtest_main opencv_imgcodecs)
 gtest_discover_tests(render_tests PROPERTIES LABELS render DISCOVERY_TIMEOUT 60)
+panto_label_tests(render_tests)  # short or long, and the TIMEOUT: tests/CMakeLists.txt
 
 # Not a test: writes a synthetic run with its images and report (for eyes and the browser check).
 add_executable(render_synthetic_run synthetic_run_main.cpp synthetic_run.cpp)
