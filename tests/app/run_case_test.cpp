@@ -19,6 +19,7 @@
 #include "core/csv.h"
 #include "core/error.h"
 #include "core/interrupt.h"
+#include "fit/calibration.h"
 #include "fit/train_case.h"
 
 namespace panto::app {
@@ -262,6 +263,11 @@ TEST(RunCase, EveryStudyAndTestCaseFileValidatesAgainstTheKeyTable) {
         const std::string text((std::istreambuf_iterator<char>(in)), {});
         if (text.find("\n[train]") != std::string::npos || text.rfind("[train]", 0) == 0) {
           fit::TrainSpec::from_file(e.path(), /*check_runs=*/false);  // a training file: its own keys
+          ++validated;
+          continue;
+        }
+        if (text.find("\n[calibration]") != std::string::npos || text.rfind("[calibration]", 0) == 0) {
+          fit::CalibrationSpec::from_file(e.path());  // a calibration file (panto rom calibrate): its own keys
           ++validated;
           continue;
         }
