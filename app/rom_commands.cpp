@@ -31,7 +31,7 @@ Json rom_train(const fs::path& train_file, const fs::path& model_dir, bool quiet
 Json rom_calibrate(const fs::path& calibration_file, const fs::path& model_dir, bool quiet) {
   const fit::CalibrationSpec spec = fit::CalibrationSpec::from_file(calibration_file);
   const rom::SurrogateModel fitted = rom::read_surrogate(spec.model);
-  const rom::SurrogateModel m = fit::calibrate(fitted, spec.targets, spec.source, spec.name);
+  const rom::SurrogateModel m = fit::calibrate(fitted, spec.targets, spec.source, spec.name, spec.speed_mps, spec.density_kg_per_m3);
   if (fs::weakly_canonical(spec.model) == fs::weakly_canonical(model_dir))
     throw InputError("--out " + model_dir.string() + ": the fitted model itself (expected another directory)");
   rom::write_surrogate(model_dir, m);

@@ -22,6 +22,19 @@ const KeyTable& calibration_key_table() {
                .source("the case")
                .kinds(all),
            K::string("calibration.name").def("").doc("the calibrated model's description (\"\": the fitted model's)").source("the case").kinds(all),
+           K::number("calibration.speed_kmh", "km/h")
+               .optional("a physical model: it holds for one speed already")
+               .in(Range::positive())
+               .doc("a dimensionless model: the speed the targets hold for; the calibrated model is the physical one of "
+                    "that speed")
+               .source("the source")
+               .kinds(all),
+           K::number("calibration.density_kg_per_m3", "kg/m^3")
+               .def(1.225)
+               .in(Range::positive())
+               .doc("a dimensionless model: the air density with speed_kmh")
+               .source("ISA sea level")
+               .kinds(all),
            K::tables("output").doc("One calibrated output: its load on a body's span in the source.").kinds(all),
            K::string("output[].name").required().doc("the model output (rom info lists them)").source("the model").kinds(all),
            K::number("output[].span_m", "m")
@@ -51,6 +64,8 @@ CalibrationSpec CalibrationSpec::from_file(const fs::path& file) {
   s.model = config.resolve_path(c.string("model"));
   s.source = c.string("source");
   s.name = c.string("name");
+  if (c.has("speed_kmh")) s.speed_mps = kmh_to_mps(c.number("speed_kmh"));
+  s.density_kg_per_m3 = c.number("density_kg_per_m3");
   for (ConfigSection o : root.sections("output"))
     s.targets.push_back({o.string("name"), o.number("span_m"), o.number("mean_N"), o.number("std_N")});
   if (s.targets.empty()) root.fail("output", "at least one [[output]]");
@@ -59,14 +74,19 @@ CalibrationSpec CalibrationSpec::from_file(const fs::path& file) {
 }
 
 rom::SurrogateModel calibrate(const rom::SurrogateModel& fitted, const std::vector<CalibrationTarget>& targets,
-                              const std::string& source, const std::string& name) {
-  if (fitted.form != rom::SurrogateForm::kPhysical)
-    throw InputError("calibration.model: a dimensionless model (its loads scale with the speed it runs at); "
-                     "expected the physical model of the source's speed");
-  rom::SurrogateModel m = fitted;
+                              const std::string& source, const std::string& name, double speed_mps,
+                              double density_kg_per_m3) {
+  const bool dimensionless = fitted.form == rom::SurrogateForm::kDimensionless;
+  if (dimensionless && !(speed_mps > 0))
+    throw InputError("calibration.speed_kmh: required for a dimensionless model (its loads scale with the speed it "
+                     "runs at): the speed the targets hold for");
+  if (!dimensionless && speed_mps > 0)
+    throw InputError("calibration.speed_kmh: only for a dimensionless model (this one is physical: it holds for one "
+                     "speed already)");
+  rom::SurrogateModel m = dimensionless ? rom::at_speed(fitted, speed_mps, density_kg_per_m3, "calibration.model") : fitted;
   rom::CalibrationRecord rec;
   rec.source = source;
-  rec.base_model = fitted.description;
+  rec.base_model = m.description;
   if (fitted.calibration) rec.base_model += " (calibrated to " + fitted.calibration->source + ")";
   for (std::size_t t = 0; t < targets.size(); ++t) {
     const CalibrationTarget& target = targets[t];

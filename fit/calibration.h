@@ -11,7 +11,9 @@
 //
 // The calibration file's keys (calibration_key_table(), listed by `panto rom calibrate --help`):
 //   [calibration] model (the fitted model directory, relative to the file), source (where the
-//                 targets come from), name (the new model's description)
+//                 targets come from), name (the new model's description), speed_kmh and
+//                 density_kg_per_m3 (a dimensionless model: the flow the targets hold for; the
+//                 calibrated model is the physical one of that speed, rom::at_speed)
 //   [[output]]    name (a model output), span_m, mean_N, std_N
 #pragma once
 
@@ -35,6 +37,8 @@ struct CalibrationSpec {
   std::filesystem::path model;  ///< the fitted model directory
   std::string source;
   std::string name;             ///< the calibrated model's description ("" keeps the fitted one's)
+  double speed_mps = 0;         ///< > 0: the flow speed of a dimensionless model's targets
+  double density_kg_per_m3 = 1.225;
   std::vector<CalibrationTarget> targets;
 
   /// Reads and checks a calibration file; InputError naming the key for anything wrong.
@@ -43,10 +47,13 @@ struct CalibrationSpec {
 
 const KeyTable& calibration_key_table();
 
-/// The calibrated model of `fitted` (a physical model: a dimensionless one is refused, its
-/// loads scale with the speed it is run at). InputError for an output the model does not
-/// have, one named twice, or an output whose noise has σ = 0 with std_N > 0.
+/// The calibrated model of `fitted`. A dimensionless model needs the flow its targets hold for
+/// (speed_mps > 0, density): it is calibrated as the physical model of that speed, since its
+/// loads scale with the speed it runs at. InputError for an output the model does not have,
+/// one named twice, an output whose noise has σ = 0 with std_N > 0, a dimensionless model
+/// without a speed or a physical one with a speed.
 rom::SurrogateModel calibrate(const rom::SurrogateModel& fitted, const std::vector<CalibrationTarget>& targets,
-                              const std::string& source, const std::string& name = "");
+                              const std::string& source, const std::string& name = "", double speed_mps = 0,
+                              double density_kg_per_m3 = 1.225);
 
 }  // namespace panto::fit

@@ -76,6 +76,22 @@ double uplift_from_static_balance(const pcs::PcsCase& c, const Eigen::VectorXd& 
 
 // Table 1 pantograph at 250 km/h: the EN 50367 checks are evaluated and the mean meets the
 // target 0.00097 · 250² + 70 = 130.6 N.
+// The paper's 250 km/h coupled case read as section 5 is (studies/en50367_250kmh/paper.toml):
+// F_t = 70 N, the surrogate's loads calibrated to the paper's 3D values. The model rebuilds
+// from calibration.toml; sigma is a prediction within the gate (15 % of the paper's 18.51 N);
+// the mean and the amplitude are not (README.md says which modelling choice keeps them out).
+TEST(Studies, En50367At250kmhPaperReadingPredictsSigma) {
+  const fs::path dir = fs::path(PANTO_SOURCE_DIR) / "studies" / "en50367_250kmh";
+  const fs::path model = out("en250_paper_model");
+  rom_calibrate(dir / "calibration.toml", model, true);
+  EXPECT_EQ(read_json(model / "surrogate.json"), read_json(dir / "model" / "surrogate.json"));
+  const Json j = run_case_file(dir / "paper.toml", out("en250_paper"), {.quiet = true});
+  EXPECT_EQ(j["uplift"]["static_uplift_N"].get<double>(), 70.0);
+  EXPECT_NEAR(j["contact_force"]["std_N"].get<double>(), 18.51, 0.15 * 18.51);
+  EXPECT_NEAR(j["aero"]["total_mean_N"].get<double>(), 0.01 * 0.3086, 0.01 * 55.91);
+  EXPECT_EQ(j["contact_force"]["loss_of_contact_percent"].get<double>(), 0.0);
+}
+
 TEST(Studies, En50367At250kmh) {
   const Json j = run_case_file(study("en50367_250kmh"), out("en250"), {.quiet = true});
   EXPECT_NEAR(j["en50367"]["target_mean_N"].get<double>(), 130.625, 1e-9);

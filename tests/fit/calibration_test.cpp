@@ -42,6 +42,24 @@ TEST(Calibration, SetsEachOutputsMeanAndSigmaOnItsSpanAndKeepsItsDynamics) {
   EXPECT_NEAR(r.noise_scale * r.sigma_before, 1.0, 1e-12);
 }
 
+// A dimensionless model is calibrated as the physical model of the targets' speed.
+TEST(Calibration, MakesADimensionlessModelThePhysicalOneOfTheTargetsSpeed) {
+  rom::SurrogateModel d = rom::testing::two_body_model();
+  d.form = rom::SurrogateForm::kDimensionless;
+  d.reduced_sample_time = 0.25;
+  d.reference_length_m = 0.2;
+  d.inputs = {{"strip_heave", "m", 0.0, 0.05}, {"strip_velocity", "m/s", 0.0, 0.001}};
+  d.outputs[0].unit = d.outputs[1].unit = "N/m";
+  d.sample_time_s = 0;
+  const double U = 250 / 3.6;
+  const rom::SurrogateModel m = calibrate(d, {{"strip_lift", 1.2, -56.0, 3.3}}, "s", "", U, 1.2);
+  EXPECT_EQ(m.form, rom::SurrogateForm::kPhysical);
+  EXPECT_NEAR(m.sample_time_s, 0.25 * 0.2 / U, 1e-15);
+  EXPECT_NEAR(m.outputs[0].mean, -56.0 / 1.2, 1e-12);
+  EXPECT_NEAR(m.outputs[0].noise.sigma() * m.outputs[0].scale, 3.3 / 1.2, 1e-12);
+  EXPECT_NE(m.calibration->base_model.find(" m/s"), std::string::npos);  // the physical model's description
+}
+
 TEST(Calibration, IsRecordedInTheModelFile) {
   const rom::SurrogateModel m =
       calibrate(rom::testing::two_body_model(), {{"strip_lift", 1.2, -18.0, 1.2}, {"support_lift", 1.94, 12.0, 2.0}}, "src");
@@ -75,7 +93,9 @@ TEST(Calibration, BadCalibrationsGiveOneClearLine) {
             std::string::npos);
   rom::SurrogateModel dimensionless = fitted;
   dimensionless.form = rom::SurrogateForm::kDimensionless;
-  EXPECT_NE(error_of([&] { calibrate(dimensionless, {{"strip_lift", 1.2, 0, 1}}, "s"); }).find("dimensionless"),
+  EXPECT_NE(error_of([&] { calibrate(dimensionless, {{"strip_lift", 1.2, 0, 1}}, "s"); }).find("speed_kmh: required"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] { calibrate(fitted, {{"strip_lift", 1.2, 0, 1}}, "s", "", 69.4); }).find("only for a dimensionless"),
             std::string::npos);
   // the file: a missing target, a negative sigma, an unknown key
   const fs::path dir = fs::temp_directory_path() / "panto_calibration_files";
