@@ -9,7 +9,7 @@ add_library(panto_hifi
     grid/mesh.cpp grid/grid_gen.cpp grid/polygon.cpp
     linalg/csr_matrix.cpp linalg/face_matrix_solve.cpp linalg/multigrid.cpp linalg/pressure_solver.cpp
     overset/overset.cpp
-    flow/flow_solver.cpp flow/scalar_transport.cpp flow/sst.cpp flow/forces.cpp flow/derived_fields.cpp
+    flow/flow_solver.cpp flow/overset_pressure_hierarchy.cpp flow/fringe_mass_correction.cpp flow/scalar_transport.cpp flow/sst.cpp flow/forces.cpp flow/derived_fields.cpp
     coupling/coupling.cpp
     run/hifi_case.cpp run/case_keys.cpp run/case_grid.cpp run/flow_system.cpp run/motion_driver.cpp
     run/recorder.cpp run/checkpoint.cpp run/snapshot_io.cpp run/sampled_field.cpp run/run.cpp)

@@ -61,9 +61,7 @@ void FlowSolver::set_overset(const OversetAssembly* a) {
   }
   PANTO_CHECK(a->type.size() == n, "overset assembly of another mesh");
   for (std::size_t k = 0; k < a->receptor.size(); ++k) receptor_of_[std::size_t(a->receptor[k])] = int(k);
-  overset_coarse_.build(mesh_, *a);
-  overset_p_ready_ = false;
-  overset_coarse_.fill_geometric(mesh_, kOversetLinkFactor);
+  overset_pressure_.begin_assembly(mesh_, *a);
   // Holes hold zero. Their rows are identity rows x_h = b_h of the momentum and pressure
   // systems, so a value kept there counts in the norm of the right-hand side that the
   // solvers' relative tolerances refer to: the frozen pressures of the holes outweighed the
@@ -73,63 +71,14 @@ void FlowSolver::set_overset(const OversetAssembly* a) {
   // extrapolated 2uⁿ − uⁿ⁻¹ every step.
   for (std::size_t c = 0; c < n; ++c)
     if (a->type[c] == CellType::hole) u_[c] = v_[c] = p_[c] = u0_[c] = v0_[c] = u00_[c] = v00_[c] = 0;
-  // The boundary of each component's solved region: faces between a field cell and a
-  // receptor or hole (blocks of different components are never connected, so both cells of
-  // a face belong to one component), oriented out of the field cell.
-  fringe_faces_.clear();
-  mass_components_.clear();
-  fringe_component_count_ = 0;
-  if (a->component.size() == n) {
-    for (int k : a->component) fringe_component_count_ = std::max(fringe_component_count_, std::size_t(k) + 1);
-    for (std::size_t f = 0; f < phi_.size(); ++f) {
-      const auto P = std::size_t(mesh_.owner[f]), N = std::size_t(mesh_.neighbour[f]);
-      const bool field_P = a->type[P] == CellType::field, field_N = a->type[N] == CellType::field;
-      if (field_P != field_N) fringe_faces_.push_back({int(f), a->component[P], field_P ? 1.0 : -1.0});
-    }
-    // Components whose fringe defect the continuity of their field cells does not already
-    // fix: those with receptors and a fixed-pressure boundary (an outlet takes up the
-    // defect). A closed component (a body grid: walls and its fringe) has none.
-    if (s_.fringe_mass_correction) {
-      std::vector<char> has_receptor(fringe_component_count_, 0), has_outlet(fringe_component_count_, 0);
-      for (int r : a->receptor) has_receptor[std::size_t(a->component[std::size_t(r)])] = 1;
-      for (const auto& b : bfaces_)
-        if (b.kind == FlowBoundary::Kind::kPressureOutlet)
-          has_outlet[std::size_t(a->component[std::size_t(b.cell)])] = 1;
-      for (std::size_t k = 0; k < fringe_component_count_; ++k)
-        if (has_receptor[k] && has_outlet[k]) mass_components_.push_back(int(k));
-    }
-  }
+  std::vector<int> outlet_cells;
+  for (const auto& b : bfaces_)
+    if (b.kind == FlowBoundary::Kind::kPressureOutlet) outlet_cells.push_back(b.cell);
+  fringe_mass_.set_assembly(mesh_, *a, s_.fringe_mass_correction, outlet_cells);
   changed_type_ = 0;
   if (!prev_type_.empty())
     for (std::size_t c = 0; c < n; ++c) changed_type_ += a->type[c] != prev_type_[c];
-  // The pressure hierarchy is set up from the geometric stand-in (no interpolation weights in
-  // it), and set up again only when a cell changes type. An assembly that moved some
-  // receptors' donors but left every type as it was keeps the hierarchy: its coarse levels
-  // take the new stand-in's values on the old pattern (links to new donors dropped, the
-  // diagonals the new ones), and the finest level smooths the true matrix. Setting up at
-  // every changed stand-in had cost the heaving cylinder 6 % of its run time for 0.5 % fewer
-  // pressure iterations. Keeping the hierarchy through type changes too did not work: the
-  // holes' rows are aggregated apart, and iterations tripled within 100 steps. A guard sets up
-  // again once the old pattern lacks more than a tenth of the stand-in's receptor links.
-  const CsrMatrix& S = overset_coarse_.matrix();
-  stale_map_ready_ = false;
-  if (!(S == hierarchy_source_)) {
-    const bool renew = changed_type_ > 0 || prev_type_.size() != n || hierarchy_source_.n != int(n) ||
-                       (!S.same_pattern(hierarchy_source_) && map_stale(S) > std::max(8L, long(a->stencil_cell.size()) / 5));
-    // a restarted run: first the hierarchy the checkpoint's step had, which this one's keeps
-    // aggregates from as the uninterrupted run's did
-    if (renew && !restart_aggregates_.empty()) restore_hierarchy();
-    if (renew) {
-      // The new set-up keeps the aggregates of the hierarchy it replaces (about half the time of
-      // a set-up with its matching: AggregationMultigrid::setup_keeping_aggregates), except
-      // every kFullSetupEvery-th, which matches afresh. Kept for good, the aggregates drifted
-      // from what a matching makes: the heaving cylinder over 600 steps took 17.09 pressure
-      // iterations per step against 16.75 with every set-up matched, and 16.78 with every 16th.
-      hierarchy_keep_aggregates_ = hierarchy_source_.n == int(n) && patched_setups_ + 1 < kFullSetupEvery;
-      hierarchy_source_ = S;
-      hierarchy_built_ = false;
-    }
-  }
+  overset_pressure_.follow_assembly(*a, int(n), changed_type_ == 0 && prev_type_.size() == n, *psolver_);
   if (!prev_type_.empty()) {
     // Cells solved again after being holes or receptors: their history is the present value
     // (the BDF2 step becomes locally Euler-like once), and so is that of their faces.
@@ -154,125 +103,6 @@ void FlowSolver::set_overset(const OversetAssembly* a) {
     }
   }
   prev_type_ = a->type;
-}
-
-void FlowSolver::restore_hierarchy() {
-  psolver_->set_overset_operator(hierarchy_source_, restart_aggregates_);
-  restart_aggregates_.clear();
-  hierarchy_built_ = true;
-}
-
-long FlowSolver::map_stale(const CsrMatrix& S) {
-  const CsrMatrix& H = hierarchy_source_;
-  stale_map_.assign(H.col.size(), -1);
-  stale_pos_.assign(std::size_t(S.n), -1);
-  long found = 0;
-  for (int r = 0; r < S.n; ++r) {
-    const auto r0 = std::size_t(r), r1 = r0 + 1;
-    for (int k = S.row_start[r0]; k < S.row_start[r1]; ++k) stale_pos_[std::size_t(S.col[std::size_t(k)])] = k;
-    for (int k = H.row_start[r0]; k < H.row_start[r1]; ++k) {
-      const int q = stale_pos_[std::size_t(H.col[std::size_t(k)])];
-      stale_map_[std::size_t(k)] = q;
-      found += q >= 0;
-    }
-    for (int k = S.row_start[r0]; k < S.row_start[r1]; ++k) stale_pos_[std::size_t(S.col[std::size_t(k)])] = -1;
-  }
-  stale_map_ready_ = true;
-  return long(S.col.size()) - found;
-}
-
-const CsrMatrix& FlowSolver::coarse_values(const CsrMatrix& S) {
-  if (!hierarchy_built_) {
-    if (!restart_aggregates_.empty()) {
-      restore_hierarchy();
-    } else {
-      psolver_->set_overset_operator(hierarchy_source_, hierarchy_keep_aggregates_);
-      patched_setups_ = hierarchy_keep_aggregates_ ? patched_setups_ + 1 : 0;
-      hierarchy_built_ = true;
-    }
-    hierarchy_keep_aggregates_ = false;
-    ++hierarchy_setups_;
-  }
-  if (S.same_pattern(hierarchy_source_)) return S;
-  if (!stale_map_ready_) map_stale(S);
-  CsrMatrix& T = stale_values_;
-  if (!T.same_pattern(hierarchy_source_)) T = hierarchy_source_;
-  T.diag = S.diag;
-  for (std::size_t k = 0; k < T.val.size(); ++k) T.val[k] = stale_map_[k] >= 0 ? S.val[std::size_t(stale_map_[k])] : 0.0;
-  return T;
-}
-
-void FlowSolver::fringe_defect(const std::vector<double>& phi, std::vector<double>& defect,
-                               std::vector<double>& magnitude) const {
-  defect.assign(fringe_component_count_, 0.0);
-  magnitude.assign(fringe_component_count_, 0.0);
-  for (const FringeFace& ff : fringe_faces_) {
-    const double F = phi[std::size_t(ff.face)];
-    defect[std::size_t(ff.component)] += ff.sign * F;
-    magnitude[std::size_t(ff.component)] += std::abs(F);
-  }
-}
-
-std::vector<double> FlowSolver::receptor_offsets() const {
-  const OversetAssembly& a = *overset_;
-  std::vector<double> sum(mass_components_.size(), 0.0), count(mass_components_.size(), 0.0);
-  for (std::size_t j = 0; j < mass_components_.size(); ++j)
-    for (std::size_t k = 0; k < a.receptor.size(); ++k) {
-      const auto r = std::size_t(a.receptor[k]);
-      if (a.component[r] != mass_components_[j]) continue;
-      double o = p_[r];
-      for (int st = a.stencil_offset[k]; st < a.stencil_offset[k + 1]; ++st)
-        o -= a.stencil_weight[std::size_t(st)] * p_[std::size_t(a.stencil_cell[std::size_t(st)])];
-      sum[j] += o;
-      count[j] += 1;
-    }
-  for (std::size_t j = 0; j < sum.size(); ++j) sum[j] = count[j] > 0 ? sum[j] / count[j] : 0.0;
-  return sum;
-}
-
-LinearSolveReport FlowSolver::solve_with_fringe_mass(const CsrMatrix& Ao, const CsrMatrix* coarse,
-                                                     const std::vector<double>& rhs, const std::vector<double>& phi_star,
-                                                     const std::vector<double>& face_coef, double tolerance,
-                                                     bool final_corr, StepReport& rep) {
-  // One bordered system: the pressure and, per corrected component j, an offset λ_j of its
-  // receptor rows (p_r − Σ w p_d = λ_j; those rows are scaled by c_r, so the column holds
-  // −c_r), with the row "component k's fringe defect vanishes":
-  //   D_k(p) = Σ_faces sign (φ*_f − a_f (p_N − p_P)) = 0.
-  const auto m = mass_components_.size();
-  const auto n = std::size_t(mesh_.n_cells);
-  const OversetAssembly& a = *overset_;
-  const auto& scale = overset_coarse_.receptor_scale();
-  PressureSolver::Border B;
-  B.column.resize(m);
-  B.row.resize(m);
-  B.rhs.assign(m, 0.0);
-  B.scale.assign(m, 0.0);
-  for (std::size_t j = 0; j < m; ++j) {
-    for (std::size_t k = 0; k < a.receptor.size(); ++k) {
-      const int r = a.receptor[k];
-      if (a.component[std::size_t(r)] == mass_components_[j]) B.column[j].emplace_back(r, -scale[k]);
-    }
-    for (const FringeFace& ff : fringe_faces_) {
-      if (ff.component != mass_components_[j]) continue;
-      const auto f = std::size_t(ff.face);
-      B.row[j].emplace_back(mesh_.owner[f], ff.sign * face_coef[f]);
-      B.row[j].emplace_back(mesh_.neighbour[f], -ff.sign * face_coef[f]);
-      B.rhs[j] -= ff.sign * phi_star[f];
-      B.scale[j] += face_coef[f];
-    }
-    if (!(B.scale[j] > 0)) B.scale[j] = 1;
-  }
-  std::vector<double>& x = work_bordered_x_;
-  x.assign(p_.begin(), p_.end());
-  const std::vector<double> lambda0 = receptor_offsets();  // what the present pressure has
-  x.insert(x.end(), lambda0.begin(), lambda0.end());
-  const LinearSolveReport lr = psolver_->solve_nonsymmetric(Ao, coarse, rhs, x, tolerance, &B, &overset_colours_);
-  std::copy(x.begin(), x.begin() + std::ptrdiff_t(n), p_.begin());
-  if (final_corr) {
-    rep.fringe_pressure_offset_m2ps2.assign(fringe_component_count_, 0.0);
-    for (std::size_t j = 0; j < m; ++j) rep.fringe_pressure_offset_m2ps2[std::size_t(mass_components_[j])] = x[n + j];
-  }
-  return lr;
 }
 
 void FlowSolver::set_grid_velocity(std::vector<Vec> Ug) {
@@ -594,24 +424,7 @@ void FlowSolver::save(std::ostream& o, bool with_preconditioner) const {
   for (std::size_t c = 0; c < types.size(); ++c) types[c] = double(int(prev_type_[c]));
   binary::write(o, std::int64_t(types.size()));
   if (!types.empty()) binary::write(o, types);
-  // (checkpoints before the bordered fringe mass correction held a count of response fields
-  // here, which a reader skips; −1 marked the stand-in the pressure hierarchy is set up from,
-  // which an overset run's later steps depend on: set_overset; −3 marks it with the
-  // hierarchy's aggregates, which set-ups that keep them carry from one to the next, and the
-  // count of those since the last matching)
-  if (hierarchy_source_.n == 0 || !with_preconditioner) {
-    binary::write(o, std::int64_t(0));
-  } else {
-    binary::write(o, std::int64_t(-3));
-    binary::write(o, hierarchy_source_.row_start);
-    binary::write(o, hierarchy_source_.col);
-    binary::write(o, hierarchy_source_.val);
-    binary::write(o, hierarchy_source_.diag);
-    binary::write(o, std::int64_t(patched_setups_));
-    const std::vector<std::vector<int>> agg = hierarchy_built_ ? psolver_->overset_aggregates() : restart_aggregates_;
-    binary::write(o, std::int64_t(agg.size()));
-    for (const auto& a : agg) binary::write(o, a);
-  }
+  overset_pressure_.save(o, *psolver_, with_preconditioner);
 }
 
 void FlowSolver::load(std::istream& i) {
@@ -646,40 +459,7 @@ void FlowSolver::load(std::istream& i) {
     prev_type_.resize(types.size());
     for (std::size_t c = 0; c < types.size(); ++c) prev_type_[c] = CellType(std::int8_t(types[c]));
   }
-  std::int64_t nq = 0;
-  binary::read(i, nq);
-  if (nq == -1 || nq == -3) {
-    CsrMatrix H;
-    H.n = int(n);
-    binary::read(i, H.row_start, n + 1);
-    binary::read(i, H.col, std::size_t(H.row_start.back()));
-    binary::read(i, H.val, H.col.size());
-    binary::read(i, H.diag, n);
-    std::vector<std::vector<int>> agg;
-    if (nq == -3) {
-      std::int64_t patched = 0, levels = 0;
-      binary::read(i, patched);
-      binary::read(i, levels);
-      patched_setups_ = long(patched);
-      std::size_t rows = n;
-      for (std::int64_t l = 0; l < levels; ++l) {
-        agg.emplace_back();
-        binary::read(i, agg.back(), rows);
-        rows = agg.back().empty() ? 0 : std::size_t(*std::max_element(agg.back().begin(), agg.back().end()) + 1);
-      }
-    }
-    // the hierarchy of the checkpoint's step: from its aggregates (bit for bit what the run
-    // had), or, from an older checkpoint, matched afresh from the stand-in
-    hierarchy_source_ = std::move(H);
-    restart_aggregates_ = std::move(agg);
-    hierarchy_built_ = false;
-    hierarchy_keep_aggregates_ = false;
-    stale_map_ready_ = false;
-    overset_p_ready_ = false;
-  } else {
-    std::vector<double> unused;
-    for (std::int64_t q = 0; q < nq; ++q) binary::read(i, unused, n);
-  }
+  overset_pressure_.load(i, int(n));
 }
 
 StepReport FlowSolver::step() {
@@ -759,7 +539,7 @@ StepReport FlowSolver::step() {
   rep.continuity_error = cont;
   rep.time_s = t_;
   if (overset_) {
-    fringe_defect(phi_, rep.fringe_mass_defect_m2ps, rep.fringe_flux_m2ps);
+    fringe_mass_.defect(phi_, rep.fringe_mass_defect_m2ps, rep.fringe_flux_m2ps);
   }
   rep.cells_changed_type = changed_type_;
   return rep;
@@ -917,55 +697,19 @@ void FlowSolver::piso_corrector(bool final_corr, bool has_fixed_p, StepReport& r
     const OversetAssembly& a = *overset_;
     for (std::size_t c = 0; c < n; ++c)
       if (a.type[c] != CellType::field) rhs[c] = receptor_of_[c] >= 0 ? 0.0 : p_[c];
-    // A later corrector of the step solves with the same matrix: its receptor rows, the
-    // stand-in's values and the coarse levels are kept (values compared, so this is exact).
-    const bool same_matrix = overset_p_ready_ && A.diag == overset_p_source_.diag && A.off == overset_p_source_.off;
-    const CsrMatrix& S = overset_coarse_.matrix();
-    CsrMatrix& Ao = work_overset_p_;
-    if (!same_matrix) {
-      overset_coarse_.fill(A.off, A.diag, kOversetLinkFactor);
-      CsrMatrix& Ap = work_p_csr_;
-      if (Ap.n != int(n)) Ap = rows_.matrix();
-      Ap.diag = A.diag;
-      rows_.gather(A.off, A.off, Ap);
-      with_overset_rows(Ap, *overset_, Ao);
-      overset_coarse_.scale_receptor_rows(Ao);
-      overset_p_source_.diag = A.diag;
-      overset_p_source_.off = A.off;
-      overset_p_ready_ = true;
-    }
-    // the colouring depends on the pattern alone: again only where the assembly changed it
-    if (!same_matrix && !Ao.same_pattern(colour_source_)) {
-      if (mesh_colour_.empty()) {  // the mesh's face graph, once: its topology does not move
-        const Colouring g = greedy_colouring(rows_.matrix());
-        mesh_colour_.resize(n);
-        for (int q = 0; q < g.groups(); ++q)
-          for (int t = g.group_start[std::size_t(q)]; t < g.group_start[std::size_t(q) + 1]; ++t)
-            mesh_colour_[std::size_t(g.rows[std::size_t(t)])] = q;
-      }
-      overset_colours_ = overset_colouring(Ao, a, rows_, mesh_colour_);
-      colour_source_.n = Ao.n;
-      colour_source_.row_start = Ao.row_start;
-      colour_source_.col = Ao.col;
-    }
-    const CsrMatrix* coarse = same_matrix ? nullptr : &coarse_values(S);
+    const OversetPressureHierarchy::Operator op = overset_pressure_.prepare(A, rows_, a, *psolver_);
     // The fringe mass correction in the final corrector only: in a non-final one the defect
     // row holds only to that solve's loose tolerance (1e-2), and the heaving cylinder's lift
     // then grew a step-to-step oscillation of ±0.04 within 1.5 s (docs/overset.md).
-    if (!final_corr && !mass_components_.empty()) {
-      // a non-final corrector keeps the receptor offsets the present pressure has (those of
-      // the last final corrector): with zero there, the solve started from a residual that
-      // alternated 0.3 / 3 of ‖b‖ step to step as λ did
-      const std::vector<double> lambda0 = receptor_offsets();
-      const auto& scale = overset_coarse_.receptor_scale();
-      for (std::size_t j = 0; j < mass_components_.size(); ++j)
-        for (std::size_t k = 0; k < a.receptor.size(); ++k)
-          if (a.component[std::size_t(a.receptor[k])] == mass_components_[j])
-            rhs[std::size_t(a.receptor[k])] = scale[k] * lambda0[j];
-    }
-    lr = mass_components_.empty() || !final_corr
-             ? psolver_->solve_nonsymmetric(Ao, coarse, rhs, p_, ptol, nullptr, &overset_colours_)
-             : solve_with_fringe_mass(Ao, coarse, rhs, phi_star, face_coef, ptol, final_corr, rep);
+    // A non-final corrector keeps the receptor offsets the present pressure has (those of
+    // the last final corrector): with zero there, the solve started from a residual that
+    // alternated 0.3 / 3 of ‖b‖ step to step as λ did.
+    if (!final_corr && fringe_mass_.active()) fringe_mass_.keep_offsets(overset_pressure_.receptor_scale(), p_, rhs);
+    lr = !fringe_mass_.active() || !final_corr
+             ? psolver_->solve_nonsymmetric(op.matrix, op.coarse, rhs, p_, ptol, nullptr, &overset_pressure_.colours())
+             : fringe_mass_.solve(*psolver_, op.matrix, op.coarse, overset_pressure_.receptor_scale(),
+                                  overset_pressure_.colours(), rhs, phi_star, face_coef, ptol, p_,
+                                  rep.fringe_pressure_offset_m2ps2);
   }
   rep.pressure_iterations += lr.iterations;
   rep.pressure_residual = lr.final_residual;

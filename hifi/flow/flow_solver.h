@@ -24,10 +24,12 @@
 #include <string>
 #include <vector>
 
-#include "hifi/linalg/face_matrix_solve.h"
+#include "hifi/flow/fringe_mass_correction.h"
+#include "hifi/flow/overset_pressure_hierarchy.h"
 #include "hifi/grid/mesh.h"
-#include "hifi/overset/overset.h"
+#include "hifi/linalg/face_matrix_solve.h"
 #include "hifi/linalg/pressure_solver.h"
+#include "hifi/overset/overset.h"
 
 namespace panto::hifi {
 
@@ -136,7 +138,7 @@ class FlowSolver {
   void set_overset(const OversetAssembly* assembly);
   /// How often the pressure hierarchy was set up: again only after an assembly that changed
   /// a cell's type, or that moved too many receptors' donors (set_overset).
-  long overset_hierarchy_setups() const { return hierarchy_setups_; }
+  long overset_hierarchy_setups() const { return overset_pressure_.setups(); }
   /// Rigid translation of the grids: the grid velocity at every cell (empty: at rest). The
   /// momentum equation convects with the flux relative to the grid (ALE; volumes and face
   /// vectors do not change, so the geometric conservation law holds exactly), and walls move
@@ -173,6 +175,7 @@ class FlowSolver {
   void sum_faces(const std::vector<T>& q_face, std::vector<T>& out) const;
   double boundary_pressure(const BoundaryFace& b) const;
   Eigen::Vector2d boundary_velocity(const BoundaryFace& b, const Eigen::Vector2d& uP) const;
+  void apply_overset_to_velocity();
 
   const Mesh& mesh_;
   FlowSettings s_;
@@ -201,60 +204,15 @@ class FlowSolver {
   std::vector<int> receptor_of_;              // per cell: its receptor index, −1 if none
   std::vector<CellType> prev_type_;
   int changed_type_ = 0;
-  void apply_overset_to_velocity();
-  void fringe_defect(const std::vector<double>& phi, std::vector<double>& defect, std::vector<double>& magnitude) const;
-  /// Per corrected component: the mean offset p_r − Σ w p_d of its receptors in the present
-  /// pressure (λ of the last final corrector, as far as the new receptors allow).
-  std::vector<double> receptor_offsets() const;
-  /// `coarse`: the stand-in with Ao's values, null where they are those of the last solve.
-  LinearSolveReport solve_with_fringe_mass(const CsrMatrix& Ao, const CsrMatrix* coarse, const std::vector<double>& rhs,
-                                           const std::vector<double>& phi_star, const std::vector<double>& face_coef,
-                                           double tolerance, bool final_corr, StepReport& rep);
-  struct FringeFace {
-    int face;
-    int component;
-    double sign;  // +1: the owner is the field cell
-  };
-  std::vector<FringeFace> fringe_faces_;
-  std::size_t fringe_component_count_ = 0;
-  std::vector<int> mass_components_;                   // components whose fringe defect is corrected
-  std::vector<double> work_bordered_x_;                // the pressure and the components' offsets λ
+  FringeMassCorrection fringe_mass_;           ///< the fringe's net flux per component, and its correction
+  OversetPressureHierarchy overset_pressure_;  ///< the overset pressure matrix and its multigrid hierarchy
   std::vector<Eigen::Vector2d> fu_, fv_, gu_, gv_;  // per-face and per-cell work of the face loops
   // work arrays of a step, kept to avoid allocating (and page-faulting) them every step
   std::vector<double> work_phi_conv_, work_bphi_conv_, work_rAU_, work_hu_, work_hv_, work_phi_star_, work_bphi_star_,
       work_rhs_, work_face_coef_, work_bface_coef_;
   FaceMatrix work_A_;
-  OversetCoarseOperator overset_coarse_;  ///< the pressure multigrid's stand-in, per assembly
-  Colouring overset_colours_;             ///< of the overset pressure matrix's pattern
-  CsrMatrix colour_source_;               ///< the pattern overset_colours_ was made for (no values)
-  std::vector<int> mesh_colour_;          ///< per cell, a colouring of the mesh's face graph (overset_colouring)
-  // The overset pressure hierarchy: set up from the stand-in of an assembly, and kept through
-  // later assemblies that change no cell's type (set_overset).
-  CsrMatrix hierarchy_source_;            ///< the stand-in the pressure hierarchy is set up from
-  bool hierarchy_built_ = false;          ///< the pressure solver holds the hierarchy of hierarchy_source_
-  long hierarchy_setups_ = 0;
-  static constexpr long kFullSetupEvery = 16;  ///< set_overset: one set-up in this many matches afresh
-  bool hierarchy_keep_aggregates_ = false;     ///< the next set-up keeps the last one's aggregates
-  long patched_setups_ = 0;                    ///< set-ups that kept aggregates since the last full one
-  std::vector<std::vector<int>> restart_aggregates_;  ///< load: the aggregates the next set-up uses
-  std::vector<int> stale_map_;            ///< per entry of hierarchy_source_: that entry in the present stand-in, −1: none
-  bool stale_map_ready_ = false;
-  CsrMatrix stale_values_;                ///< the present stand-in's values on hierarchy_source_'s pattern
-  std::vector<int> stale_pos_;            // work of map_stale
-  /// Entries of the present stand-in that hierarchy_source_'s pattern lacks; fills stale_map_.
-  long map_stale(const CsrMatrix& S);
-  /// The hierarchy of hierarchy_source_ from restart_aggregates_ (a checkpoint's), which it clears.
-  void restore_hierarchy();
-  /// The values for the hierarchy's coarse levels: the present stand-in `S` (its values of
-  /// this matrix) on the pattern the hierarchy was set up from, which it sets up first if needed.
-  const CsrMatrix& coarse_values(const CsrMatrix& S);
-  CsrMatrix work_p_csr_, work_overset_p_;
   CsrMatrix work_overset_m_;                  // the momentum matrix with the overset rows
   std::vector<double> work_bu_, work_bv_;     // and its right-hand sides
-  /// The pressure matrix the overset rows of work_overset_p_ were built from: the next PISO
-  /// corrector of a step has the same (rAU is the momentum solve's), and keeps them.
-  FaceMatrix overset_p_source_;
-  bool overset_p_ready_ = false;
 };
 
 }  // namespace panto::hifi
