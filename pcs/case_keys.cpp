@@ -1,17 +1,24 @@
 // The pcs sections' keys (core/case_keys.h), in the order of the reader, pcs_case.cpp.
 #include "pcs/case_keys.h"
 
+#include <initializer_list>
+
 #include "pcs/pcs_case.h"
 
 namespace panto::pcs {
 
-const std::vector<KeySpec>& case_keys() {
-  using K = KeySpec;
-  static const FrameAeroSettings frame;
-  static const StiffnessFunction k;
-  static const NewmarkSettings newmark;
-  static const std::vector<KeySpec> keys = {
-      // ---- [pantograph]
+namespace {
+
+using K = KeySpec;
+
+// Appends a section's keys in their order.
+void append(std::vector<KeySpec>& keys, std::initializer_list<KeySpec> more) {
+  keys.insert(keys.end(), more.begin(), more.end());
+}
+
+// [pantograph]: the lumped-mass pantograph (masses, springs, dampers, static uplift).
+void add_pantograph_keys(std::vector<KeySpec>& keys) {
+  append(keys, {
       K::table("pantograph")
           .doc("The lumped-mass pantograph (paper §3.1.1, Eqs. 1-3): masses bottom to top, each on a spring and "
                "damper to the one below; in a hifi case, with [motion] type = \"pantograph\"."),
@@ -55,8 +62,12 @@ const std::vector<KeySpec>& case_keys() {
           .in(Range::positive())
           .doc("the static uplift F_t")
           .source("the case"),
+  });
+}
 
-      // ---- [catenary]
+// [catenary]: the catenary as a support of varying stiffness, and its wave speed.
+void add_catenary_keys(std::vector<KeySpec>& keys, const StiffnessFunction& k) {
+  append(keys, {
       K::table("catenary")
           .doc("The catenary as a support whose stiffness varies along the line (paper §3.2, Eq. 8) and the "
                "contact wire's sag between droppers (Eq. 7)."),
@@ -118,8 +129,12 @@ const std::vector<KeySpec>& case_keys() {
           .def(0.0)
           .doc("where along the line the pantograph starts")
           .source("convention"),
+  });
+}
 
-      // ---- [run]
+// [run]: train speed, time step, Newmark-beta, output and the evaluation window.
+void add_run_keys(std::vector<KeySpec>& keys, const NewmarkSettings& newmark) {
+  append(keys, {
       K::table("run").doc("The run: train speed, time step, Newmark-beta, output and the evaluation window."),
       K::number("run.speed_kmh", "km/h")
           .def(300)
@@ -165,8 +180,12 @@ const std::vector<KeySpec>& case_keys() {
           .in(Range::positive())
           .doc("length of the evaluation window")
           .source("convention"),
+  });
+}
 
-      // ---- [statistics]
+// [statistics]: the contact-force statistics and the EN 50367 checks.
+void add_statistics_keys(std::vector<KeySpec>& keys) {
+  append(keys, {
       K::table("statistics").doc("Contact-force statistics and the EN 50367 checks (paper §4.2.3.2)."),
       K::number("statistics.lowpass_Hz", "Hz")
           .def(20)
@@ -193,8 +212,12 @@ const std::vector<KeySpec>& case_keys() {
           .in(Range::positive())
           .doc("the mean contact force uplift = \"target\" meets and the EN 50367 check compares with")
           .source("EN 50367"),
+  });
+}
 
-      // ---- [aero]
+// [aero]: the aerodynamic loads on the masses.
+void add_aero_keys(std::vector<KeySpec>& keys) {
+  append(keys, {
       K::table("aero").doc("Aerodynamic loads on the masses, added to the contact dynamics."),
       K::choice<AeroModel>("aero.model")
           .def(AeroModel::kNone)
@@ -230,8 +253,12 @@ const std::vector<KeySpec>& case_keys() {
           .optional("no load on that mass")
           .doc("the CSV column of the force on the mass of that name")
           .source("the case"),
+  });
+}
 
-      // ---- [frame_aero]
+// [frame_aero]: the quasi-steady lift of the lower arm and upper frame.
+void add_frame_aero_keys(std::vector<KeySpec>& keys, const FrameAeroSettings& frame) {
+  append(keys, {
       K::table("frame_aero")
           .doc("Quasi-steady lift of the lower arm and upper frame as tubes in cross-flow (pcs/aero_load.h), "
                "added to [aero] and, with motion \"pantograph\", to the CFD loads."),
@@ -259,7 +286,28 @@ const std::vector<KeySpec>& case_keys() {
           .in(Range::positive())
           .doc("air density")
           .source("ISA sea level"),
-  };
+  });
+}
+
+// The sections in the order of the reader (the reference docs/case_reference.md keeps it).
+std::vector<KeySpec> make_keys() {
+  const FrameAeroSettings frame;
+  const StiffnessFunction k;
+  const NewmarkSettings newmark;
+  std::vector<KeySpec> keys;
+  add_pantograph_keys(keys);
+  add_catenary_keys(keys, k);
+  add_run_keys(keys, newmark);
+  add_statistics_keys(keys);
+  add_aero_keys(keys);
+  add_frame_aero_keys(keys, frame);
+  return keys;
+}
+
+}  // namespace
+
+const std::vector<KeySpec>& case_keys() {
+  static const std::vector<KeySpec> keys = make_keys();
   return keys;
 }
 

@@ -2,6 +2,7 @@
 // the from_config functions of coupling.cpp.
 #include "hifi/run/case_keys.h"
 
+#include <initializer_list>
 #include <string>
 
 #include "hifi/run/hifi_case.h"
@@ -11,6 +12,11 @@ namespace panto::hifi {
 namespace {
 
 using K = KeySpec;
+
+// Appends a section's keys in their order.
+void append(std::vector<KeySpec>& keys, std::initializer_list<KeySpec> more) {
+  keys.insert(keys.end(), more.begin(), more.end());
+}
 
 // One body and its O-grid: the keys of [grid] (a single body) and of each [[grid.component]].
 void add_body_keys(std::vector<KeySpec>& keys, const std::string& at) {
@@ -116,12 +122,9 @@ void add_prescribed_keys(std::vector<KeySpec>& keys, const std::string& at) {
                      .source("the case"));
 }
 
-std::vector<KeySpec> make_keys() {
-  const CouplingConfig coupling;
-  const PantographStructureConfig spans;
-  const HifiCase hc;
-  std::vector<KeySpec> keys = {
-      // ---- [flow]
+// [flow]: the free stream, the fluid and the turbulence model.
+void add_flow_keys(std::vector<KeySpec>& keys, const HifiCase& hc) {
+  append(keys, {
       K::table("flow").doc("The free stream along +x, the fluid and the turbulence model."),
       K::number("flow.speed_mps", "m/s").def(hc.speed_mps).in(Range::positive()).doc("free-stream speed U").source(
           "convention (unit speed)"),
@@ -164,8 +167,12 @@ std::vector<KeySpec> make_keys() {
           .in(Range::between(-0.5, 0.5))
           .doc("v = start_cross_flow × U in the initial field: an asymmetric start, so that shedding sets in early")
           .source("numerical choice"),
+  });
+}
 
-      // ---- [grid]
+// [grid]: the body's O-grid, the overset body grids ([[grid.component]]) and the Cartesian blocks.
+void add_grid_keys(std::vector<KeySpec>& keys) {
+  append(keys, {
       K::table("grid").doc("The grid: one body-fitted O-grid, Cartesian blocks, or body O-grids over a Cartesian "
                            "background (overset)."),
       K::choice<GridType>("grid.type")
@@ -173,7 +180,7 @@ std::vector<KeySpec> make_keys() {
           .doc("\"o_grid\": the [grid] body's O-grid to a far field; \"blocks\": the [[grid.block]]s; \"overset\": "
                "the body grids ([grid] or [[grid.component]]) over the [[grid.block]] background")
           .source("convention"),
-  };
+  });
   add_body_keys(keys, "grid");
   keys.push_back(K::tables("grid.component").doc("grid.type = \"overset\": one body grid per table, its wall patch "
                                                   "named after it; the body keys as in [grid]"));
@@ -189,7 +196,7 @@ std::vector<KeySpec> make_keys() {
                      .doc("where body grids overlap, the higher covers the lower (the background is 0)")
                      .source("convention"));
   add_body_keys(keys, "grid.component[]");
-  const std::vector<KeySpec> blocks = {
+  append(keys, {
       K::tables("grid.block").doc("a Cartesian block (grid.type \"blocks\", or the background of \"overset\")"),
       K::numbers("grid.block[].x_m", "m", 2, "expected [x0, x1] with x1 > x0").required().doc("x extent").source(
           "the case"),
@@ -224,8 +231,12 @@ std::vector<KeySpec> make_keys() {
           .in(Range::positive())
           .doc("the finest y spacing, at y_cluster_m")
           .source("numerical choice"),
+  });
+}
 
-      // ---- [boundary]
+// [boundary]: the condition of each patch.
+void add_boundary_keys(std::vector<KeySpec>& keys) {
+  append(keys, {
       K::table("boundary").doc("Boundary conditions per patch. Defaults: an O-grid's body is a wall and its "
                                "farfield a far field; an overset body a wall."),
       K::table("boundary.<patch>").doc("the condition of the patch of that name"),
@@ -242,8 +253,12 @@ std::vector<KeySpec> make_keys() {
           .def(0.0)
           .doc("kinematic pressure p/rho of an outlet")
           .source("convention"),
+  });
+}
 
-      // ---- [motion]
+// [motion]: how the body grids move, one body's motion or one per [[motion.component]].
+void add_motion_keys(std::vector<KeySpec>& keys) {
+  append(keys, {
       K::table("motion").doc("How the body grids move (grid.type = \"overset\" only)."),
       K::choice<MotionType>("motion.type")
           .def(MotionType::kFixed)
@@ -263,8 +278,7 @@ std::vector<KeySpec> make_keys() {
           .def(std::vector<std::string>{"contact_strip", "pan_head"})
           .doc("\"pantograph\": the grid components of the contact strip and the pan head")
           .source("convention"),
-  };
-  keys.insert(keys.end(), blocks.begin(), blocks.end());
+  });
   add_prescribed_keys(keys, "motion");
   keys.push_back(K::tables("motion.component")
                      .doc("type = \"prescribed\": one body's motion per table; bodies not listed stay"));
@@ -275,8 +289,11 @@ std::vector<KeySpec> make_keys() {
                      .doc("the body's motion, with the keys of [motion] for that type")
                      .source("convention"));
   add_prescribed_keys(keys, "motion.component[]");
-  const std::vector<KeySpec> rest = {
-      // ---- [structure]
+}
+
+// [structure]: the body on springs and dampers of motion "spring".
+void add_structure_keys(std::vector<KeySpec>& keys) {
+  append(keys, {
       K::table("structure").doc("motion \"spring\": the body on springs and dampers per unit span (Newmark, average "
                                 "acceleration)."),
       K::number("structure.added_mass_coefficient")
@@ -313,8 +330,12 @@ std::vector<KeySpec> make_keys() {
           .def(std::vector<double>{0.0, 0.0})
           .doc("velocity at release")
           .source("convention"),
+  });
+}
 
-      // ---- [coupling]
+// [coupling]: the sub-iterations between flow and structure in each step.
+void add_coupling_keys(std::vector<KeySpec>& keys, const CouplingConfig& coupling) {
+  append(keys, {
       K::table("coupling").doc("motion \"spring\" or \"pantograph\": the sub-iterations between flow and structure "
                                "in each step (docs/coupling.md)."),
       K::integer("coupling.max_iterations")
@@ -356,8 +377,12 @@ std::vector<KeySpec> make_keys() {
           .in({0, 10, true, false})
           .doc("bound on |omega| of every sub-iteration")
           .source("numerical choice"),
+  });
+}
 
-      // ---- [pantograph_coupling]
+// [pantograph_coupling]: the spans of motion "pantograph" that turn section forces into loads.
+void add_pantograph_coupling_keys(std::vector<KeySpec>& keys, const PantographStructureConfig& spans) {
+  append(keys, {
       K::table("pantograph_coupling").doc("motion \"pantograph\": the spans that turn the 2D section forces into the "
                                           "lumped masses' loads (hifi/coupling/coupling.h)."),
       K::number("pantograph_coupling.contact_strip_span_m", "m")
@@ -382,8 +407,12 @@ std::vector<KeySpec> make_keys() {
           .def(std::vector<double>{})
           .doc("constant loads per lumped mass added to the CFD ones, e.g. a 3D run's frame lift; [] for none")
           .source("the case"),
+  });
+}
 
-      // ---- [solver]
+// [solver]: the time stepping and the flow solver's settings.
+void add_solver_keys(std::vector<KeySpec>& keys, const HifiCase& hc) {
+  append(keys, {
       K::table("solver").doc("Time stepping (BDF2, PISO/PIMPLE), the pressure solver, and when to stop."),
       K::number("solver.time_step_s", "s").def(hc.flow.dt_s).in(Range::positive()).doc("flow time step").source(
           "numerical choice"),
@@ -456,8 +485,12 @@ std::vector<KeySpec> make_keys() {
           .in(1, 256)
           .doc("OpenMP threads (results do not depend on it)")
           .source("convention"),
+  });
+}
 
-      // ---- [output]
+// [output]: what a run writes, and the checkpoint it continues from.
+void add_output_keys(std::vector<KeySpec>& keys, const HifiCase& hc) {
+  append(keys, {
       K::table("output").doc("What the run writes, and a restart."),
       K::integer("output.fields_every").def(hc.fields_every).in(0, 100000000).doc(
           "steps between ParaView fields (0: only the last)").source("convention"),
@@ -484,8 +517,24 @@ std::vector<KeySpec> make_keys() {
           .def("")
           .doc("a checkpoint to continue from, \"latest\" (the newest in RUN), or \"\" to start from rest")
           .source("the case"),
-  };
-  keys.insert(keys.end(), rest.begin(), rest.end());
+  });
+}
+
+// The sections in the order of the readers (the reference docs/case_reference.md keeps it).
+std::vector<KeySpec> make_keys() {
+  const CouplingConfig coupling;
+  const PantographStructureConfig spans;
+  const HifiCase hc;
+  std::vector<KeySpec> keys;
+  add_flow_keys(keys, hc);
+  add_grid_keys(keys);
+  add_boundary_keys(keys);
+  add_motion_keys(keys);
+  add_structure_keys(keys);
+  add_coupling_keys(keys, coupling);
+  add_pantograph_coupling_keys(keys, spans);
+  add_solver_keys(keys, hc);
+  add_output_keys(keys, hc);
   for (KeySpec& k : keys) k.case_kinds = kHifiCases;
   return keys;
 }
