@@ -67,151 +67,162 @@ std::string field_label(const std::string& name) {
   return base + " (" + unit + ")";
 }
 
-cv::Mat render_field_figure(GlContext& context, const Grid2D& grid, const FieldFigureOptions& o,
-                            AxesFrame* frame_out) {
-  if (grid.blocks.empty()) throw InputError("field figure grid.blocks", "0 blocks", "at least one block");
-  std::vector<double> all_values;
-  for (const Block2D& b : grid.blocks) {
-    b.validate();
-    const Field2D& f = b.field(o.field);
-    all_values.insert(all_values.end(), f.values.begin(), f.values.end());
-  }
-  const bool signed_field = is_signed_field(o.field);
-  const Colormap cmap(o.colormap.value_or(signed_field ? ColormapKind::kCoolWarm : ColormapKind::kViridis));
-  const ValueRange range = o.range.value_or(auto_range(all_values, cmap.diverging(), o.range_percentile));
+namespace {
 
-  // Layout: title on top, axes left/bottom, colour bar right; data area keeps aspect 1.
+// Where the figure's parts go: title on top, axes left and bottom, colour bar right; the data
+// area keeps aspect 1.
+struct FigureLayout {
+  int fs = 0;  ///< font size, px
+  int top = 0, bottom = 0, bar_w = 0;
+  int height_px = 0;      ///< the image's (o.fit_height shrinks it to the data)
+  Eigen::Vector4d view;   ///< xmin, ymin, xmax, ymax, m
+  double scale = 0;       ///< pixels per metre
+  int pw = 0, ph = 0;     ///< the data area's size, px
+  cv::Rect area;          ///< the data area in the image
+};
+
+FigureLayout figure_layout(const Grid2D& grid, const FieldFigureOptions& o) {
+  FigureLayout l;
   const int fs = default_font_px(o.width_px, o.height_px);
-  AxesStyle style;
-  style.font_px = fs;
-  style.grid_lines = false;
-  const int top = o.title.empty() ? fs : 2 * fs + 12;
-  const int bottom = 3 * fs + 20;
+  l.fs = fs;
+  l.top = o.title.empty() ? fs : 2 * fs + 12;
+  l.bottom = 3 * fs + 20;
   const int left = 5 * fs + 20;
-  const int bar_w = std::max(16, fs);
-  const int right = bar_w + 6 * fs + 30;
-  Eigen::Vector4d view = o.view_m.value_or(grid.bounds_m());
+  l.bar_w = std::max(16, fs);
+  const int right = l.bar_w + 6 * fs + 30;
+  l.view = o.view_m.value_or(grid.bounds_m());
+  const Eigen::Vector4d& view = l.view;
   const double vw = view[2] - view[0], vh = view[3] - view[1];
   if (!(vw > 0) || !(vh > 0))
     throw InputError("field figure view", "empty", "xmax > xmin and ymax > ymin");
   const int avail_w = o.width_px - left - right;
-  int height_px = o.height_px;
-  if (o.fit_height) height_px = std::min(o.height_px, top + bottom + static_cast<int>(std::ceil(avail_w * vh / vw)) + 2);
-  const int avail_h = height_px - top - bottom;
+  l.height_px = o.height_px;
+  if (o.fit_height)
+    l.height_px = std::min(o.height_px, l.top + l.bottom + static_cast<int>(std::ceil(avail_w * vh / vw)) + 2);
+  const int avail_h = l.height_px - l.top - l.bottom;
   if (avail_w < 16 || avail_h < 16)
     throw InputError("field figure size", std::to_string(o.width_px) + "x" + std::to_string(o.height_px),
                      "large enough for axes and colour bar (at least 400x300)");
-  const double scale = std::min(avail_w / vw, avail_h / vh);  // pixels per metre
-  const int pw = std::max(1, static_cast<int>(std::floor(vw * scale)));
-  const int ph = std::max(1, static_cast<int>(std::floor(vh * scale)));
-  const cv::Rect area(left + (avail_w - pw) / 2, top + (avail_h - ph) / 2, pw, ph);
-  AxesFrame frame{area, view[0], view[2], view[1], view[3], false};
-  if (frame_out) *frame_out = frame;
+  l.scale = std::min(avail_w / vw, avail_h / vh);
+  l.pw = std::max(1, static_cast<int>(std::floor(vw * l.scale)));
+  l.ph = std::max(1, static_cast<int>(std::floor(vh * l.scale)));
+  l.area = cv::Rect(left + (avail_w - l.pw) / 2, l.top + (avail_h - l.ph) / 2, l.pw, l.ph);
+  return l;
+}
 
-  // GL coordinates relative to the view centre keep float precision on large domains.
+// From metres to the data area's pixels (GL: y up).
+struct ToPixels {
+  double x0, y0, scale;
+  Eigen::Vector2d operator()(const Eigen::Vector2d& p) const {
+    return Eigen::Vector2d((p.x() - x0) * scale, (p.y() - y0) * scale);
+  }
+};
+
+// One block's triangles of field `f`, positions relative to (cx, cy): node values shaded
+// between nodes, cell values flat per cell; holes and non-finite values left out.
+void field_triangles(const Block2D& b, const Field2D& f, double cx, double cy, std::vector<float>& vertices,
+                     std::vector<unsigned>& indices) {
+  if (f.location == FieldLocation::kNode) {
+    vertices.reserve(3 * b.x_m.size());
+    for (std::size_t n = 0; n < b.x_m.size(); ++n) {
+      vertices.push_back(float(b.x_m[n] - cx));
+      vertices.push_back(float(b.y_m[n] - cy));
+      vertices.push_back(float(f.values[n]));
+    }
+    for (int cj = 0; cj < b.nj - 1; ++cj)
+      for (int ci = 0; ci < b.ni - 1; ++ci) {
+        if (b.type(ci, cj) == CellType::kHole) continue;
+        const unsigned n0 = unsigned(b.node(ci, cj)), n1 = unsigned(b.node(ci + 1, cj)),
+                       n2 = unsigned(b.node(ci + 1, cj + 1)), n3 = unsigned(b.node(ci, cj + 1));
+        if (!std::isfinite(f.values[n0] + f.values[n1] + f.values[n2] + f.values[n3])) continue;
+        indices.insert(indices.end(), {n0, n1, n2, n0, n2, n3});
+      }
+  } else {
+    for (int cj = 0; cj < b.nj - 1; ++cj)
+      for (int ci = 0; ci < b.ni - 1; ++ci) {
+        if (b.type(ci, cj) == CellType::kHole) continue;
+        const double s = f.values[b.cell(ci, cj)];
+        if (!std::isfinite(s)) continue;
+        const unsigned base = unsigned(vertices.size() / 3);
+        for (int k : {b.node(ci, cj), b.node(ci + 1, cj), b.node(ci + 1, cj + 1), b.node(ci, cj + 1)}) {
+          vertices.push_back(float(b.x_m[k] - cx));
+          vertices.push_back(float(b.y_m[k] - cy));
+          vertices.push_back(float(s));
+        }
+        indices.insert(indices.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
+      }
+  }
+}
+
+// The colour-mapped field of every block into the bound target. GL coordinates relative to
+// the view centre keep float precision on large domains.
+void draw_field_fill(GlContext& context, const Grid2D& grid, const FieldFigureOptions& o, const Colormap& cmap,
+                     const ValueRange& range, const Eigen::Vector4d& view) {
   const double cx = 0.5 * (view[0] + view[2]), cy = 0.5 * (view[1] + view[3]);
-  Framebuffer fb(context, pw, ph, o.samples);
-  TextureTarget fill(context, pw, ph);
-  fill.begin(1.f, 1.f, 1.f);
   const GlFunctions& gl = context.gl();
-  gl.Disable(GL_DEPTH_TEST);
-  {
-    GlProgram program(context, kScalarVertex, kScalarFragment, {"position", "scalar"});
-    GlColormapTexture texture(context, cmap.table256());
-    program.use();
-    texture.bind(0);
-    gl.Uniform1i(program.uniform("colormap"), 0);
-    gl.Uniform4f(program.uniform("view"), float(view[0] - cx), float(view[1] - cy), float(view[2] - cx),
-                 float(view[3] - cy));
-    gl.Uniform2f(program.uniform("range"), float(range.lo), float(range.hi));
-    for (const Block2D& b : grid.blocks) {
-      const Field2D& given = b.field(o.field);
-      const bool to_nodes = given.location == FieldLocation::kCell && o.smooth_cell_fields;
-      const Field2D smoothed =
-          to_nodes ? Field2D{given.name, FieldLocation::kNode, node_values(b, given)} : Field2D{};
-      const Field2D& f = to_nodes ? smoothed : given;
-      std::vector<float> vertices;
-      std::vector<unsigned> indices;
-      if (f.location == FieldLocation::kNode) {
-        vertices.reserve(3 * b.x_m.size());
-        for (std::size_t n = 0; n < b.x_m.size(); ++n) {
-          vertices.push_back(float(b.x_m[n] - cx));
-          vertices.push_back(float(b.y_m[n] - cy));
-          vertices.push_back(float(f.values[n]));
-        }
-        for (int cj = 0; cj < b.nj - 1; ++cj)
-          for (int ci = 0; ci < b.ni - 1; ++ci) {
-            if (b.type(ci, cj) == CellType::kHole) continue;
-            const unsigned n0 = unsigned(b.node(ci, cj)), n1 = unsigned(b.node(ci + 1, cj)),
-                           n2 = unsigned(b.node(ci + 1, cj + 1)), n3 = unsigned(b.node(ci, cj + 1));
-            if (!std::isfinite(f.values[n0] + f.values[n1] + f.values[n2] + f.values[n3])) continue;
-            indices.insert(indices.end(), {n0, n1, n2, n0, n2, n3});
-          }
-      } else {
-        for (int cj = 0; cj < b.nj - 1; ++cj)
-          for (int ci = 0; ci < b.ni - 1; ++ci) {
-            if (b.type(ci, cj) == CellType::kHole) continue;
-            const double s = f.values[b.cell(ci, cj)];
-            if (!std::isfinite(s)) continue;
-            const unsigned base = unsigned(vertices.size() / 3);
-            for (int k : {b.node(ci, cj), b.node(ci + 1, cj), b.node(ci + 1, cj + 1), b.node(ci, cj + 1)}) {
-              vertices.push_back(float(b.x_m[k] - cx));
-              vertices.push_back(float(b.y_m[k] - cy));
-              vertices.push_back(float(s));
-            }
-            indices.insert(indices.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
-          }
-      }
-      if (indices.empty()) continue;
-      GlMesh mesh(context, vertices, {2, 1}, indices);
-      mesh.draw(GL_TRIANGLES);
-    }
+  GlProgram program(context, kScalarVertex, kScalarFragment, {"position", "scalar"});
+  GlColormapTexture texture(context, cmap.table256());
+  program.use();
+  texture.bind(0);
+  gl.Uniform1i(program.uniform("colormap"), 0);
+  gl.Uniform4f(program.uniform("view"), float(view[0] - cx), float(view[1] - cy), float(view[2] - cx),
+               float(view[3] - cy));
+  gl.Uniform2f(program.uniform("range"), float(range.lo), float(range.hi));
+  for (const Block2D& b : grid.blocks) {
+    const Field2D& given = b.field(o.field);
+    const bool to_nodes = given.location == FieldLocation::kCell && o.smooth_cell_fields;
+    const Field2D smoothed = to_nodes ? Field2D{given.name, FieldLocation::kNode, node_values(b, given)} : Field2D{};
+    const Field2D& f = to_nodes ? smoothed : given;
+    std::vector<float> vertices;
+    std::vector<unsigned> indices;
+    field_triangles(b, f, cx, cy, vertices, indices);
+    if (indices.empty()) continue;
+    GlMesh mesh(context, vertices, {2, 1}, indices);
+    mesh.draw(GL_TRIANGLES);
   }
+}
 
-  fb.begin(1.f, 1.f, 1.f);
-  fill.draw_as_quad();
-
-  LineBatch lines(pw, ph);
-  auto to_px = [&](const Eigen::Vector2d& p) {
-    return Eigen::Vector2d((p.x() - view[0]) * scale, (p.y() - view[1]) * scale);  // GL: y up
-  };
-  if (o.draw_grid || o.draw_fringe || o.draw_block_outlines) {
-    for (const Block2D& b : grid.blocks) {
-      auto node_px = [&](int i, int j) { return to_px({b.x_m[b.node(i, j)], b.y_m[b.node(i, j)]}); };
-      const int stride = std::max(1, o.grid_stride);
-      const LineStyle grid_line{{80, 80, 80, 110}, 1.0};
-      if (o.draw_grid) {
-        for (int j = 0; j < b.nj; j += stride)
-          for (int i = 0; i + 1 < b.ni; ++i) lines.add_segment(node_px(i, j), node_px(i + 1, j), grid_line);
-        for (int i = 0; i < b.ni; i += stride)
-          for (int j = 0; j + 1 < b.nj; ++j) lines.add_segment(node_px(i, j), node_px(i, j + 1), grid_line);
+// Grid lines (every o.grid_stride-th), the fringe cells' outlines and the blocks' outlines.
+void add_grid_lines(LineBatch& lines, const Grid2D& grid, const FieldFigureOptions& o, const ToPixels& to_px) {
+  if (!(o.draw_grid || o.draw_fringe || o.draw_block_outlines)) return;
+  for (const Block2D& b : grid.blocks) {
+    auto node_px = [&](int i, int j) { return to_px({b.x_m[b.node(i, j)], b.y_m[b.node(i, j)]}); };
+    const int stride = std::max(1, o.grid_stride);
+    const LineStyle grid_line{{80, 80, 80, 110}, 1.0};
+    if (o.draw_grid) {
+      for (int j = 0; j < b.nj; j += stride)
+        for (int i = 0; i + 1 < b.ni; ++i) lines.add_segment(node_px(i, j), node_px(i + 1, j), grid_line);
+      for (int i = 0; i < b.ni; i += stride)
+        for (int j = 0; j + 1 < b.nj; ++j) lines.add_segment(node_px(i, j), node_px(i, j + 1), grid_line);
+    }
+    if (o.draw_fringe && !b.cell_type.empty()) {
+      const LineStyle fringe{{230, 0, 200, 255}, 1.2};
+      for (int cj = 0; cj < b.nj - 1; ++cj)
+        for (int ci = 0; ci < b.ni - 1; ++ci)
+          if (b.type(ci, cj) == CellType::kFringe) {
+            lines.add_segment(node_px(ci, cj), node_px(ci + 1, cj), fringe);
+            lines.add_segment(node_px(ci + 1, cj), node_px(ci + 1, cj + 1), fringe);
+            lines.add_segment(node_px(ci + 1, cj + 1), node_px(ci, cj + 1), fringe);
+            lines.add_segment(node_px(ci, cj + 1), node_px(ci, cj), fringe);
+          }
+    }
+    if (o.draw_block_outlines) {
+      const LineStyle edge{{40, 40, 40, 255}, 1.5};
+      for (int i = 0; i + 1 < b.ni; ++i) {
+        lines.add_segment(node_px(i, 0), node_px(i + 1, 0), edge);
+        lines.add_segment(node_px(i, b.nj - 1), node_px(i + 1, b.nj - 1), edge);
       }
-      if (o.draw_fringe && !b.cell_type.empty()) {
-        const LineStyle fringe{{230, 0, 200, 255}, 1.2};
-        for (int cj = 0; cj < b.nj - 1; ++cj)
-          for (int ci = 0; ci < b.ni - 1; ++ci)
-            if (b.type(ci, cj) == CellType::kFringe) {
-              lines.add_segment(node_px(ci, cj), node_px(ci + 1, cj), fringe);
-              lines.add_segment(node_px(ci + 1, cj), node_px(ci + 1, cj + 1), fringe);
-              lines.add_segment(node_px(ci + 1, cj + 1), node_px(ci, cj + 1), fringe);
-              lines.add_segment(node_px(ci, cj + 1), node_px(ci, cj), fringe);
-            }
-      }
-      if (o.draw_block_outlines) {
-        const LineStyle edge{{40, 40, 40, 255}, 1.5};
-        for (int i = 0; i + 1 < b.ni; ++i) {
-          lines.add_segment(node_px(i, 0), node_px(i + 1, 0), edge);
-          lines.add_segment(node_px(i, b.nj - 1), node_px(i + 1, b.nj - 1), edge);
-        }
-        for (int j = 0; j + 1 < b.nj; ++j) {
-          lines.add_segment(node_px(0, j), node_px(0, j + 1), edge);
-          lines.add_segment(node_px(b.ni - 1, j), node_px(b.ni - 1, j + 1), edge);
-        }
+      for (int j = 0; j + 1 < b.nj; ++j) {
+        lines.add_segment(node_px(0, j), node_px(0, j + 1), edge);
+        lines.add_segment(node_px(b.ni - 1, j), node_px(b.ni - 1, j + 1), edge);
       }
     }
   }
+}
 
-  // Streamlines.
+// The given streamlines and those traced from o.streamline_seeds_m.
+void add_streamlines(LineBatch& lines, const Grid2D& grid, const FieldFigureOptions& o, const Colormap& cmap,
+                     const ToPixels& to_px) {
   std::vector<Streamline2D> traced_lines;
   if (!o.streamline_seeds_m.empty())
     traced_lines = trace_streamlines(grid, o.streamline_seeds_m, o.streamline_options, o.u_field, o.v_field);
@@ -226,7 +237,11 @@ cv::Mat render_field_figure(GlContext& context, const Grid2D& grid, const FieldF
       for (const auto& p : line.points_m) px.push_back(to_px(p));
       lines.add_polyline(px, sl);
     }
-  // Q iso-lines over the streamlines.
+}
+
+// Iso-lines of o.iso_field (Q) at o.iso_levels, or by default at 2 %, 10 % and 30 % of its
+// 99.5th percentile of positive values.
+void add_iso_lines(LineBatch& lines, const Grid2D& grid, const FieldFigureOptions& o, const ToPixels& to_px) {
   bool have_iso = false;
   for (const Block2D& b : grid.blocks) have_iso = have_iso || b.has(o.iso_field);
   std::vector<double> levels;
@@ -252,12 +267,11 @@ cv::Mat render_field_figure(GlContext& context, const Grid2D& grid, const FieldF
       for (const Segment2D& s : iso_lines(grid, o.iso_field, level))
         lines.add_segment(to_px(s.a_m), to_px(s.b_m), {iso_rgba, o.iso_width_px});
   }
+}
 
-  lines.draw(context);
-  cv::Mat plot = fb.read_bgr();
-
-  // Bodies: OpenCV fills concave polygons directly.
-  for (const Polygon2D& body : o.bodies) {
+// The bodies, filled grey and outlined: OpenCV fills concave polygons directly.
+void fill_bodies(cv::Mat& plot, const std::vector<Polygon2D>& bodies, const ToPixels& to_px, int ph) {
+  for (const Polygon2D& body : bodies) {
     std::vector<cv::Point> pts;
     constexpr int kShift = 4;  // sub-pixel vertices
     for (const auto& p : body.points_m) {
@@ -268,14 +282,57 @@ cv::Mat render_field_figure(GlContext& context, const Grid2D& grid, const FieldF
     cv::fillPoly(plot, std::vector<std::vector<cv::Point>>{pts}, cv::Scalar(150, 150, 150), cv::LINE_AA, kShift);
     cv::polylines(plot, std::vector<std::vector<cv::Point>>{pts}, true, cv::Scalar(0, 0, 0), 2, cv::LINE_AA, kShift);
   }
+}
 
-  cv::Mat image(height_px, o.width_px, CV_8UC3, cv::Scalar(255, 255, 255));
-  plot.copyTo(image(area));
+}  // namespace
+
+cv::Mat render_field_figure(GlContext& context, const Grid2D& grid, const FieldFigureOptions& o,
+                            AxesFrame* frame_out) {
+  if (grid.blocks.empty()) throw InputError("field figure grid.blocks", "0 blocks", "at least one block");
+  std::vector<double> all_values;
+  for (const Block2D& b : grid.blocks) {
+    b.validate();
+    const Field2D& f = b.field(o.field);
+    all_values.insert(all_values.end(), f.values.begin(), f.values.end());
+  }
+  const bool signed_field = is_signed_field(o.field);
+  const Colormap cmap(o.colormap.value_or(signed_field ? ColormapKind::kCoolWarm : ColormapKind::kViridis));
+  const ValueRange range = o.range.value_or(auto_range(all_values, cmap.diverging(), o.range_percentile));
+
+  const FigureLayout l = figure_layout(grid, o);
+  const int fs = l.fs, pw = l.pw, ph = l.ph;
+  const Eigen::Vector4d& view = l.view;
+  AxesStyle style;
+  style.font_px = fs;
+  style.grid_lines = false;
+  AxesFrame frame{l.area, view[0], view[2], view[1], view[3], false};
+  if (frame_out) *frame_out = frame;
+
+  // the field into a texture, which the multisampled frame buffer takes with the lines over it
+  Framebuffer fb(context, pw, ph, o.samples);
+  TextureTarget fill(context, pw, ph);
+  fill.begin(1.f, 1.f, 1.f);
+  context.gl().Disable(GL_DEPTH_TEST);
+  draw_field_fill(context, grid, o, cmap, range, view);
+  fb.begin(1.f, 1.f, 1.f);
+  fill.draw_as_quad();
+
+  LineBatch lines(pw, ph);
+  const ToPixels to_px{view[0], view[1], l.scale};
+  add_grid_lines(lines, grid, o, to_px);
+  add_streamlines(lines, grid, o, cmap, to_px);
+  add_iso_lines(lines, grid, o, to_px);  // over the streamlines
+  lines.draw(context);
+  cv::Mat plot = fb.read_bgr();
+  fill_bodies(plot, o.bodies, to_px, ph);
+
+  cv::Mat image(l.height_px, o.width_px, CV_8UC3, cv::Scalar(255, 255, 255));
+  plot.copyTo(image(l.area));
   const Ticks xt = nice_ticks(view[0], view[2], std::max(3, pw / (6 * fs)), false);
   const Ticks yt = nice_ticks(view[1], view[3], std::max(3, ph / (4 * fs)), false);
   draw_axes(image, frame, xt, yt, "x (m)", "y (m)", style);
-  const int bar_h = std::min(ph, height_px - top - bottom);
-  const cv::Rect bar(area.x + area.width + fs, area.y + (ph - bar_h) / 2, bar_w, bar_h);
+  const int bar_h = std::min(ph, l.height_px - l.top - l.bottom);
+  const cv::Rect bar(l.area.x + l.area.width + fs, l.area.y + (ph - bar_h) / 2, l.bar_w, bar_h);
   draw_colour_bar(image, bar, cmap, range, o.colour_label.empty() ? field_label(o.field) : o.colour_label, style);
   if (!o.title.empty())
     draw_text(image, o.title, {o.width_px / 2, fs / 2 + 4}, fs + 4, {0, 0, 0}, HAlign::kCenter, VAlign::kTop);
