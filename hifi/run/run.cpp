@@ -151,6 +151,98 @@ RunSeries open_run_series(const HifiCase& c, const FlowSystem& system, const std
   return out;
 }
 
+/// The checkpoint a continued run starts from (none: a default one, step 0), the flow and the
+/// motion's state read from it. "latest" with none yet, as of a run killed before its first,
+/// starts from rest.
+Checkpoint read_restart(const HifiCase& c, const fs::path& dir, FlowSystem& system, MotionDriver& driver, Log& log) {
+  Checkpoint restart;
+  const bool none_yet = c.restart == "latest" && [&] {
+    std::error_code ec;
+    if (!fs::is_directory(dir / "checkpoint", ec)) return true;
+    for (const auto& e : fs::directory_iterator(dir / "checkpoint"))
+      if (e.path().extension() == ".bin") return false;
+    return true;
+  }();
+  if (none_yet) log.info("restart: no checkpoint in " + (dir / "checkpoint").string() + " yet: the run starts from rest");
+  if (!c.restart.empty() && !none_yet) {
+    const fs::path cp = c.restart == "latest" ? latest_checkpoint(dir) : fs::path(c.restart);
+    restart = read_checkpoint(cp, system.flow(), system.sst());
+    const std::string& state = restart.record("driver");
+    if (state.empty() && driver.kind() != "fixed")
+      throw InputError("output.restart", "\"" + cp.string() + "\"", "a checkpoint with the motion's state (this one has none)");
+    std::istringstream in(state);
+    try {
+      driver.load(in);
+    } catch (const std::runtime_error& e) {
+      throw InputError("output.restart", "\"" + cp.string() + "\"", std::string("a checkpoint of this case: ") + e.what());
+    }
+    log.info("restart from " + cp.string() + " at step " + std::to_string(restart.step) + ", t = " +
+             format_value(system.flow().time_s()) + " s");
+  }
+  return restart;
+}
+
+/// motion.csv's row of a step that moved the bodies: per body its displacement, velocity and
+/// force, then the coupling's sub-iterations and interface residual.
+void write_motion_row(TimeSeries& motion, double t, const DriverStep& d) {
+  std::vector<double> row{t};
+  for (std::size_t i = 0; i < d.motion.size(); ++i) {
+    const ComponentMotion& m = d.motion[i];
+    for (double v : {m.displacement_m.x(), m.displacement_m.y(), m.velocity_mps.x(), m.velocity_mps.y(),
+                     d.forces[i].x(), d.forces[i].y()})
+      row.push_back(v);
+  }
+  row.push_back(double(d.coupling_iterations));
+  row.push_back(d.interface_residual_m);
+  motion.row(row);
+}
+
+/// Why the run stops after step report `r` (empty: it goes on): the flow system's failure, or
+/// a non-finite field, a pressure solve unconverged for too many steps, a Courant number above
+/// the case's limit.
+std::string step_failure(const HifiCase& c, const std::string& system_failure, const StepReport& r, int unconverged) {
+  if (!r.finite) return "non-finite velocity or pressure";
+  if (unconverged >= kMaxUnconvergedSteps)
+    return "the pressure solve has not converged for " + std::to_string(unconverged) +
+           " steps (last relative residual " + format_value(r.pressure_residual) + ")";
+  if (r.max_courant > c.max_courant)
+    return "Courant number " + format_value(r.max_courant) + " above solver.max_courant = " + format_value(c.max_courant);
+  return system_failure;
+}
+
+/// overset.csv's row: the cells that changed type, per component its fringe mass defect and
+/// fringe flux, then per component its receptor pressure offset.
+void write_overset_row(TimeSeries& overset, double t, const StepReport& r, std::size_t components) {
+  std::vector<double> row{t, double(r.cells_changed_type)};
+  for (std::size_t k = 0; k < components; ++k) {
+    row.push_back(r.fringe_mass_defect_m2ps.at(k));
+    row.push_back(r.fringe_flux_m2ps.at(k));
+  }
+  for (std::size_t k = 0; k < components; ++k)
+    row.push_back(k < r.fringe_pressure_offset_m2ps2.size() ? r.fringe_pressure_offset_m2ps2[k] : 0.0);
+  overset.row(row);
+}
+
+/// forces.csv's row: the total force and its coefficients, the step's Courant number,
+/// continuity error and pressure iterations, and with several walls each wall's force.
+void write_forces_row(TimeSeries& forces, double t, const FlowSystem& system, const std::vector<std::string>& walls,
+                      double qdyn, const StepReport& r) {
+  Eigen::Vector2d Ft = Eigen::Vector2d::Zero();
+  std::vector<double> per_wall;
+  for (const auto& w : walls) {
+    const Eigen::Vector2d Fw = system.force(w);
+    Ft += Fw;
+    if (walls.size() > 1) {
+      per_wall.push_back(Fw.x());
+      per_wall.push_back(Fw.y());
+    }
+  }
+  std::vector<double> row = {t, Ft.x(), Ft.y(), Ft.x() / qdyn, Ft.y() / qdyn, r.max_courant, r.continuity_error,
+                             double(r.pressure_iterations)};
+  row.insert(row.end(), per_wall.begin(), per_wall.end());
+  forces.row(row);
+}
+
 }  // namespace
 
 std::string FlowRunSummary::brief() const {
@@ -176,31 +268,8 @@ FlowRunSummary run_flow(const HifiCase& c, const fs::path& dir, const FlowRunOpt
   const std::unique_ptr<MotionDriver> driver = make_motion_driver(c);
   const std::vector<std::string>& walls = system.grid().walls;
 
-  // ---- a continued run ("latest" with none yet, as a run killed before its first: from rest)
-  Checkpoint restart;
-  const bool none_yet = c.restart == "latest" && [&] {
-    std::error_code ec;
-    if (!fs::is_directory(dir / "checkpoint", ec)) return true;
-    for (const auto& e : fs::directory_iterator(dir / "checkpoint"))
-      if (e.path().extension() == ".bin") return false;
-    return true;
-  }();
-  if (none_yet) log.info("restart: no checkpoint in " + (dir / "checkpoint").string() + " yet: the run starts from rest");
-  if (!c.restart.empty() && !none_yet) {
-    const fs::path cp = c.restart == "latest" ? latest_checkpoint(dir) : fs::path(c.restart);
-    restart = read_checkpoint(cp, system.flow(), system.sst());
-    const std::string& state = restart.record("driver");
-    if (state.empty() && driver->kind() != "fixed")
-      throw InputError("output.restart", "\"" + cp.string() + "\"", "a checkpoint with the motion's state (this one has none)");
-    std::istringstream in(state);
-    try {
-      driver->load(in);
-    } catch (const std::runtime_error& e) {
-      throw InputError("output.restart", "\"" + cp.string() + "\"", std::string("a checkpoint of this case: ") + e.what());
-    }
-    log.info("restart from " + cp.string() + " at step " + std::to_string(restart.step) + ", t = " +
-             format_value(system.flow().time_s()) + " s");
-  }
+  // ---- a continued run
+  const Checkpoint restart = read_restart(c, dir, system, *driver, log);
   const long step0 = restart.step;
   driver->start(system);
   if (!system.failure().empty()) throw InputError("grid", "overset", system.failure());
@@ -243,57 +312,17 @@ FlowRunSummary run_flow(const HifiCase& c, const fs::path& dir, const FlowRunOpt
     const auto ts = std::chrono::steady_clock::now();
     const DriverStep d = driver->step(system, rec, log);
     const StepReport& r = d.flow;
-    if (d.moved) {
-      std::vector<double> row{system.flow().time_s()};
-      for (std::size_t i = 0; i < d.motion.size(); ++i) {
-        const ComponentMotion& m = d.motion[i];
-        for (double v : {m.displacement_m.x(), m.displacement_m.y(), m.velocity_mps.x(), m.velocity_mps.y(),
-                         d.forces[i].x(), d.forces[i].y()})
-          row.push_back(v);
-      }
-      row.push_back(double(d.coupling_iterations));
-      row.push_back(d.interface_residual_m);
-      motion->row(row);
-    }
+    if (d.moved) write_motion_row(*motion, system.flow().time_s(), d);
     solve_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - ts).count();
     ++step;
     pressure_iterations += r.pressure_iterations;
     unconverged = r.pressure_converged ? 0 : unconverged + 1;
-    failure = system.failure();
-    if (!r.finite) failure = "non-finite velocity or pressure";
-    else if (unconverged >= kMaxUnconvergedSteps)
-      failure = "the pressure solve has not converged for " + std::to_string(unconverged) +
-                " steps (last relative residual " + format_value(r.pressure_residual) + ")";
-    else if (r.max_courant > c.max_courant)
-      failure = "Courant number " + format_value(r.max_courant) + " above solver.max_courant = " + format_value(c.max_courant);
+    failure = step_failure(c, system.failure(), r, unconverged);
     if (!failure.empty()) break;
     const double t = system.flow().time_s();
     const bool interrupted = interrupt_requested() != 0;
-    Eigen::Vector2d Ft = Eigen::Vector2d::Zero();
-    std::vector<double> per_wall;
-    for (const auto& w : walls) {
-      const Eigen::Vector2d Fw = system.force(w);
-      Ft += Fw;
-      if (walls.size() > 1) {
-        per_wall.push_back(Fw.x());
-        per_wall.push_back(Fw.y());
-      }
-    }
-    if (overset) {
-      std::vector<double> row{t, double(r.cells_changed_type)};
-      const std::size_t nc = system.assembler()->components().size();
-      for (std::size_t k = 0; k < nc; ++k) {
-        row.push_back(r.fringe_mass_defect_m2ps.at(k));
-        row.push_back(r.fringe_flux_m2ps.at(k));
-      }
-      for (std::size_t k = 0; k < nc; ++k)
-        row.push_back(k < r.fringe_pressure_offset_m2ps2.size() ? r.fringe_pressure_offset_m2ps2[k] : 0.0);
-      overset->row(row);
-    }
-    std::vector<double> row = {t, Ft.x(), Ft.y(), Ft.x() / qdyn, Ft.y() / qdyn, r.max_courant, r.continuity_error,
-                               double(r.pressure_iterations)};
-    row.insert(row.end(), per_wall.begin(), per_wall.end());
-    forces.row(row);
+    if (overset) write_overset_row(*overset, t, r, system.assembler()->components().size());
+    write_forces_row(forces, t, system, walls, qdyn, r);
     if (t >= c.spin_up_s - 1e-12 && !walls.empty()) rec.add_surface_pressure(system, walls.front());
     if (c.fields_every > 0 && step % c.fields_every == 0) rec.write_fields(system, step);
     if (c.snapshots_every > 0 && step % c.snapshots_every == 0) rec.write_snapshot(system, step);
