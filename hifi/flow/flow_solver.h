@@ -63,10 +63,11 @@ struct FlowSettings {
   /// The convecting flux and the explicit parts of the momentum equation (deferred convection
   /// correction, non-orthogonal and transposed-stress terms) at the new level by extrapolation,
   /// 2Xⁿ − Xⁿ⁻¹ (true: second order in time), or lagged at Xⁿ as OpenFOAM's PISO has them
-  /// (false: first order in the convective linearisation). The two agree on the Lyn square
-  /// at Δt 0.005 D/U (Cd 2.187 both, St 0.1280 / 0.1270); on the laminar Chang cylinder at
-  /// Re 9.7e4 (near-wall Courant 10–20) they part, Cd 0.53 against 0.89 (OpenFOAM 0.89),
-  /// where neither is converged in Δt (docs/VALIDATION.md).
+  /// (false: first order in the convective linearisation). The two agree where Δt resolves
+  /// the flow, and part where it does not (near-wall Courant numbers of 10 and more), where
+  /// neither is converged in Δt; the lagged form is the one to compare with OpenFOAM's PISO
+  /// (docs/VALIDATION.md, the Lyn square and the Chang cylinder;
+  /// studies/viv_cylinder_chang/README.md).
   bool extrapolate_explicit = true;
   ConvectionScheme convection = ConvectionScheme::kLinearUpwind;
   int momentum_sweeps = 50;          ///< symmetric Gauss–Seidel sweeps, at most

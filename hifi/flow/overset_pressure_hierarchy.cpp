@@ -21,11 +21,11 @@ void OversetPressureHierarchy::follow_assembly(const OversetAssembly& a, int n_c
   // it), and set up again only when a cell changes type. An assembly that moved some
   // receptors' donors but left every type as it was keeps the hierarchy: its coarse levels
   // take the new stand-in's values on the old pattern (links to new donors dropped, the
-  // diagonals the new ones), and the finest level smooths the true matrix. Setting up at
-  // every changed stand-in had cost the heaving cylinder 6 % of its run time for 0.5 % fewer
-  // pressure iterations. Keeping the hierarchy through type changes too did not work: the
-  // holes' rows are aggregated apart, and iterations tripled within 100 steps. A guard sets up
-  // again once the old pattern lacks more than a tenth of the stand-in's receptor links.
+  // diagonals the new ones), and the finest level smooths the true matrix: a set-up at every
+  // changed stand-in costs more run time than its few saved pressure iterations. It is not
+  // kept through type changes: the holes' rows are aggregated apart, and the iterations grow
+  // fast. A guard sets up again once the old pattern lacks more than a tenth of the stand-in's
+  // receptor links (docs/overset.md; the numbers in docs/performance_notes.md).
   const CsrMatrix& S = coarse_.matrix();
   stale_map_ready_ = false;
   if (!(S == source_)) {
@@ -37,9 +37,8 @@ void OversetPressureHierarchy::follow_assembly(const OversetAssembly& a, int n_c
     if (renew) {
       // The new set-up keeps the aggregates of the hierarchy it replaces (about half the time of
       // a set-up with its matching: AggregationMultigrid::setup_keeping_aggregates), except
-      // every kFullSetupEvery-th, which matches afresh. Kept for good, the aggregates drifted
-      // from what a matching makes: the heaving cylinder over 600 steps took 17.09 pressure
-      // iterations per step against 16.75 with every set-up matched, and 16.78 with every 16th.
+      // every kFullSetupEvery-th, which matches afresh: kept for good, the aggregates drift from
+      // what a matching makes and the pressure iterations grow (docs/performance_notes.md).
       keep_aggregates_ = source_.n == n_cells && patched_setups_ + 1 < kFullSetupEvery;
       source_ = S;
       built_ = false;

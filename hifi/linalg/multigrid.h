@@ -40,9 +40,10 @@ struct MultigridSettings {
   int coarsest_cells = 200;          ///< at or below this size the level is solved directly
   int pre_sweeps = 1;                ///< forward Gauss–Seidel sweeps before the coarse correction
   int post_sweeps = 1;               ///< backward sweeps after it
-  /// Factor on the coarse-grid correction. 1.6 took 20 % fewer iterations on the Lyn grid but
-  /// can make the cycle an indefinite preconditioner on extreme stretching: the paper's square
-  /// cylinder (first cell 1.7e-6 D) diverged with it after 300 steps, and ran with 1.
+  /// Factor on the coarse-grid correction. Above 1 it can save iterations on moderate grids,
+  /// but it can make the cycle an indefinite preconditioner on extreme stretching (the
+  /// paper's square cylinder, first cell 1.7e-6 D, diverges with 1.6; docs/performance_notes.md),
+  /// so the default is 1.
   double correction_scale = 1.0;
   int max_levels = 30;
   bool k_cycle = false;              ///< Krylov-accelerated coarse levels (nonlinear: needs flexible CG)
@@ -56,9 +57,8 @@ struct MultigridSettings {
   /// Each matching pass pairs cells by locally dominant couplings (both cells' strongest
   /// eligible free neighbour is the other), not greedily in index order. On stretched
   /// tensor-product grids the greedy order set every row's pairs off by the row's own phase,
-  /// and the next pass laid its strips like bricks: coarse matrices of 5.4–5.8 entries per row
-  /// on the overset benchmark's background, against 4.0–4.5 with dominant pairs, which also
-  /// take fewer iterations (tests/hifi/multigrid_test.cpp, `DominantMatching*`).
+  /// and the next pass laid its strips like bricks: denser coarse matrices than dominant pairs
+  /// make, which also take fewer iterations (tests/hifi/multigrid_test.cpp, `DominantMatching*`).
   bool dominant_matching = true;
 };
 

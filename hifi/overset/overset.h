@@ -20,8 +20,8 @@
 //      L's fringe. The second keeps the overlap a fixed physical width under refinement: with
 //      an overlap of a few cells, which shrinks with h, the coupled solution of an elliptic
 //      problem amplifies the O(h²) error of linear interpolation like 1/overlap and converges
-//      at first order only (Chesshire & Henshaw, J. Comput. Phys. 90 (1990) 1–64; measured
-//      here, docs/overset.md);
+//      at first order only (Chesshire & Henshaw, J. Comput. Phys. 90 (1990) 1–64; the
+//      convergence study of docs/overset.md shows it for this assembly);
 //   3. fringe: the n_f layers of non-hole cells around holes, and the n_f layers inward of
 //      each overset patch;
 //   4. donor search (DonorSearch): for each fringe cell, the cell containing its centre in the other
@@ -147,18 +147,17 @@ void set_overset_rhs(const OversetAssembly& a, const std::vector<double>& x, std
 /// types: receptors whose row reads a donor of their colour, or whose colour a receptor that
 /// has them as donor shares, take the lowest colour none of their donors, face neighbours and
 /// such receptors has. The result is the greedy colouring's where no receptor conflicts, and
-/// costs a pass over the receptors' stencils where greedy_colouring_nonsymmetric of A had
-/// built A + Aᵀ (a tenth of the time per step of a moving body, whose donors change each step).
+/// costs a pass over the receptors' stencils instead of building A + Aᵀ as
+/// greedy_colouring_nonsymmetric of A does: a moving body's donors change each step, and so
+/// does the colouring (its cost: docs/performance_notes.md, BM_Colouring).
 Colouring overset_colouring(const CsrMatrix& A, const OversetAssembly& a, const RowPattern& mesh_rows,
                             const std::vector<int>& mesh_colour);
 
 // κ of OversetCoarseOperator: each receptor tied to its donors half as strongly as to its own
-// grid, and its true row scaled by κ s_r. With flexible GMRES and the K-cycle (pressure
-// iterations per step on the Re-100 cylinder, 100 steps): κ 1: 20.12 heaving, 20.87 moving
-// spring, 19.12 spring from rest; 0.5: 19.18, 19.91, 18.35; 0.35: 19.29, 19.93, 18.36;
-// moving spring at 0.25: 20.0, 0.1: 21.6, 0.02: 30.0. The Chang VIV (SST, Re 9.7e4,
-// Δt 0.000625 s, 800 steps): 20.88 at κ 1, 20.57 at 0.5. (κ 1 had been chosen under
-// BiCGStab, before the K-cycle.)
+// grid, and its true row scaled by κ s_r. Weaker links leave the grids too loosely coupled on
+// the coarse levels, stronger ones let the stand-in stray from the true receptor rows; with
+// flexible GMRES and the K-cycle 0.5 takes the fewest pressure iterations of the values tried
+// (docs/overset.md, the pressure solve's history; docs/performance_notes.md).
 constexpr double kOversetLinkFactor = 0.5;
 
 /// The symmetric stand-in for the overset pressure matrix from which the multigrid takes its
@@ -185,7 +184,7 @@ class OversetCoarseOperator {
   /// slightly dominant, and each receptor's links equal (κ s_r / its number of donors): the
   /// matrix the aggregates are chosen from. Rigid motion leaves the coefficients as they are,
   /// and without the interpolation weights the matrix changes only where a receptor's donors
-  /// or a cell's type do (FlowSolver::set_overset keeps the hierarchy while no type changes).
+  /// or a cell's type do (OversetPressureHierarchy keeps the hierarchy while no type changes).
   void fill_geometric(const Mesh& mesh, double link_factor);
   const CsrMatrix& matrix() const { return M_; }
   /// The scale of each receptor's row in the stand-in (per receptor, after `fill`): the true

@@ -43,9 +43,9 @@ Json response_of(const HifiCase& c, const Recorder& rec) {
 }
 
 /// One coupled step of `structure` and the flow: sub-iterations restart the flow step from the
-/// state at tⁿ (the turbulence model's time levels too: stepping k and ω once per
-/// sub-iteration without restoring them shifted their history every time and wrecked the
-/// run). The pressure hierarchy is not restored: it goes from trial to trial, and a
+/// state at tⁿ, the turbulence model's time levels too: k and ω stepped once per
+/// sub-iteration without being restored would shift their history by a level each time, and
+/// the step would no longer be the one the converged sub-iterations solve. The pressure hierarchy is not restored: it goes from trial to trial, and a
 /// checkpoint, written after the step, holds the one the next step starts with. `origin`
 /// (may be empty) is subtracted from the structure's displacements to place the grids.
 DriverStep coupled_flow_step(FlowSystem& fs, StructureModel& structure, AitkenRelaxation& aitken,
