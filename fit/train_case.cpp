@@ -397,6 +397,7 @@ HifiRun load_hifi_run(const fs::path& run_dir, const TrainSpec& spec) {
   fill(raw.u, spec.inputs, "input");
   fill(raw.y, spec.outputs, "output");
   HifiRun run;
+  run.held = held;
   if (spec.dimensionless) run.flow = read_flow_scales(run_dir);
   run.sample_time_s = spec.dimensionless ? spec.reduced_sample_time * run.flow.reference_length_m / run.flow.speed_mps
                                          : spec.sample_time_s;
@@ -599,8 +600,11 @@ TrainReport train_surrogate(const TrainSpec& spec, const std::function<void(cons
     flows.push_back(h.flow);
     const TrainingRun r = model_units(h, spec);
     train.add_run(r);
-    train_det.add_run(periodic ? periodic_run(r, h.sample_time_s, spec) : r);
+    // A held section has nothing for the deterministic part (its inputs are 0): it trains the
+    // noise and, in the dimensionless form, the mean and noise level at its speed (by_speed).
+    if (!h.held) train_det.add_run(periodic ? periodic_run(r, h.sample_time_s, spec) : r);
   }
+  if (train_det.runs().empty()) throw InputError("train.runs", "held sections only", "at least one run with motion");
   for (const auto& d : spec.validation_runs) {
     checks.push_back(load_hifi_run(d, spec));
     const TrainingRun r = model_units(checks.back(), spec);

@@ -104,6 +104,7 @@ struct HifiRun {
   TrainingRun physical;
   double sample_time_s = 0;
   FlowScales flow;
+  bool held = false;  ///< a held section (no motion.csv): its inputs are 0
 };
 HifiRun load_hifi_run(const std::filesystem::path& run_dir, const TrainSpec& spec);
 
