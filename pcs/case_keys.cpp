@@ -59,11 +59,12 @@ const std::vector<KeySpec>& case_keys() {
       // ---- [catenary]
       K::table("catenary")
           .doc("The catenary as a support whose stiffness varies along the line (paper §3.2, Eq. 8) and the "
-               "contact wire's sag between droppers (Eq. 7)."),
+               "contact wire's sag between droppers (Eq. 7); docs/catenary.md explains both and the readings of k0."),
       K::number("catenary.k0_N_per_m", "N/m")
-          .def(k.k0_N_per_m)
+          .optional("k0 from the mid-span string stiffness (k0_from = \"midspan_string\")")
           .in(Range::positive())
-          .doc("k0 of Eq. 8 (not with k0_from = \"midspan_string\")")
+          .doc("k0 of Eq. 8 as a value (k0_from = \"value\"); the paper prints 82300, a contact-stiffness size that "
+               "gives 40-65 % loss of contact (docs/catenary.md)")
           .source("paper Eq. 8"),
       K::numbers("catenary.k_coefficients", "", 5, "expected 5 values k1…k5 of Eq. 8")
           .def(std::vector<double>(k.k.begin(), k.k.end()))
@@ -105,10 +106,11 @@ const std::vector<KeySpec>& case_keys() {
           .doc("contact wire tension T_cw, for its sag (Eq. 7) and k0_from = \"midspan_string\"")
           .source("paper §4.2.3.1 (T_cw = 20 kN)"),
       K::choice<K0From>("catenary.k0_from")
-          .def(K0From::kValue)
-          .doc("\"value\": k0_N_per_m; \"midspan_string\": k0 such that k(L_s/2) = 4 (T_cw + T_mw) / L_s, the "
-               "wires as taut strings loaded at mid-span")
-          .source("paper Eq. 8; taut-string statics"),
+          .derived("\"value\" when k0_N_per_m is given, else \"midspan_string\"")
+          .doc("\"midspan_string\": k0 such that k(L_s/2) = 4 (T_cw + T_mw) / L_s, the contact and messenger wires "
+               "as taut strings loaded at mid-span (the reading that reproduces paper Table 2, docs/catenary.md); "
+               "\"value\": k0_N_per_m")
+          .source("paper Eq. 8; taut-string statics; studies/pombo2012_table2"),
       K::number("catenary.messenger_tension_N", "N")
           .def(16000)
           .in(Range::positive())
@@ -147,10 +149,10 @@ const std::vector<KeySpec>& case_keys() {
           .doc("Newmark gamma (1/2: no numerical damping)")
           .source("Newmark 1959, average acceleration"),
       K::integer("run.output_stride")
-          .def(10)
+          .derived("50 samples per period of max(statistics.lowpass_Hz, dropper passing v/L1): 10 at 1e-4 s, 20 Hz")
           .in(1, 1000000)
-          .doc("every n-th step goes to timeseries/pcs.csv")
-          .source("convention"),
+          .doc("every n-th coupling step goes to timeseries/pcs.csv (the statistics use every step)")
+          .source("the 0-20 Hz evaluation (EN 50317/50318); pcs/plausibility.h"),
       K::choice<WindowUnit>("run.window_unit")
           .def(WindowUnit::kPeriod)
           .doc("unit of run_in and evaluation: the common period of k(x) and the sag, or a span")

@@ -22,6 +22,13 @@ double StiffnessFunction::min_over_period(int samples) const {
   return lo;
 }
 
+double StiffnessFunction::max_over_period(int samples) const {
+  const double P = common_period_m({L_m, L1_m});
+  double hi = at(0);
+  for (int i = 1; i < samples; ++i) hi = std::max(hi, at(P * i / samples));
+  return hi;
+}
+
 double StiffnessFunction::mean_over_period(int samples) const {
   const double P = common_period_m({L_m, L1_m});
   double s = 0;

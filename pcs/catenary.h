@@ -21,6 +21,7 @@ struct StiffnessFunction {
 
   double at(double x_m) const;
   double min_over_period(int samples = 20000) const;
+  double max_over_period(int samples = 20000) const;
   double mean_over_period(int samples = 20000) const;
 };
 

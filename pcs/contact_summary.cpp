@@ -5,12 +5,14 @@
 
 #include "core/error.h"
 #include "core/signal.h"
+#include "core/units.h"
 
 namespace panto::pcs {
 
 ContactSettings ContactSettings::of(const PcsCase& c, double uplift_N) {
   ContactSettings s;
   s.speed_kmh = c.speed_kmh;
+  s.target_mean_N = c.target_mean_force_N;
   s.lowpass_Hz = c.lowpass_Hz;
   for (int k = 0; k < 2; ++k) {
     s.force_band_Hz[k] = c.force_band_Hz[k];
@@ -40,8 +42,9 @@ ContactStatistics contact_statistics(const ContactRecord& r, const ContactSettin
   out.uplift_max_mm = 1000 * *hi;
   out.peak_to_peak_mm = 1000 * (*hi - *lo);
   out.amplitude_mm = 0.5 * out.peak_to_peak_mm;
-  out.en = en50367_check(out.filtered, s.speed_kmh, out.amplitude_mm);
-  out.en_raw = en50367_check(out.raw, s.speed_kmh, out.amplitude_mm);
+  const double target = s.target_mean_N > 0 ? s.target_mean_N : en50367_target_mean_force_N(s.speed_kmh);
+  out.en = en50367_check_target(out.filtered, target, out.amplitude_mm);
+  out.en_raw = en50367_check_target(out.raw, target, out.amplitude_mm);
 
   auto decimated = [&](const std::vector<double>& x, double f_top, double& fs_out) {
     const int stride = std::max(1, int(std::floor(fs / (10 * f_top))));
@@ -83,7 +86,7 @@ void ContactStatistics::write_json(Json& j) const {
   j["en50367"] = en.to_json();
   j["en50367"]["judged_on"] = "contact_force_filtered";
   Json r = en_raw.to_json();
-  r.erase("target_mean_N");
+  for (const char* k : {"target_mean_N", "mean_tolerance_N", "max_limit_N", "amplitude_limit_mm"}) r.erase(k);
   j["en50367"]["raw"] = r;
   j["frequencies"] = {{"contact_force_Hz", f_contact_force_Hz},
                       {"contact_point_Hz", f_contact_point_Hz},

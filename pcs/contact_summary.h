@@ -32,6 +32,7 @@ struct ContactRecord {
 /// What the statistics need of the case: the speed (the EN target), the filter and the bands.
 struct ContactSettings {
   double speed_kmh = 0;
+  double target_mean_N = 0;  ///< the EN 50367 target mean; 0: 0.00097 v² + 70 at speed_kmh
   double lowpass_Hz = 20;
   double force_band_Hz[2] = {0.5, 50};
   double contact_point_band_Hz[2] = {0.5, 20};

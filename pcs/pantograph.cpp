@@ -40,6 +40,21 @@ std::vector<double> LumpedPantograph::natural_frequencies_Hz() const {
   return f;
 }
 
+LumpedPantograph::Modes LumpedPantograph::modes(double contact_stiffness_N_per_m) const {
+  Eigen::MatrixXd K = stiffness_matrix();
+  K(top(), top()) += contact_stiffness_N_per_m;
+  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(K, mass_matrix());
+  Modes m;
+  m.shapes = es.eigenvectors();
+  for (int i = 0; i < dof(); ++i) {
+    m.frequency_Hz.push_back(std::sqrt(std::max(0.0, es.eigenvalues()(i))) / (2 * kPi));
+    Eigen::Index at = 0;
+    m.shapes.col(i).cwiseAbs().maxCoeff(&at);
+    m.shapes.col(i) /= m.shapes(at, i);
+  }
+  return m;
+}
+
 LumpedPantograph LumpedPantograph::li2025_table1() {
   // Paper Table 1 (Li et al., masses kg, springs N/m, dampers N·s/m).
   return {{"lower_arm", "upper_frame", "pan_head", "contact_strip"},

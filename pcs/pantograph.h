@@ -26,6 +26,16 @@ struct LumpedPantograph {
   /// Undamped natural frequencies of the free pantograph (no wire), Hz, ascending.
   std::vector<double> natural_frequencies_Hz() const;
 
+  /// Undamped modes of the chain with a spring of `contact_stiffness_N_per_m` from the top
+  /// mass to the ground (0: the free pantograph; the catenary's k: pressed on the wire):
+  /// (K + k e eᵀ) φ = ω² M φ. Frequencies ascending; each shape (a column, bottom to top)
+  /// scaled so that its largest component is +1.
+  struct Modes {
+    std::vector<double> frequency_Hz;
+    Eigen::MatrixXd shapes;
+  };
+  Modes modes(double contact_stiffness_N_per_m = 0) const;
+
   /// Paper Table 1: 4 masses (lower arm, upper frame, pan-head, contact strip).
   static LumpedPantograph li2025_table1();
   /// Paper §4.2.3.1 after Pombo & Ambrósio 2012: 3 masses, pan-head mass 6.5–9.5 kg.

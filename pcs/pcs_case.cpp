@@ -6,6 +6,7 @@
 
 #include "core/error.h"
 #include "core/units.h"
+#include "pcs/plausibility.h"
 
 namespace panto::pcs {
 
@@ -116,8 +117,13 @@ void read_pantograph(ConfigSection s, PcsCase& c) {
 
 void read_catenary(ConfigSection s, PcsCase& c) {
   auto& k = c.stiffness;
-  if (s.has("k0_N_per_m") || !s.has("k0_from"))
+  // The Table 2 reading (docs/catenary.md) unless the case gives k0 itself.
+  const K0From k0_from = s.choice<K0From>("k0_from", s.has("k0_N_per_m") ? K0From::kValue : K0From::kMidspanString);
+  if (k0_from == K0From::kValue) {
+    if (!s.has("k0_N_per_m"))
+      s.fail("k0_from", "needs catenary.k0_N_per_m (or leave k0_from out: k0 from the mid-span string stiffness)");
     k.k0_N_per_m = s.number("k0_N_per_m");
+  }
   const auto coeff = s.numbers("k_coefficients");
   for (int i = 0; i < 5; ++i) k.k[std::size_t(i)] = coeff[std::size_t(i)];
   auto& w = c.wire;
@@ -141,7 +147,7 @@ void read_catenary(ConfigSection s, PcsCase& c) {
   w.tension_N = s.number("wire_tension_N");
   // k0 as given (Eq. 8), or scaled so that k at mid-span equals the static stiffness of the
   // contact and messenger wires as taut strings loaded at mid-span, 4 (T_cw + T_mw) / L_s.
-  if (s.choice<K0From>("k0_from") == K0From::kMidspanString) {
+  if (k0_from == K0From::kMidspanString) {
     if (s.has("k0_N_per_m"))
       s.fail("k0_N_per_m", "not with k0_from = \"midspan_string\" (k0 is derived); remove one");
     const double t_mw = s.number("messenger_tension_N");
@@ -163,7 +169,6 @@ void read_run(ConfigSection s, PcsCase& c) {
   c.substeps = int(s.integer("substeps"));
   c.newmark.beta = s.number("newmark_beta");
   c.newmark.gamma = s.number("newmark_gamma");
-  c.output_stride = int(s.integer("output_stride"));
   c.period_m = common_period_m({c.stiffness.L_m, c.stiffness.L1_m, c.wire.span_m});
   c.mean_stiffness_N_per_m = c.stiffness.mean_over_period();
   c.mean_wire_height_m = c.wire.mean_height_m();
@@ -181,7 +186,7 @@ void read_band(ConfigSection s, const std::string& key, double out[2]) {
 
 void read_statistics(ConfigSection s, PcsCase& c) {
   c.lowpass_Hz = s.number("lowpass_Hz");
-  if (c.lowpass_Hz >= 0.5 / (c.time_step_s * c.output_stride) && c.lowpass_Hz >= 0.5 / c.time_step_s)
+  if (c.lowpass_Hz >= 0.5 / c.time_step_s)
     s.fail("lowpass_Hz", "must be below the Nyquist frequency 1/(2 time_step_s)");
   read_band(s, "contact_force_band_Hz", c.force_band_Hz);
   read_band(s, "contact_point_band_Hz", c.contact_point_band_Hz);
@@ -243,6 +248,7 @@ PcsCase PcsCase::from_config(ConfigSection root, const Config& config) {
   read_catenary(root.section("catenary"), c);
   read_run(root.section("run"), c);
   read_statistics(root.section("statistics"), c);
+  c.output_stride = int(root.section("run").integer("output_stride", derived_output_stride(c)));
   read_aero(root.section("aero"), config, c);
   read_frame_aero(root.section("frame_aero"), c);
   return c;

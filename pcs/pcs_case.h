@@ -90,7 +90,7 @@ struct PcsCase {
   double mean_wire_height_m = 0;      ///< y_c(x) averaged over a span
   double run_in_m = 0;        ///< discarded before the evaluation window
   double evaluation_m = 0;    ///< length of the evaluation window
-  int output_stride = 10;     ///< every n-th step goes to timeseries/pcs.csv
+  int output_stride = 10;     ///< every n-th step goes to timeseries/pcs.csv (derived by the reader)
   double lowpass_Hz = 20;
   double force_band_Hz[2] = {0.5, 50};
   double contact_point_band_Hz[2] = {0.5, 20};

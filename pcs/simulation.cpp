@@ -13,6 +13,7 @@
 #include "core/signal.h"
 #include "core/units.h"
 #include "pcs/kinematics.h"
+#include "pcs/plausibility.h"
 
 namespace panto::pcs {
 
@@ -288,9 +289,16 @@ PcsResult run_pcs(const PcsCase& c, AeroLoad& aero,
     fc_all.push_back(sim.contact_force_N());
     if (on_progress) on_progress(sim.time_s(), c.duration_s());
     if (!std::isfinite(sim.q()(top)) || std::abs(sim.q()(top)) > kDivergedDisplacement_m) {
+      // Average acceleration (β = 1/4, γ = 1/2) is unconditionally stable for the linear chain:
+      // a divergence there comes from the inputs, not from the integrator.
+      const bool average_acceleration = c.newmark.beta == 0.25 && c.newmark.gamma == 0.5;
       r.failure = "the solution diverged at t = " + format_value(sim.time_s()) +
-                  " s (contact-point displacement " + format_value(sim.q()(top)) +
-                  " m); reduce run.time_step_s or use newmark_beta = 0.25";
+                  " s (contact-point displacement " + format_value(sim.q()(top)) + " m); " +
+                  (average_acceleration
+                       ? "Newmark average acceleration (beta = 0.25, gamma = 0.5) is stable at any step, so look at "
+                         "the inputs: stiffnesses, masses, loads and the catenary k0, and reduce run.time_step_s"
+                       : "reduce run.time_step_s or use run.newmark_beta = 0.25, run.newmark_gamma = 0.5 (average "
+                         "acceleration, unconditionally stable)");
       break;
     }
     if (step <= run_in_steps) continue;
@@ -363,6 +371,25 @@ PcsResult run_pcs(const PcsCase& c, AeroLoad& aero,
   return r;
 }
 
+Json pantograph_json(const PcsCase& c) {
+  const LumpedPantograph& p = c.pantograph;
+  Json j = {{"names", p.names}, {"masses_kg", p.mass_kg}, {"stiffness_N_per_m", p.stiffness_N_per_m},
+            {"damping_Ns_per_m", p.damping_Ns_per_m}, {"static_uplift_N", 0.0}};
+  auto modes_json = [&](double k_N_per_m) {
+    const LumpedPantograph::Modes m = p.modes(k_N_per_m);
+    Json shapes = Json::array();
+    for (int i = 0; i < p.dof(); ++i) {
+      std::vector<double> col(std::size_t(p.dof()));
+      for (int r = 0; r < p.dof(); ++r) col[std::size_t(r)] = m.shapes(r, i);
+      shapes.push_back(col);
+    }
+    return Json{{"contact_stiffness_N_per_m", k_N_per_m}, {"frequencies_Hz", m.frequency_Hz}, {"shapes", shapes}};
+  };
+  j["modes_free"] = modes_json(0);
+  j["modes_on_wire"] = modes_json(c.mean_stiffness_N_per_m);
+  return j;
+}
+
 Json PcsResult::summary(const PcsCase& c) const {
   Json j;
   j["kind"] = "pcs";
@@ -372,11 +399,18 @@ Json PcsResult::summary(const PcsCase& c) const {
                      {"lower_arm_angle_mean_deg", mean(lower_arm_angle_deg)},
                      {"upper_frame_angle_mean_deg", mean(upper_frame_angle_deg)}};
   j["window"] = {{"start_s", time_s.front() - dt_s}, {"end_s", time_s.back()},
-                 {"period_m", c.period_m}, {"run_in_m", c.run_in_m}, {"evaluation_m", c.evaluation_m}};
+                 {"period_m", c.period_m}, {"run_in_m", c.run_in_m}, {"evaluation_m", c.evaluation_m},
+                 {"span_m", c.wire.span_m}, {"spans", c.evaluation_m / c.wire.span_m},
+                 {"start_position_m", c.start_position_m + c.run_in_m}};
   j["catenary"] = {{"k0_N_per_m", c.stiffness.k0_N_per_m},
+                   {"max_stiffness_N_per_m", c.stiffness.max_over_period()},
+                   {"dropper_passing_Hz", dropper_passing_Hz(c)},
+                   {"span_passing_Hz", span_passing_Hz(c)},
                    {"mean_stiffness_N_per_m", c.mean_stiffness_N_per_m},
                    {"min_stiffness_N_per_m", c.stiffness.min_over_period()},
                    {"max_sag_mm", -1000 * c.wire.min_height_m()}};
+  j["pantograph_model"] = pantograph_json(c);
+  j["pantograph_model"]["static_uplift_N"] = uplift_N;
   j["parameters"] = Json::object();
   const double simulated = c.duration_s();
   j["timing"] = {{"wall_s", wall_s},

@@ -119,6 +119,10 @@ struct PcsResult : ContactStatistics {
   void write_timeseries(const std::filesystem::path& path, int stride) const;
 };
 
+/// summary.json `pantograph_model`: names, masses, springs, dampers, and the undamped modes of the
+/// chain free (modes_free) and pressed on the wire's mean stiffness (modes_on_wire).
+Json pantograph_json(const PcsCase& c);
+
 /// Runs the case; `on_progress(simulated_s, total_s)` is called every coupling step.
 PcsResult run_pcs(const PcsCase& c, AeroLoad& aero,
                   const std::function<void(double, double)>& on_progress = {});

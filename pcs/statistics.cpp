@@ -45,18 +45,34 @@ Json ForceStatistics::to_json() const {
 }
 
 En50367Check en50367_check(const ForceStatistics& s, double speed_kmh, double amplitude_mm) {
+  return en50367_check_target(s, en50367_target_mean_force_N(speed_kmh), amplitude_mm);
+}
+
+En50367Check en50367_check_target(const ForceStatistics& s, double target_mean_N, double amplitude_mm) {
   En50367Check c;
-  c.target_mean_N = en50367_target_mean_force_N(speed_kmh);
-  c.mean_ok = std::abs(s.mean_N - c.target_mean_N) <= kEnMeanTolerance * c.target_mean_N;
-  c.std_ok = s.std_N < kEnStdRatio * s.mean_N;
+  c.target_mean_N = target_mean_N;
+  c.mean_tolerance_N = kEnMeanTolerance * target_mean_N;
+  c.std_limit_N = kEnStdRatio * s.mean_N;
+  c.mean_ok = std::abs(s.mean_N - c.target_mean_N) <= c.mean_tolerance_N;
+  c.std_ok = s.std_N < c.std_limit_N;
   c.max_ok = s.max_N < kEnMaxForce_N;
   c.amplitude_ok = amplitude_mm < kEnMaxAmplitude_mm;
+  c.stat_min_positive = s.stat_min_N > 0;
   return c;
 }
 
 Json En50367Check::to_json() const {
-  return Json{{"target_mean_N", target_mean_N}, {"mean_ok", mean_ok},     {"std_ok", std_ok},
-              {"max_ok", max_ok},               {"amplitude_ok", amplitude_ok}, {"pass", pass()}};
+  return Json{{"target_mean_N", target_mean_N},
+              {"mean_tolerance_N", mean_tolerance_N},
+              {"std_limit_N", std_limit_N},
+              {"max_limit_N", kEnMaxForce_N},
+              {"amplitude_limit_mm", kEnMaxAmplitude_mm},
+              {"mean_ok", mean_ok},
+              {"std_ok", std_ok},
+              {"max_ok", max_ok},
+              {"amplitude_ok", amplitude_ok},
+              {"stat_min_positive", stat_min_positive},
+              {"pass", pass()}};
 }
 
 }  // namespace panto::pcs

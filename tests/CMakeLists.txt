@@ -16,7 +16,8 @@ panto_test(core_tests LABEL core LIBS panto::core
   SOURCES core/case_keys_test.cpp core/config_test.cpp core/csv_test.cpp core/signal_test.cpp core/vtk_test.cpp)
 panto_test(pcs_tests LABEL pcs LIBS panto::pcs
   SOURCES pcs/newmark_test.cpp pcs/catenary_test.cpp pcs/contact_test.cpp pcs/kinematics_test.cpp
-          pcs/pcs_case_test.cpp pcs/statistics_test.cpp pcs/aero_load_test.cpp pcs/simulation_test.cpp)
+          pcs/pcs_case_test.cpp pcs/statistics_test.cpp pcs/aero_load_test.cpp pcs/simulation_test.cpp
+          pcs/plausibility_test.cpp pcs/pantograph_test.cpp)
 panto_test(app_tests LABEL app LIBS panto::app panto::render
   SOURCES app/run_case_test.cpp app/case_fuzz_test.cpp app/coupled_compare_test.cpp app/run_hifi_test.cpp app/studies_test.cpp app/surrogate_load_test.cpp app/rom_commands_test.cpp
           app/model_report_test.cpp)

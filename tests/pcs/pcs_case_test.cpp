@@ -1,5 +1,7 @@
 #include "pcs/pcs_case.h"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "core/error.h"
@@ -18,13 +20,46 @@ std::string error_of(const std::string& toml) {
   return "(no error)";
 }
 
-TEST(PcsCase, DefaultsAreThePaperModel) {
+// The defaults are the paper's model with the Table 2 reading of Eq. 8's k0 (docs/catenary.md):
+// k0 printed as 82 300 N/m gives 40-65 % loss of contact, so a case without [catenary] now
+// takes k0 from the mid-span string stiffness, as studies/pombo2012_table2 settles it.
+TEST(PcsCase, DefaultsAreThePaperModelWithTheTable2Catenary) {
   Config c = Config::from_string("", "case.toml");
   const PcsCase pc = PcsCase::from_config(c.root(), c);
   EXPECT_EQ(pc.pantograph.dof(), 4);
-  EXPECT_EQ(pc.stiffness.k0_N_per_m, 82300);
+  // k(L/2) = 4 (T_cw + T_mw) / L = 4 (20 000 + 16 000) / 50 = 2880 N/m; the shape of Eq. 8 at
+  // x = 25 m (L = 50, L1 = 8): 1 − 0.467 + 0.083/√2 + 0.260 − 0.336/2.
+  const double shape_mid = 1 - 0.467 + 0.083 / std::sqrt(2.0) + 0.260 - 0.336 / 2;
+  EXPECT_NEAR(pc.stiffness.k0_N_per_m, 2880 / shape_mid, 1e-9);
+  EXPECT_NEAR(pc.stiffness.at(25), 2880, 1e-9);
   EXPECT_DOUBLE_EQ(pc.period_m, 200);  // lcm(50, 8)
   EXPECT_NEAR(pc.target_mean_force_N, 157.3, 1e-9);  // 0.00097 · 300² + 70
+  EXPECT_NE(c.resolved_toml().find("k0_from = 'midspan_string'"), std::string::npos) << c.resolved_toml();
+  // 50 samples per period of the 20 Hz cut-off at Δt = 1e-4 s: every 10th step.
+  EXPECT_EQ(pc.output_stride, 10);
+}
+
+TEST(PcsCase, AGivenK0IsTheValueReading) {
+  Config c = Config::from_string("[catenary]\nk0_N_per_m = 82300\n", "case.toml");
+  const PcsCase pc = PcsCase::from_config(c.root(), c);
+  EXPECT_EQ(pc.stiffness.k0_N_per_m, 82300);
+  EXPECT_NE(c.resolved_toml().find("k0_from = 'value'"), std::string::npos) << c.resolved_toml();
+}
+
+TEST(PcsCase, ValueReadingWithoutK0) {
+  const auto m = error_of("[catenary]\nk0_from = \"value\"\n");
+  EXPECT_NE(m.find("catenary.k0_from = \"value\": needs catenary.k0_N_per_m"), std::string::npos) << m;
+}
+
+TEST(PcsCase, OutputStrideFollowsTheFilter) {
+  // Δt = 1e-3 s: 50 samples per 20 Hz period is a 1 ms step, every step.
+  Config c = Config::from_string("[run]\ntime_step_s = 1e-3\n", "case.toml");
+  EXPECT_EQ(PcsCase::from_config(c.root(), c).output_stride, 1);
+  // A 5 Hz cut-off at Δt = 1e-4 s: but the dropper passing is higher. dropper_spacing_m = 8
+  // puts round(50/8) = 6 bays of 50/6 m in a span: 300/3.6 / (50/6) = 10 Hz, and
+  // 1 / (1e-4 · 50 · 10) = 20.
+  Config d = Config::from_string("[statistics]\nlowpass_Hz = 5\n", "case.toml");
+  EXPECT_EQ(PcsCase::from_config(d.root(), d).output_stride, 20);
 }
 
 TEST(PcsCase, UnknownKey) {
