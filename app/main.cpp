@@ -36,20 +36,20 @@ default, unit and range or choices (a key without a default is required, or deri
 keys as described; unknown keys are errors). `panto keys --markdown` writes the same list as
 docs/case_reference.md; the studies/*/case.toml files are worked examples.)";
 
-constexpr const char* kExample = R"(
-Example (the Table 1 pantograph at 250 km/h):
-  [case]
-  name = "table1_250"
-  [pantograph]
-  preset = "li2025_table1"
-  [catenary]
-  k0_N_per_m = 8230
-  span_m = 50
-  dropper_spacing_m = 8
-  [run]
-  speed_kmh = 250
+constexpr const char* kExampleHead = R"(
+The pcs catenary is the stiffness function k(t) of the paper's Eq. 8 with the contact wire's sag
+of Eq. 7: docs/catenary.md explains both, the keys, the readings of k0 and which one reproduces
+what. Left out, k0 comes from the mid-span stiffness of the wires as taut strings (the reading
+that reproduces the paper's Table 2); k0_N_per_m gives it as a value (the paper prints 82300,
+which gives 40-65 % loss of contact). A run warns (log, terminal, summary.json warnings[]) of
+masses, springs or an uplift outside the range of real pantographs, a time step or output
+sampling too coarse for the 0-20 Hz evaluation, and loss of contact above 2 %.
 
-  panto run case.toml --out runs/table1_250 --set run.speed_kmh=300)";
+Example (the EN 50318 two-mass pantograph at 300 km/h on a catenary of the EN 50318 geometry):
+)";
+
+constexpr const char* kExampleTail = R"(
+  panto run case.toml --out runs/en50318_300 --set run.speed_kmh=250)";
 
 constexpr const char* kReportHelp = R"(Write a self-contained HTML report (every image embedded, no scripts).
 
@@ -64,10 +64,19 @@ panto report MODEL: MODEL/report.html and MODEL/images/*.png of a surrogate mode
   solver summary and training runs with their case hashes. The free-run data are the files
   `panto rom train` writes in MODEL/fit/.)";
 
+std::string indented(const std::string& text) {
+  std::string out = "  ";
+  for (char ch : text) {
+    out += ch;
+    if (ch == '\n') out += "  ";
+  }
+  return out.substr(0, out.size() - 2);
+}
+
 /// The case keys by section, from the key table the readers validate with.
 std::string case_keys_help() {
   return std::string("\nCase file keys ([section] (case kinds) what it holds; key = default [unit; range] doc):\n") +
-         panto::case_key_table().help_text() + kExample;
+         panto::case_key_table().help_text() + kExampleHead + indented(panto::app::run_help_example_case()) + kExampleTail;
 }
 
 }  // namespace

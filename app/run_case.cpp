@@ -371,6 +371,10 @@ Json run_sweep(const fs::path& case_file, const fs::path& out_dir, const RunOpti
     Json p = {{"dir", "points/" + point_dir_name(i)}, {"parameters", parameters[i]}};
     if (errors[i].empty()) {
       p["ok"] = true;
+      if (results[i].contains("warnings") && !results[i]["warnings"].empty()) {
+        p["warnings"] = results[i]["warnings"];
+        for (const auto& w : results[i]["warnings"]) log.warn("point " + point_dir_name(i) + ": " + w.get<std::string>());
+      }
       wall += results[i]["timing"]["wall_s"].get<double>();
       simulated += results[i]["timing"]["simulated_s"].get<double>();
       steps += results[i]["timing"]["steps"].get<long>();
@@ -395,6 +399,26 @@ Json run_sweep(const fs::path& case_file, const fs::path& out_dir, const RunOpti
 }
 
 }  // namespace
+
+const char* run_help_example_case() {
+  return R"([case]
+name = "en50318_300"
+[pantograph]
+preset = "en50318"            # EN 50318 two-mass model: frame 15 kg, head 7.2 kg
+uplift = "target"             # static uplift set for the mean force 0.00097 v^2 + 70
+[catenary]                    # k(t) of paper Eq. 8, k0 from the mid-span string stiffness
+span_m = 60                   # EN 50318 reference catenary: 60 m spans,
+dropper_positions_m = [5, 10.5, 17, 23.5, 30, 36.5, 43, 49.5, 55]   # nine droppers,
+wire_density_kg_per_m = 1.35  # contact wire 1.35 kg/m at
+wire_tension_N = 20000        # 20 kN, messenger 16 kN
+messenger_tension_N = 16000
+[run]
+speed_kmh = 300
+window_unit = "span"          # statistics over whole spans:
+run_in = 2                    # 2 spans discarded,
+evaluation = 8                # 8 evaluated
+)";
+}
 
 void validate_case_file(const fs::path& case_file, const std::vector<std::string>& overrides) {
   Config base = read_case_file(case_file);

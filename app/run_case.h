@@ -28,4 +28,9 @@ Json run_case_file(const std::filesystem::path& case_file, const std::filesystem
 /// runs nothing and writes nothing. Throws InputError for bad input.
 void validate_case_file(const std::filesystem::path& case_file, const std::vector<std::string>& overrides = {});
 
+/// The worked case of `panto run --help`: the EN 50318 two-mass pantograph on a catenary of
+/// the EN 50318 geometry, the k(t) catenary's k0 from the mid-span string stiffness (the
+/// default, docs/catenary.md). A test runs it.
+const char* run_help_example_case();
+
 }  // namespace panto::app

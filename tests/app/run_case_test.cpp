@@ -296,8 +296,62 @@ TEST(RunCase, DivergingRunStopsWithAMessageAndKeepsItsFiles) {
   }
   const Json j = read_json(dir / "summary.json");
   EXPECT_EQ(j["status"], "diverged");
+  EXPECT_NE(j["error"].get<std::string>().find("use run.newmark_beta = 0.25"), std::string::npos) << j["error"];
+  // Δt = 10 ms is too coarse for the 20 Hz filter: said before the run, kept in the summary.
+  ASSERT_FALSE(j["warnings"].empty());
+  EXPECT_EQ(j["warnings"][0].get<std::string>().rfind("time_step: ", 0), 0u) << j["warnings"];
   EXPECT_TRUE(fs::exists(dir / "case.resolved.toml"));
   EXPECT_TRUE(fs::exists(dir / "timeseries" / "pcs.csv"));
+}
+
+TEST(RunCase, DivergenceHintDoesNotAskForTheBetaInUse) {
+  // A given uplift of 10 MN presses the strip ~2 km into the wire at the first step: a
+  // "divergence" with average acceleration, which is stable at any step.
+  const std::string text = "[case]\nname = \"diverge_beta\"\n[pantograph]\npreset = \"pombo2012\"\nuplift = \"given\"\n"
+                           "uplift_N = 1e7\n";
+  const fs::path dir = out("diverge_beta");
+  EXPECT_THROW(run_case_file(write_case("diverge_beta", text), dir, {.quiet = true}), std::runtime_error);
+  const std::string error = read_json(dir / "summary.json")["error"].get<std::string>();
+  EXPECT_EQ(error.find("use run.newmark_beta = 0.25"), std::string::npos) << error;
+  EXPECT_NE(error.find("is stable at any step, so look at the inputs"), std::string::npos) << error;
+}
+
+// The complaint: a case written from `panto run --help` alone ran the paper's printed
+// k0 = 82 300 N/m (σ 206 N, 65 % loss of contact, no warning). The help's example now runs the
+// Table 2 reading of the catenary and must give a physical result and no warning.
+TEST(RunCase, TheHelpExampleGivesAPhysicalResult) {
+  const fs::path dir = out("help_example");
+  const Json j = run_case_file(write_case("help_example", run_help_example_case()), dir, {.quiet = true});
+  EXPECT_EQ(j["status"], "ok");
+  EXPECT_TRUE(j["warnings"].empty()) << j["warnings"];
+  const Json& f = j["contact_force_filtered"];
+  EXPECT_NEAR(f["mean_N"].get<double>(), 157.3, 0.1 * 157.3);  // EN 50367 target at 300 km/h
+  EXPECT_LT(f["std_N"].get<double>(), 0.3 * f["mean_N"].get<double>());
+  EXPECT_LT(f["max_N"].get<double>(), 350);
+  EXPECT_EQ(j["contact_force"]["loss_of_contact_percent"].get<double>(), 0);
+  EXPECT_TRUE(j["en50367"]["pass"].get<bool>());
+  EXPECT_DOUBLE_EQ(j["window"]["spans"].get<double>(), 8);
+  // k(L_s/2) = 4 (T_cw + T_mw) / L_s = 2400 N/m for 60 m spans.
+  std::ifstream in(dir / "case.resolved.toml");
+  const std::string resolved((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_NE(resolved.find("k0_from = 'midspan_string'"), std::string::npos) << resolved;
+  EXPECT_NE(resolved.find("output_stride = 10"), std::string::npos) << resolved;
+}
+
+TEST(RunCase, WarningsReachTheSummaryAndTheLog) {
+  const std::string text = std::string(kShortCase) + "[statistics]\nlowpass_Hz = 20\n";
+  std::string with_uplift = text;
+  with_uplift.replace(with_uplift.find("[catenary]"), 0, "uplift = \"given\"\nuplift_N = 0.12\n");
+  const fs::path dir = out("warnings");
+  const Json j = run_case_file(write_case("warnings", with_uplift), dir, {.quiet = true});
+  std::vector<std::string> codes;
+  for (const auto& w : j["warnings"]) codes.push_back(w.get<std::string>().substr(0, w.get<std::string>().find(':')));
+  EXPECT_EQ(codes, (std::vector<std::string>{"static_uplift", "loss_of_contact"}));
+  EXPECT_EQ(read_json(dir / "summary.json")["warnings"], j["warnings"]);
+  std::ifstream in(dir / "log.txt");
+  const std::string log((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_NE(log.find("warning: static_uplift: pantograph.uplift_N = 0.12 N"), std::string::npos) << log;
+  EXPECT_NE(log.find("warning: loss_of_contact: "), std::string::npos) << log;
 }
 
 }  // namespace
