@@ -8,6 +8,7 @@
 #include <limits>
 #include <memory>
 #include <fstream>
+#include <iostream>
 #include <map>
 #include <optional>
 #include <set>
@@ -31,8 +32,9 @@ namespace {
 
 // EN 50367 limit used by the paper (§4.2.3.2): maximum contact force, AC lines.
 constexpr double kEn50367MaxContactForce_N = 350.0;
-// EN 50317/50318 evaluate contact forces up to 20 Hz; spectra are shown over this band.
-constexpr double kSpectrumMaxFrequency_Hz = 20.0;
+// EN 50317/50318 evaluate contact forces up to 20 Hz; the spectra of a pcs run reach past it to
+// show the dropper-passing harmonics: at least this, and three times the dropper passing.
+constexpr double kSpectrumMaxFrequency_Hz = 50.0;
 constexpr double kSpectrumMinFrequency_Hz = 0.2;  // skips the mean-removal leakage at DC
 constexpr int kTimePlotWidth_px = 1400, kTimePlotHeight_px = 560;
 
@@ -174,31 +176,91 @@ class ImageWriter {
 // ---------------------------------------------------------------------------------------
 // pcs run images
 
+// Where along the line the samples are: x = x_w + v (t − t_w) from the summary's window (its
+// start position and time, and v = evaluation_m over its duration); empty when unknown.
+struct LineAxis {
+  double start_s = 0, start_m = 0, speed_mps = 0, span_m = 0;
+  bool known() const { return speed_mps > 0 && span_m > 0; }
+  std::vector<double> position_m(const std::vector<double>& t) const {
+    std::vector<double> x(t.size());
+    for (std::size_t k = 0; k < t.size(); ++k) x[k] = start_m + speed_mps * (t[k] - start_s);
+    return x;
+  }
+  /// The supports (multiples of span_m) within [x0, x1].
+  std::vector<double> supports_m(double x0, double x1) const {
+    std::vector<double> s;
+    for (double x = std::ceil(x0 / span_m - 1e-9) * span_m; x <= x1 + 1e-9 * span_m; x += span_m) s.push_back(x);
+    return s;
+  }
+};
+
+LineAxis line_axis(const Json& summary) {
+  LineAxis a;
+  const double t0 = json_number(summary, "window.start_s"), t1 = json_number(summary, "window.end_s");
+  const double length = json_number(summary, "window.evaluation_m"), x0 = json_number(summary, "window.start_position_m");
+  const double span = json_number(summary, "window.span_m");
+  if (!(std::isfinite(t0) && std::isfinite(t1) && std::isfinite(length) && std::isfinite(x0) && std::isfinite(span)) ||
+      t1 <= t0)
+    return a;
+  a.start_s = t0;
+  a.start_m = x0;
+  a.speed_mps = length / (t1 - t0);
+  a.span_m = span;
+  return a;
+}
+
+// The x axis of a time history: the position along the line with the supports marked when the
+// summary says where the window lies, else time.
+std::vector<double> history_axis(LinePlot& p, const std::vector<double>& t, const Json& summary) {
+  const LineAxis a = line_axis(summary);
+  if (!a.known() || t.empty()) {
+    p.x_label = "time (s)";
+    return t;
+  }
+  p.x_label = "position along the line (m); dotted: supports every " + number(a.span_m, 4) + " m";
+  std::vector<double> x = a.position_m(t);
+  for (double xs : a.supports_m(x.front(), x.back()))
+    p.reference_lines.push_back({xs, "", cv::Scalar(150, 150, 150), LineDash::kDotted, true});
+  return x;
+}
+
 cv::Mat contact_force_plot(const CsvTable& ts, const Json& summary, const std::string& title) {
   LinePlot p;
   p.width_px = kTimePlotWidth_px;
   p.height_px = kTimePlotHeight_px;
   p.title = title;
-  p.x_label = "time (s)";
   p.y_label = "contact force (N)";
-  const auto& t = ts.column("time_s");
-  p.series.push_back({"raw", t, ts.column("contact_force_N"), cv::Scalar(230, 190, 150), 1.0});
+  const auto x = history_axis(p, ts.column("time_s"), summary);
+  p.series.push_back({"raw", x, ts.column("contact_force_N"), cv::Scalar(230, 190, 150), 1.0});
+  const double lowpass = json_number(summary, "contact_force_filtered.lowpass_Hz");
+  const std::string band = "0–" + number(std::isfinite(lowpass) ? lowpass : 20, 3) + " Hz";
   if (ts.has("contact_force_filtered_N"))
-    p.series.push_back({"filtered 0–20 Hz", t, ts.column("contact_force_filtered_N"), cv::Scalar(150, 60, 20), 2.0});
+    p.series.push_back({"filtered " + band, x, ts.column("contact_force_filtered_N"), cv::Scalar(150, 60, 20), 2.0});
   p.reference_lines.push_back({kEn50367MaxContactForce_N, "F_max = 350 N (EN 50367)", cv::Scalar(40, 40, 210)});
   const double target = json_number(summary, "en50367.target_mean_N");
   if (std::isfinite(target))
-    p.reference_lines.push_back({target, "target mean F_m = " + number(target, 4) + " N", cv::Scalar(40, 150, 40)});
-  const double mean = json_number(summary, "contact_force.mean_N");
-  if (std::isfinite(mean))
-    p.reference_lines.push_back({mean, "", cv::Scalar(80, 80, 80), LineDash::kDotted});
-  p.reference_lines.push_back({0.0, "", cv::Scalar(0, 0, 0), LineDash::kDotted});
+    p.reference_lines.push_back({target, "target F_m = " + number(target, 4) + " N", cv::Scalar(40, 150, 40)});
+  // The σ band of the filtered force (the one EN 50367 judges): F_m ± σ and F_m ± 3σ.
+  const double mean = json_number(summary, "contact_force_filtered.mean_N");
+  const double sigma = json_number(summary, "contact_force_filtered.std_N");
+  if (std::isfinite(mean) && std::isfinite(sigma)) {
+    p.reference_lines.push_back({mean + sigma, "F_m ± σ (" + band + ")", cv::Scalar(80, 80, 80), LineDash::kDotted});
+    p.reference_lines.push_back({mean - sigma, "", cv::Scalar(80, 80, 80), LineDash::kDotted});
+    p.reference_lines.push_back({mean + 3 * sigma, "F_m ± 3σ", cv::Scalar(120, 120, 120), LineDash::kDashed});
+    p.reference_lines.push_back({mean - 3 * sigma, "", cv::Scalar(120, 120, 120), LineDash::kDashed});
+  }
+  p.reference_lines.push_back({0.0, "", cv::Scalar(0, 0, 0), LineDash::kSolid});
   return render_plot(p);
 }
 
+struct MarkedFrequency {
+  double f_Hz;
+  std::string label;
+};
+
 cv::Mat psd_plot(const std::vector<double>& t, const std::vector<double>& x, const std::string& title,
                  const std::string& unit_sq, double dominant_Hz, const std::string& label,
-                 double max_frequency_Hz = kSpectrumMaxFrequency_Hz) {
+                 double max_frequency_Hz = kSpectrumMaxFrequency_Hz, const std::vector<MarkedFrequency>& marks = {}) {
   const double dt = median_step(t);
   const double fs_Hz = 1.0 / dt;
   int segment = 16;
@@ -208,7 +270,8 @@ cv::Mat psd_plot(const std::vector<double>& t, const std::vector<double>& x, con
   LinePlot p;
   p.width_px = kTimePlotWidth_px;
   p.height_px = kTimePlotHeight_px;
-  p.title = title;
+  p.title = title + " — resolution " + number(s.frequency_Hz.size() > 1 ? s.frequency_Hz[1] - s.frequency_Hz[0] : 0, 2) +
+            " Hz";
   p.x_label = "frequency (Hz)";
   p.y_label = "PSD (" + unit_sq + "/Hz)";
   p.log_y = true;
@@ -230,12 +293,22 @@ cv::Mat psd_plot(const std::vector<double>& t, const std::vector<double>& x, con
   for (double& y : v) y = std::max(y, p.y_range->first);
   p.x_range = std::make_pair(0.0, f_hi);
   p.series.push_back({label, f, v, palette_bgr(0), 2.0});
+  for (std::size_t k = 0; k < marks.size(); ++k)
+    if (std::isfinite(marks[k].f_Hz) && marks[k].f_Hz > 0 && marks[k].f_Hz <= f_hi)
+      p.reference_lines.push_back({marks[k].f_Hz, marks[k].label, k == 0 ? cv::Scalar(40, 150, 40) : cv::Scalar(200, 120, 40),
+                                   LineDash::kDotted, true});
   if (!std::isfinite(dominant_Hz)) dominant_Hz = f_best;
   if (std::isfinite(dominant_Hz) && dominant_Hz > 0 && dominant_Hz <= f_hi) {
     p.reference_lines.push_back({dominant_Hz, "dominant f = " + number(dominant_Hz, 3) + " Hz", cv::Scalar(40, 40, 210),
                                  LineDash::kDashed, true});
   }
   return render_plot(p);
+}
+
+// "pan_head" → "pan head": the preset's mass names as the legends show them.
+std::string pretty_mass(std::string name) {
+  std::replace(name.begin(), name.end(), '_', ' ');
+  return name;
 }
 
 std::vector<std::string> mass_names(const CsvTable& ts) {
@@ -251,7 +324,9 @@ void render_pcs(const Run& run, ImageWriter& out) {
     if (!ts.has(required)) fail(run.dir / "timeseries" / "pcs.csv", std::string("column ") + required + " missing");
   const auto& t = ts.column("time_s");
   out.add("contact_force.png", contact_force_plot(ts, run.summary, "Contact force — " + run.case_name),
-          "Contact force, raw and 0–20 Hz filtered, with the EN 50367 maximum (350 N) and target mean.", "pcs");
+          "Contact force, raw and 0–20 Hz filtered, along the evaluated stretch of line (dotted verticals: the "
+          "supports), with the EN 50367 maximum (350 N), the target mean and the filtered force's F_m ± σ and ± 3σ.",
+          "pcs");
 
   const std::vector<std::string> masses = mass_names(ts);
   if (!masses.empty()) {
@@ -259,22 +334,44 @@ void render_pcs(const Run& run, ImageWriter& out) {
     p.width_px = kTimePlotWidth_px;
     p.height_px = kTimePlotHeight_px;
     p.title = "Displacements of the pantograph masses";
-    p.x_label = "time (s)";
     p.y_label = "vertical displacement (mm)";
-    for (const std::string& m : masses) p.series.push_back(make_series(m, t, scaled(ts.column("x_" + m + "_m"), 1000.0)));
-    out.add("displacements.png", render_plot(p), "Vertical displacement of each lumped mass.", "pcs");
+    const auto x = history_axis(p, t, run.summary);
+    for (const std::string& m : masses) p.series.push_back(make_series(pretty_mass(m), x, scaled(ts.column("x_" + m + "_m"), 1000.0)));
+    out.add("displacements.png", render_plot(p), "Vertical displacement of each lumped mass from its working position.",
+            "pcs");
   }
   if (ts.has("contact_point_height_m") || ts.has("wire_height_m")) {
     LinePlot p;
     p.width_px = kTimePlotWidth_px;
     p.height_px = kTimePlotHeight_px;
     p.title = "Contact wire and contact point height";
-    p.x_label = "time (s)";
     p.y_label = "height (mm)";
-    if (ts.has("wire_height_m")) p.series.push_back(make_series("static wire height", t, scaled(ts.column("wire_height_m"), 1000.0)));
-    if (ts.has("contact_point_height_m"))
-      p.series.push_back(make_series("contact point", t, scaled(ts.column("contact_point_height_m"), 1000.0)));
-    out.add("contact_point.png", render_plot(p), "Height of the contact wire (static shape) and of the contact point.", "pcs");
+    const auto x = history_axis(p, t, run.summary);
+    if (ts.has("wire_height_m")) p.series.push_back(make_series("static wire height", x, scaled(ts.column("wire_height_m"), 1000.0)));
+    std::string caption = "Height of the contact wire (static shape, Eq. 7) and of the contact point";
+    if (ts.has("contact_point_height_m")) {
+      const auto y = scaled(ts.column("contact_point_height_m"), 1000.0);
+      p.series.push_back(make_series("contact point", x, y));
+      // The uplift at each support (steady arm): the contact point where the strip passes it.
+      const LineAxis a = line_axis(run.summary);
+      if (a.known() && !x.empty()) {
+        double sum = 0, hi = -INFINITY;
+        int n = 0;
+        for (double xs : a.supports_m(x.front(), x.back())) {
+          const auto k = std::size_t(std::lower_bound(x.begin(), x.end(), xs) - x.begin());
+          if (k >= x.size()) continue;
+          p.markers.push_back({x[k], y[k], "", cv::Scalar(0, 0, 200)});
+          sum += y[k];
+          hi = std::max(hi, y[k]);
+          ++n;
+        }
+        if (n > 0) {
+          caption += "; red: the uplift at the supports (mean " + number(sum / n, 3) + " mm, max " + number(hi, 3) + " mm)";
+          p.markers.front().label = "uplift at the supports";
+        }
+      }
+    }
+    out.add("contact_point.png", render_plot(p), caption + ".", "pcs");
   }
   bool any_aero = false;
   for (const std::string& m : masses) any_aero = any_aero || (ts.has("aero_" + m + "_N") && varies(ts.column("aero_" + m + "_N")));
@@ -286,10 +383,13 @@ void render_pcs(const Run& run, ImageWriter& out) {
     p.x_label = "time (s)";
     p.y_label = "vertical force (N)";
     for (const std::string& m : masses)
-      if (ts.has("aero_" + m + "_N")) p.series.push_back(make_series(m, t, ts.column("aero_" + m + "_N")));
+      if (ts.has("aero_" + m + "_N")) p.series.push_back(make_series(pretty_mass(m), t, ts.column("aero_" + m + "_N")));
     out.add("aero_forces.png", render_plot(p), "Vertical aerodynamic force on each mass.", "pcs");
   }
-  if (ts.has("lower_arm_angle_deg") && varies(ts.column("lower_arm_angle_deg"))) {
+  // The four-bar angles mean something for a model with a frame to pose (the upper frame of
+  // Table 1 or of Pombo 2012); the two-mass EN 50318 model has none.
+  const bool has_frame = std::find(masses.begin(), masses.end(), "upper_frame") != masses.end();
+  if (has_frame && ts.has("lower_arm_angle_deg") && varies(ts.column("lower_arm_angle_deg"))) {
     LinePlot p;
     p.width_px = kTimePlotWidth_px;
     p.height_px = kTimePlotHeight_px;
@@ -300,17 +400,30 @@ void render_pcs(const Run& run, ImageWriter& out) {
     if (ts.has("upper_frame_angle_deg")) p.series.push_back(make_series("upper frame", t, ts.column("upper_frame_angle_deg")));
     out.add("angles.png", render_plot(p), "Lower-arm and upper-frame angles.", "pcs");
   }
+  const double f_span = json_number(run.summary, "catenary.span_passing_Hz");
+  const double f_drop = json_number(run.summary, "catenary.dropper_passing_Hz");
+  const std::vector<MarkedFrequency> marks = {{f_span, "span passing " + number(f_span, 3) + " Hz"},
+                                              {f_drop, "dropper passing " + number(f_drop, 3) + " Hz"}};
+  const double f_max = std::max(kSpectrumMaxFrequency_Hz, std::isfinite(f_drop) ? 3 * f_drop : 0.0);
+  const std::string marked = "; dotted: the span and dropper passing frequencies (v/L_s, v/L1)";
   if (t.size() >= 64) {
     cv::Mat cf = psd_plot(t, ts.column("contact_force_N"), "Contact force spectrum (Welch PSD)", "N²",
-                          json_number(run.summary, "frequencies.contact_force_Hz"), "contact force");
+                          json_number(run.summary, "frequencies.contact_force_Hz"), "contact force", f_max, marks);
     if (!cf.empty())
-      out.add("contact_force_psd.png", cf, "Welch PSD of the contact force; dashed: dominant frequency.", "pcs");
+      out.add("contact_force_psd.png", cf, "Welch PSD of the raw contact force; dashed: dominant frequency" + marked + ".",
+              "pcs");
     if (ts.has("contact_point_height_m")) {
       cv::Mat cp = psd_plot(t, scaled(ts.column("contact_point_height_m"), 1000.0), "Contact point spectrum (Welch PSD)",
-                            "mm²", json_number(run.summary, "frequencies.contact_point_Hz"), "contact point height");
+                            "mm²", json_number(run.summary, "frequencies.contact_point_Hz"), "contact point height", f_max,
+                            marks);
       if (!cp.empty())
-        out.add("contact_point_psd.png", cp, "Welch PSD of the contact point height; dashed: dominant frequency.", "pcs");
+        out.add("contact_point_psd.png", cp,
+                "Welch PSD of the contact point height; dashed: dominant frequency" + marked + ".", "pcs");
     }
+  } else {
+    std::cerr << "panto render: warning: spectra: timeseries/pcs.csv has " << t.size()
+              << " samples, fewer than the 64 a spectrum needs; none drawn (a shorter run.output_stride or a longer "
+                 "window gives more)\n";
   }
 }
 
@@ -636,26 +749,94 @@ void render_sweep(const Run& run, ImageWriter& out) {
 // ---------------------------------------------------------------------------------------
 // report tables
 
+// EN 50367 as the standards show it: judged on the 0–lowpass_Hz force (EN 50317/50318), the
+// raw force's values and verdicts beside them, each limit with its value.
 void en_table(HtmlReport& r, const Json& summary) {
   const Json* en = find(summary, "en50367");
   if (!en || !en->is_object()) return;
-  r.heading("EN 50367 acceptance");
-  auto verdict = [&](const char* key) {
-    const Json* v = find(*en, key);
-    return v && v->is_boolean() ? (v->get<bool>() ? "PASS" : "FAIL") : "–";
+  const Json* en_raw = find(*en, "raw");
+  const double lowpass = json_number(summary, "contact_force_filtered.lowpass_Hz");
+  const std::string band = "0–" + number(std::isfinite(lowpass) ? lowpass : 20, 3) + " Hz";
+  r.heading("EN 50367 acceptance (judged on the " + band + " force)");
+  auto verdict = [](const Json* o, const char* key) {
+    const Json* v = o ? find(*o, key) : nullptr;
+    return std::string(v && v->is_boolean() ? (v->get<bool>() ? "pass" : "FAIL") : "–");
   };
-  const double mean = json_number(summary, "contact_force.mean_N");
+  auto both = [&](const char* key) { return verdict(en, key) + " / " + verdict(en_raw, key); };
+  auto value = [&](const char* key) {
+    return number(json_number(summary, std::string("contact_force_filtered.") + key)) + " / " +
+           number(json_number(summary, std::string("contact_force.") + key));
+  };
   const double target = json_number(*en, "target_mean_N");
-  const double std_n = json_number(summary, "contact_force.std_N");
-  const double max_n = json_number(summary, "contact_force.max_N");
+  double tol = json_number(*en, "mean_tolerance_N");
+  if (!std::isfinite(tol)) tol = 0.1 * target;
   const double amp = json_number(summary, "contact_point.amplitude_mm");
   std::vector<std::vector<std::string>> rows = {
-      {"mean contact force", number(mean) + " N", "≈ target " + number(target) + " N", verdict("mean_ok")},
-      {"standard deviation σ", number(std_n) + " N", "< 0.3 · mean = " + number(0.3 * mean) + " N", verdict("std_ok")},
-      {"maximum contact force", number(max_n) + " N", "< 350 N", verdict("max_ok")},
-      {"contact point amplitude", number(amp) + " mm", "< 80 mm", verdict("amplitude_ok")},
-      {"overall", "", "", verdict("pass")}};
-  r.table({"criterion", "value", "limit", "verdict"}, rows);
+      {"mean contact force F_m (N)", value("mean_N"), number(target) + " ± " + number(tol), both("mean_ok")},
+      {"standard deviation σ (N)", value("std_N"),
+       "< 0.3 F_m = " + number(json_number(*en, "std_limit_N")) + " / " +
+           number(en_raw ? json_number(*en_raw, "std_limit_N") : std::nan("")),
+       both("std_ok")},
+      {"maximum F_max (N)", value("max_N"), "< 350", both("max_ok")},
+      {"minimum F_min (N)", value("min_N"), "", ""},
+      {"statistical maximum F_m + 3σ (N)", value("stat_max_N"), "", ""},
+      {"statistical minimum F_m − 3σ (N)", value("stat_min_N"), "> 0 (shown, not judged)", both("stat_min_positive")},
+      {"loss of contact (%)", value("loss_of_contact_percent"), "", ""},
+      {"contact point amplitude (mm)", number(amp), "< 80", verdict(en, "amplitude_ok")},
+      {"overall", "", "", both("pass")}};
+  r.table({"criterion", band + " / raw", "limit", band + " / raw"}, rows);
+  const double spans = json_number(summary, "window.spans");
+  if (std::isfinite(spans))
+    r.paragraph("Over " + number(spans, 3) + " spans of " + number(json_number(summary, "window.span_m"), 4) + " m (" +
+                number(json_number(summary, "window.evaluation_m"), 5) + " m of line from " +
+                number(json_number(summary, "window.start_position_m"), 5) + " m); the target mean is " +
+                "statistics.target_mean_force_N (0.00097 v² + 70 unless the case sets it), its tolerance ±10 %.");
+}
+
+void warnings_list(HtmlReport& r, const Json& summary) {
+  const Json* w = find(summary, "warnings");
+  if (!w || !w->is_array() || w->empty()) return;
+  r.heading("Warnings");
+  std::vector<std::vector<std::string>> rows;
+  for (const Json& x : *w) {
+    const std::string text = x.is_string() ? x.get<std::string>() : x.dump();
+    const auto colon = text.find(": ");
+    rows.push_back({colon == std::string::npos ? "" : text.substr(0, colon),
+                    colon == std::string::npos ? text : text.substr(colon + 2)});
+  }
+  r.table({"code", "warning"}, rows);
+}
+
+// The lumped pantograph: each mass with its spring and damper to the one below, then the
+// undamped modes, free and pressed on the wire's mean stiffness, with their shapes.
+void pantograph_table(HtmlReport& r, const Json& summary) {
+  const Json* p = find(summary, "pantograph_model");
+  if (!p || !p->is_object() || !p->contains("names")) return;
+  r.heading("Pantograph (lumped model)");
+  const auto names = (*p)["names"].get<std::vector<std::string>>();
+  const auto m = (*p)["masses_kg"].get<std::vector<double>>();
+  const auto k = (*p)["stiffness_N_per_m"].get<std::vector<double>>();
+  const auto c = (*p)["damping_Ns_per_m"].get<std::vector<double>>();
+  std::vector<std::vector<std::string>> rows;
+  for (std::size_t i = 0; i < names.size(); ++i)
+    rows.push_back({std::to_string(i), pretty_mass(names[i]), number(m[i], 5), number(k[i], 6), number(c[i], 5),
+                    i == 0 ? "roof" : pretty_mass(names[i - 1])});
+  r.table({"#", "mass", "m (kg)", "K (N/m)", "c (N·s/m)", "spring and damper to"}, rows);
+  std::vector<std::vector<std::string>> modes;
+  std::vector<std::string> head = {"mode", "free f (Hz)", "on the wire f (Hz)"};
+  for (const auto& n : names) head.push_back("shape on the wire: " + pretty_mass(n));
+  const Json& free = (*p)["modes_free"];
+  const Json& wire = (*p)["modes_on_wire"];
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    std::vector<std::string> row = {std::to_string(i + 1), number(free["frequencies_Hz"][i].get<double>(), 4),
+                                    number(wire["frequencies_Hz"][i].get<double>(), 4)};
+    for (std::size_t j = 0; j < names.size(); ++j) row.push_back(number(wire["shapes"][i][j].get<double>(), 3));
+    modes.push_back(row);
+  }
+  r.table(head, modes);
+  r.paragraph("Undamped modes of the chain, free and with the top mass on a spring of the catenary's mean stiffness " +
+              number(wire["contact_stiffness_N_per_m"].get<double>(), 5) + " N/m; shapes bottom to top, largest " +
+              "component +1. Static uplift " + number(json_number(*p, "static_uplift_N"), 5) + " N.");
 }
 
 void contact_force_table(HtmlReport& r, const Json& summary) {
@@ -748,9 +929,11 @@ fs::path write_report(const fs::path& run_dir) {
   r.paragraph("Run directory: " + fs::absolute(run_dir).lexically_normal().string() + " · report written " +
               timestamp_utc());
   if (run.kind == "pcs" || run.kind == "hifi") {
+    warnings_list(r, run.summary);
     json_table(r, run.summary, "forces", "Aerodynamic forces");
     en_table(r, run.summary);
     contact_force_table(r, run.summary);
+    pantograph_table(r, run.summary);
     json_table(r, run.summary, "comparison", "Comparison with reference values");
     std::vector<std::vector<std::string>> rows;
     for (const char* key : {"uplift", "contact_point", "frequencies", "accelerations", "parameters", "timing"}) {
