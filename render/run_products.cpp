@@ -760,31 +760,36 @@ void en_table(HtmlReport& r, const Json& summary) {
   r.heading("EN 50367 acceptance (judged on the " + band + " force)");
   auto verdict = [](const Json* o, const char* key) {
     const Json* v = o ? find(*o, key) : nullptr;
-    return std::string(v && v->is_boolean() ? (v->get<bool>() ? "pass" : "FAIL") : "–");
+    return std::string(v && v->is_boolean() ? (v->get<bool>() ? "PASS" : "FAIL") : "–");
   };
-  auto both = [&](const char* key) { return verdict(en, key) + " / " + verdict(en_raw, key); };
+  auto both = [&](const char* key) { return std::vector<std::string>{verdict(en, key), verdict(en_raw, key)}; };
   auto value = [&](const char* key) {
-    return number(json_number(summary, std::string("contact_force_filtered.") + key)) + " / " +
-           number(json_number(summary, std::string("contact_force.") + key));
+    return std::vector<std::string>{number(json_number(summary, std::string("contact_force_filtered.") + key)),
+                                    number(json_number(summary, std::string("contact_force.") + key))};
   };
+  auto row = [](std::string label, std::vector<std::string> v, std::string limit, std::vector<std::string> verdicts) {
+    std::vector<std::string> out = {std::move(label), v[0], v[1], std::move(limit), verdicts[0], verdicts[1]};
+    return out;
+  };
+  const std::vector<std::string> none = {"", ""};
   const double target = json_number(*en, "target_mean_N");
   double tol = json_number(*en, "mean_tolerance_N");
   if (!std::isfinite(tol)) tol = 0.1 * target;
   const double amp = json_number(summary, "contact_point.amplitude_mm");
   std::vector<std::vector<std::string>> rows = {
-      {"mean contact force F_m (N)", value("mean_N"), number(target) + " ± " + number(tol), both("mean_ok")},
-      {"standard deviation σ (N)", value("std_N"),
-       "< 0.3 F_m = " + number(json_number(*en, "std_limit_N")) + " / " +
-           number(en_raw ? json_number(*en_raw, "std_limit_N") : std::nan("")),
-       both("std_ok")},
-      {"maximum F_max (N)", value("max_N"), "< 350", both("max_ok")},
-      {"minimum F_min (N)", value("min_N"), "", ""},
-      {"statistical maximum F_m + 3σ (N)", value("stat_max_N"), "", ""},
-      {"statistical minimum F_m − 3σ (N)", value("stat_min_N"), "> 0 (shown, not judged)", both("stat_min_positive")},
-      {"loss of contact (%)", value("loss_of_contact_percent"), "", ""},
-      {"contact point amplitude (mm)", number(amp), "< 80", verdict(en, "amplitude_ok")},
-      {"overall", "", "", both("pass")}};
-  r.table({"criterion", band + " / raw", "limit", band + " / raw"}, rows);
+      row("mean contact force F_m (N)", value("mean_N"), number(target) + " ± " + number(tol), both("mean_ok")),
+      row("standard deviation σ (N)", value("std_N"),
+          "< 0.3 F_m = " + number(json_number(*en, "std_limit_N")) + " / " +
+              number(en_raw ? json_number(*en_raw, "std_limit_N") : std::nan("")),
+          both("std_ok")),
+      row("maximum F_max (N)", value("max_N"), "< 350", both("max_ok")),
+      row("minimum F_min (N)", value("min_N"), "", none),
+      row("statistical maximum F_m + 3σ (N)", value("stat_max_N"), "", none),
+      row("statistical minimum F_m − 3σ (N)", value("stat_min_N"), "> 0 (shown, not judged)", none),
+      row("loss of contact (%)", value("loss_of_contact_percent"), "", none),
+      row("contact point amplitude (mm)", {number(amp), ""}, "< 80", {verdict(en, "amplitude_ok"), verdict(en_raw, "amplitude_ok")}),
+      row("overall", none, "", both("pass"))};
+  r.table({"criterion", band, "raw", "limit", "verdict " + band, "verdict raw"}, rows);
   const double spans = json_number(summary, "window.spans");
   if (std::isfinite(spans))
     r.paragraph("Over " + number(spans, 3) + " spans of " + number(json_number(summary, "window.span_m"), 4) + " m (" +
