@@ -12,6 +12,14 @@ const std::vector<KeySpec>& case_keys() {
           .def("grid")
           .doc("\"grid\": every combination of the parameters' values; \"zip\": their i-th values together")
           .source("convention"),
+      K::choice("sweep.optimum", {"none", "contact_force_filtered.std_N", "contact_force.std_N",
+                                  "contact_force_filtered.max_N", "contact_force.max_N",
+                                  "contact_force.loss_of_contact_percent"})
+          .def("none")
+          .doc("the statistic whose smallest value over the points that pass EN 50367 the sweep reports as its "
+               "optimum (summary.json optimum, the report); \"none\": no optimum (a sweep over speed or any "
+               "non-design variable has none to offer)")
+          .source("the case"),
       K::tables("sweep.parameter").doc("one swept key per table"),
       K::string("sweep.parameter[].key")
           .required()

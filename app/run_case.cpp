@@ -13,6 +13,7 @@
 #include <iomanip>
 #include <iterator>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -44,8 +45,10 @@ struct SweepPoint {
   std::vector<std::pair<const SweepParameter*, double>> values;
 };
 
-std::vector<SweepParameter> read_sweep(ConfigSection s, std::string& mode) {
+std::vector<SweepParameter> read_sweep(ConfigSection s, std::string& mode, std::string* optimum = nullptr) {
   mode = s.string("mode", "grid", {"grid", "zip"});
+  const std::string opt = s.string("optimum");
+  if (optimum) *optimum = opt;
   std::vector<SweepParameter> out;
   for (ConfigSection p : s.sections("parameter")) {
     SweepParameter sp;
@@ -127,6 +130,7 @@ std::string point_dir_name(std::size_t i) {
 
 /// A sweep's points, each one's config checked (a bad point stops the sweep before any run).
 struct SweepPlan {
+  std::string optimum;  ///< [sweep] optimum: the statistic to minimise over passing points, or "none"
   std::vector<SweepParameter> params;
   std::vector<SweepPoint> points;
   std::vector<Config> configs;
@@ -137,7 +141,7 @@ SweepPlan plan_sweep(Config& base, const Config& pristine) {
   SweepPlan plan;
   std::string mode;
   ConfigSection root = base.root();
-  plan.params = read_sweep(root.section("sweep"), mode);
+  plan.params = read_sweep(root.section("sweep"), mode, &plan.optimum);
   plan.points = expand(plan.params, mode);
   validate_case_in_place(base);  // with [sweep] and [compare] read before
   for (const auto& p : plan.points) {
@@ -320,8 +324,9 @@ Json run_sweep(const fs::path& case_file, const fs::path& out_dir, const RunOpti
       "contact_force.range_N", "contact_force.stat_max_N", "contact_force.stat_min_N",
       "contact_force.loss_of_contact_percent", "contact_force.longest_loss_ms",
       "contact_force_filtered.mean_N", "contact_force_filtered.std_N", "contact_force_filtered.max_N",
-      "contact_force_filtered.min_N", "uplift.max_mm", "contact_point.amplitude_mm",
-      "frequencies.contact_force_Hz", "frequencies.contact_point_Hz"};
+      "contact_force_filtered.min_N", "contact_force_filtered.stat_max_N", "contact_force_filtered.stat_min_N",
+      "contact_force_filtered.loss_of_contact_percent", "en50367.target_mean_N", "uplift.max_mm",
+      "contact_point.amplitude_mm", "frequencies.contact_force_Hz", "frequencies.contact_point_Hz"};
   CsvTable sweep;
   sweep.metadata = {{"case", case_file.string()}, {"points", std::to_string(points.size())}};
   std::vector<double> idx;
@@ -387,6 +392,30 @@ Json run_sweep(const fs::path& case_file, const fs::path& out_dir, const RunOpti
     summary["points"].push_back(p);
   }
   summary["timing"] = {{"wall_s", wall}, {"simulated_s", simulated}, {"steps", steps}};
+  // The optimum, when the case asks for one: the smallest value of the statistic among the
+  // points that pass EN 50367 (judged on the filtered force); none when no point passes.
+  if (plan.optimum != "none") {
+    const std::string& key = plan.optimum;
+    std::optional<std::size_t> best;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      if (!errors[i].empty() || en_pass[i] != 1.0) continue;
+      const double v = json_number(results[i], key);
+      if (std::isfinite(v) && (!best || v < json_number(results[*best], key))) best = i;
+    }
+    Json o = {{"of", key}, {"among", "points that pass EN 50367"}};
+    if (best) {
+      o["point"] = long(*best);
+      o["dir"] = "points/" + point_dir_name(*best);
+      o["parameters"] = parameters[*best];
+      o["value"] = json_number(results[*best], key);
+      log.info("sweep optimum: smallest " + key + " among the points that pass EN 50367: point " + point_dir_name(*best) +
+               " (" + parameters[*best].dump() + "), " + format_value(o["value"].get<double>()));
+    } else {
+      o["point"] = nullptr;
+      log.warn("sweep optimum: no point passes EN 50367, so none is named");
+    }
+    summary["optimum"] = o;
+  }
   if (spec && failed == 0)
     summary["comparison"] = compare_with_reference(*spec, out_dir, parameters, results, log);
   write_json_atomic(out_dir / "summary.json", summary);

@@ -620,9 +620,45 @@ void render_fields(const Run& run, ImageWriter& out) {
 struct SweepInfo {
   CsvTable table;
   std::vector<std::string> parameters, statistics;
-  std::optional<std::size_t> optimum;  // row
-  std::string objective;
+  std::optional<std::size_t> optimum;  // row; only when the case asked for one and a point passed
+  std::string objective;               // the statistic minimised ([sweep] optimum)
+  bool optimum_asked = false;
 };
+
+// A sweep statistic as a reader says it: "contact_force_filtered.std_N" → "σ of the contact
+// force, 0–20 Hz (N)"; unknown keys fall back to pretty_name.
+std::string statistic_name(const std::string& key) {
+  static const std::map<std::string, std::string> kQuantity = {
+      {"mean_N", "mean F_m"}, {"std_N", "standard deviation σ"}, {"max_N", "maximum F_max"},
+      {"min_N", "minimum F_min"}, {"range_N", "range F_max − F_min"}, {"stat_max_N", "statistical maximum F_m + 3σ"},
+      {"stat_min_N", "statistical minimum F_m − 3σ"}, {"loss_of_contact_percent", "loss of contact"},
+      {"longest_loss_ms", "longest loss of contact"}, {"target_mean_N", "EN 50367 target mean"}};
+  static const std::map<std::string, std::string> kUnit = {{"N", "N"}, {"percent", "%"}, {"ms", "ms"}};
+  const auto dot = key.find('.');
+  if (dot == std::string::npos) return pretty_name(key);
+  const std::string group = key.substr(0, dot), leaf = key.substr(dot + 1);
+  std::string which;
+  if (group == "contact_force") which = "contact force, raw";
+  else if (group == "contact_force_filtered") which = "contact force, 0–20 Hz";
+  else if (group == "en50367") which = "";
+  else if (key == "uplift.max_mm") return "highest contact-point uplift (mm)";
+  else if (key == "contact_point.amplitude_mm") return "contact-point amplitude (mm)";
+  else if (key == "frequencies.contact_force_Hz") return "dominant frequency of the contact force (Hz)";
+  else if (key == "frequencies.contact_point_Hz") return "dominant frequency of the contact point (Hz)";
+  else return pretty_name(key);
+  const auto q = kQuantity.find(leaf);
+  if (q == kQuantity.end()) return pretty_name(key);
+  const std::string unit = leaf.substr(leaf.rfind('_') + 1);
+  const auto u = kUnit.find(unit);
+  return q->second + (which.empty() ? "" : " of the " + which) + (u == kUnit.end() ? "" : " (" + u->second + ")");
+}
+
+std::string parameter_name(const std::string& p) {
+  if (p == "speed_kmh") return "train speed (km/h)";
+  if (p == "pan_head_mass_kg") return "pan-head mass (kg)";
+  if (p == "pan_head_stiffness_N_per_m") return "pan-head spring (N/m)";
+  return pretty_name(p);
+}
 
 SweepInfo read_sweep(const Run& run) {
   SweepInfo s;
@@ -638,23 +674,20 @@ SweepInfo read_sweep(const Run& run) {
       s.parameters.push_back(n);
     }
   for (const std::string& n : s.table.names)
-    if (n != "point" && n != "en50367.pass" &&
+    if (n != "point" && n != "en50367.pass" && n != "ok" && n != "en50367.target_mean_N" &&
         std::find(s.parameters.begin(), s.parameters.end(), n) == s.parameters.end() && varies(s.table.column(n)))
       s.statistics.push_back(n);
-  // The design objective of the paper's optimisation: the contact-force standard deviation.
-  for (const char* key : {"contact_force.std_N", "contact_force_filtered.std_N"})
-    if (s.table.has(key)) {
-      s.objective = key;
-      break;
+  // The optimum is the sweep's own (app/run_case.cpp): only when the case asked for one
+  // ([sweep] optimum), only among the points that pass EN 50367.
+  if (const Json* o = find(run.summary, "optimum"); o && o->is_object()) {
+    s.optimum_asked = true;
+    s.objective = o->value("of", std::string());
+    const Json* point = find(*o, "point");
+    if (point && point->is_number_integer() && s.table.has("point")) {
+      const auto& pts = s.table.column("point");
+      for (std::size_t r = 0; r < pts.size(); ++r)
+        if (std::lround(pts[r]) == point->get<long>()) s.optimum = r;
     }
-  if (!s.objective.empty()) {
-    const auto& obj = s.table.column(s.objective);
-    const std::vector<double>* pass = s.table.has("en50367.pass") ? &s.table.column("en50367.pass") : nullptr;
-    for (int pass_only = 1; pass_only >= 0 && !s.optimum; --pass_only)
-      for (std::size_t r = 0; r < obj.size(); ++r) {
-        if (!std::isfinite(obj[r]) || (pass_only && pass && (*pass)[r] < 0.5)) continue;
-        if (!s.optimum || obj[r] < obj[*s.optimum]) s.optimum = r;
-      }
   }
   return s;
 }
@@ -666,11 +699,98 @@ std::string file_stem(const std::string& name) {
   return f;
 }
 
+// A y range that does not make noise look like a trend: non-negative quantities from 0, the
+// others over at least ±10 % of their largest magnitude.
+std::pair<double, double> honest_range(const std::vector<double>& v) {
+  double lo = INFINITY, hi = -INFINITY;
+  for (double x : v)
+    if (std::isfinite(x)) lo = std::min(lo, x), hi = std::max(hi, x);
+  if (!std::isfinite(lo)) return {0, 1};
+  if (lo >= 0) return {0, hi > 0 ? 1.15 * hi : 1};
+  const double m = std::max(std::abs(lo), std::abs(hi));
+  const double pad = std::max(0.1 * m, 0.1 * (hi - lo));
+  return {lo - pad, hi + pad};
+}
+
+// F_m, σ, F_m ± 3σ, F_max, F_min of the 0–20 Hz force (the one EN 50367 judges) against one
+// swept parameter, with the EN limits: the target 0.00097 v² + 70 (or the set target), 0.3 F_m
+// for σ, 350 N for F_max, 0 for F_min.
+cv::Mat sweep_en_chart(const SweepInfo& s, const std::string& param, const std::vector<std::size_t>& order, bool lines) {
+  LinePlot p;
+  p.width_px = 1200;
+  p.height_px = 640;
+  p.title = "Contact force (0–20 Hz) against " + parameter_name(param) + ", with the EN 50367 limits";
+  p.x_label = parameter_name(param);
+  p.y_label = "contact force (N)";
+  const std::string g = s.table.has("contact_force_filtered.mean_N") ? "contact_force_filtered." : "contact_force.";
+  auto col = [&](const std::string& key) -> const std::vector<double>* {
+    return s.table.has(key) ? &s.table.column(key) : nullptr;
+  };
+  const auto* mean = col(g + "mean_N");
+  const auto* sd = col(g + "std_N");
+  if (!mean || !sd) return {};
+  const auto& x = s.table.column(param);
+  auto series = [&](const std::string& label, auto value, cv::Scalar colour, LineDash dash, double width) {
+    PlotSeries ps;
+    ps.label = label;
+    ps.colour_bgr = colour;
+    ps.dash = dash;
+    ps.width_px = lines ? width : 0.0;
+    ps.markers = true;
+    for (std::size_t k : order) {
+      const double y = value(k);
+      if (!std::isfinite(y)) continue;
+      ps.x.push_back(x[k]);
+      ps.y.push_back(y);
+    }
+    p.series.push_back(ps);
+  };
+  const cv::Scalar blue(180, 90, 30), grey(110, 110, 110), red(40, 40, 210), green(40, 150, 40), orange(30, 130, 230);
+  series("F_m", [&](std::size_t k) { return (*mean)[k]; }, blue, LineDash::kSolid, 2.5);
+  series("F_m ± 3σ", [&](std::size_t k) { return (*mean)[k] + 3 * (*sd)[k]; }, grey, LineDash::kDashed, 1.5);
+  series("", [&](std::size_t k) { return (*mean)[k] - 3 * (*sd)[k]; }, grey, LineDash::kDashed, 1.5);
+  if (const auto* mx = col(g + "max_N")) series("F_max", [&](std::size_t k) { return (*mx)[k]; }, red, LineDash::kSolid, 1.5);
+  if (const auto* mn = col(g + "min_N")) series("F_min", [&](std::size_t k) { return (*mn)[k]; }, orange, LineDash::kSolid, 1.5);
+  series("σ", [&](std::size_t k) { return (*sd)[k]; }, cv::Scalar(150, 60, 150), LineDash::kSolid, 2.0);
+  // the limits
+  series("limit σ < 0.3 F_m", [&](std::size_t k) { return 0.3 * (*mean)[k]; }, cv::Scalar(150, 60, 150), LineDash::kDotted, 1.5);
+  if (const auto* target = col("en50367.target_mean_N"))
+    series("target F_m (0.00097 v² + 70)", [&](std::size_t k) { return (*target)[k]; }, green, LineDash::kDotted, 2.0);
+  p.reference_lines.push_back({kEn50367MaxContactForce_N, "F_max < 350 N", red});
+  p.reference_lines.push_back({0.0, "F_min > 0", cv::Scalar(0, 0, 0), LineDash::kDotted});
+  double hi = kEn50367MaxContactForce_N;
+  for (const auto& ps : p.series)
+    for (double y : ps.y) hi = std::max(hi, y);
+  double lo = 0;
+  for (const auto& ps : p.series)
+    for (double y : ps.y) lo = std::min(lo, y);
+  p.y_range = std::make_pair(lo < 0 ? lo - 0.05 * (hi - lo) : 0.0, 1.08 * hi);
+  if (s.optimum) p.markers.push_back({x[*s.optimum], (*mean)[*s.optimum], "optimum", cv::Scalar(0, 0, 200)});
+  return render_plot(p);
+}
+
 void render_sweep(const Run& run, ImageWriter& out) {
   const SweepInfo s = read_sweep(run);
   if (s.parameters.empty()) fail(run.dir / "sweep.csv", "no swept parameter column found");
   const std::string opt_label =
-      s.optimum ? "optimum: min σ = " + number(s.table.column(s.objective)[*s.optimum], 4) + " N" : "";
+      s.optimum ? "optimum" : "";
+  const std::string opt_caption = s.optimum ? "; marked: the optimum (smallest " + statistic_name(s.objective) +
+                                                  " among the points that pass EN 50367)"
+                                            : "";
+  // The EN chart first: one per swept parameter.
+  for (const std::string& param : s.parameters) {
+    const auto& x = s.table.column(param);
+    std::vector<std::size_t> order(x.size());
+    for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return x[a] < x[b]; });
+    cv::Mat chart = sweep_en_chart(s, param, order, s.parameters.size() == 1);
+    if (chart.empty()) continue;
+    const std::string suffix = s.parameters.size() > 1 ? "_vs_" + file_stem(param) : "";
+    out.add("sweep_en50367" + suffix + ".png", chart,
+            "F_m, σ, F_m ± 3σ, F_max and F_min of the 0–20 Hz contact force against " + parameter_name(param) +
+                ", with the EN 50367 limits: the target mean, σ < 0.3 F_m, F_max < 350 N, F_min > 0" + opt_caption + ".",
+            "sweep");
+  }
   if (s.parameters.size() == 2) {
     const auto& px = s.table.column(s.parameters[0]);
     const auto& py = s.table.column(s.parameters[1]);
@@ -681,10 +801,10 @@ void render_sweep(const Run& run, ImageWriter& out) {
     ys.erase(std::unique(ys.begin(), ys.end()), ys.end());
     for (const std::string& stat : s.statistics) {
       HeatMap m;
-      m.title = pretty_name(stat) + " over the sweep";
-      m.x_label = pretty_name(s.parameters[0]);
-      m.y_label = pretty_name(s.parameters[1]);
-      m.colour_label = pretty_name(stat);
+      m.title = statistic_name(stat);
+      m.x_label = parameter_name(s.parameters[0]);
+      m.y_label = parameter_name(s.parameters[1]);
+      m.colour_label = statistic_name(stat);
       m.x = xs;
       m.y = ys;
       m.values.assign(xs.size() * ys.size(), std::nan(""));
@@ -696,7 +816,8 @@ void render_sweep(const Run& run, ImageWriter& out) {
       }
       if (s.optimum) m.optimum = PlotMarker{px[*s.optimum], py[*s.optimum], opt_label, cv::Scalar(0, 0, 200)};
       out.add("sweep_" + file_stem(stat) + ".png", render_heat_map(m),
-              pretty_name(stat) + " over " + s.parameters[0] + " × " + s.parameters[1] + "; star: optimum (min σ).",
+              statistic_name(stat) + " over " + parameter_name(s.parameters[0]) + " × " + parameter_name(s.parameters[1]) +
+                  opt_caption + ".",
               "sweep");
     }
   } else {
@@ -710,9 +831,9 @@ void render_sweep(const Run& run, ImageWriter& out) {
         LinePlot p;
         p.width_px = 1200;
         p.height_px = 560;
-        p.title = pretty_name(stat) + " vs " + pretty_name(param);
-        p.x_label = pretty_name(param);
-        p.y_label = pretty_name(stat);
+        p.title = statistic_name(stat) + " against " + parameter_name(param);
+        p.x_label = parameter_name(param);
+        p.y_label = statistic_name(stat);
         p.legend = false;
         PlotSeries series;
         series.markers = true;
@@ -721,13 +842,16 @@ void render_sweep(const Run& run, ImageWriter& out) {
           series.y.push_back(s.table.column(stat)[k]);
         }
         if (s.parameters.size() > 1) series.width_px = 0.0;
+        p.y_range = honest_range(series.y);
         p.series.push_back(series);
         if (s.optimum) p.markers.push_back({x[*s.optimum], s.table.column(stat)[*s.optimum], opt_label});
-        if (stat == "contact_force.max_N" || stat == "contact_force_filtered.max_N")
-          p.reference_lines.push_back({kEn50367MaxContactForce_N, "F_max = 350 N", cv::Scalar(40, 40, 210)});
+        if (stat == "contact_force.max_N" || stat == "contact_force_filtered.max_N") {
+          p.reference_lines.push_back({kEn50367MaxContactForce_N, "F_max < 350 N (EN 50367)", cv::Scalar(40, 40, 210)});
+          p.y_range->second = std::max(p.y_range->second, 1.1 * kEn50367MaxContactForce_N);
+        }
         const std::string suffix = s.parameters.size() > 1 ? "_vs_" + file_stem(param) : "";
         out.add("sweep_" + file_stem(stat) + suffix + ".png", render_plot(p),
-                pretty_name(stat) + " against " + param + "; triangle: optimum (min σ).", "sweep");
+                statistic_name(stat) + " against " + parameter_name(param) + opt_caption + ".", "sweep");
       }
     }
   }
@@ -957,9 +1081,11 @@ fs::path write_report(const fs::path& run_dir) {
     r.paragraph(std::to_string(s.table.rows()) + " points over " + params + ".");
     if (s.optimum) {
       std::string where;
-      for (const std::string& p : s.parameters) where += " " + p + " = " + number(s.table.column(p)[*s.optimum], 5);
-      r.paragraph("Optimum (smallest " + s.objective + (s.table.has("en50367.pass") ? " among EN-passing points" : "") +
-                  "):" + where + ", σ = " + number(s.table.column(s.objective)[*s.optimum], 5) + " N.");
+      for (const std::string& p : s.parameters) where += " " + parameter_name(p) + " = " + number(s.table.column(p)[*s.optimum], 5);
+      r.paragraph("Optimum (smallest " + statistic_name(s.objective) + " among the points that pass EN 50367):" + where +
+                  ", " + number(s.table.column(s.objective)[*s.optimum], 5) + ".");
+    } else if (s.optimum_asked) {
+      r.paragraph("No point passes EN 50367: no optimum of " + statistic_name(s.objective) + " is named.");
     }
     csv_table(r, s.table, s.optimum);
     json_table(r, run.summary, "comparison", "Comparison with reference values");

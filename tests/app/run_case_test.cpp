@@ -90,6 +90,7 @@ TEST(RunCase, SweepWritesPointsInParallelAndTheSweepTable) {
   const Json p0 = read_json(dir / "points" / "000" / "summary.json");
   EXPECT_NEAR(p0["contact_force"]["mean_N"].get<double>(), 130.625, 0.01 * 130.625);
   EXPECT_EQ(t.column("ok"), std::vector<double>(4, 1.0));
+  EXPECT_FALSE(j.contains("optimum"));  // none asked for: none named
 
   // The same command again after a stop: the finished points stay, the others run.
   std::ofstream(dir / "points" / "000" / "kept.txt") << "a finished point is not run again";
@@ -302,6 +303,38 @@ TEST(RunCase, DivergingRunStopsWithAMessageAndKeepsItsFiles) {
   EXPECT_EQ(j["warnings"][0].get<std::string>().rfind("time_step: ", 0), 0u) << j["warnings"];
   EXPECT_TRUE(fs::exists(dir / "case.resolved.toml"));
   EXPECT_TRUE(fs::exists(dir / "timeseries" / "pcs.csv"));
+}
+
+// [sweep] optimum names the point of the smallest statistic among those that pass EN 50367,
+// and none when no point passes.
+TEST(RunCase, SweepOptimumOnlyWhenAskedAndOnlyOverPassingPoints) {
+  const std::string sweep =
+      "[sweep]\noptimum = \"contact_force_filtered.std_N\"\n[[sweep.parameter]]\nkey = \"pantograph.pan_head_mass_kg\"\n"
+      "values = [6.5, 9.5]\n";
+  const fs::path dir = out("sweep_optimum");
+  const Json j = run_case_file(write_case("sweep_optimum", std::string(kShortCase) + sweep), dir, {.jobs = 2, .quiet = true});
+  ASSERT_TRUE(j.contains("optimum"));
+  const Json& o = j["optimum"];
+  EXPECT_EQ(o["of"], "contact_force_filtered.std_N");
+  ASSERT_TRUE(o["point"].is_number_integer()) << o;
+  double best = 1e300;
+  long best_point = -1;
+  for (long i = 0; i < 2; ++i) {
+    const Json p = read_json(dir / "points" / ("00" + std::to_string(i)) / "summary.json");
+    if (!p["en50367"]["pass"].get<bool>()) continue;
+    if (p["contact_force_filtered"]["std_N"].get<double>() < best)
+      best = p["contact_force_filtered"]["std_N"].get<double>(), best_point = i;
+  }
+  ASSERT_GE(best_point, 0) << "a point that passes";
+  EXPECT_EQ(o["point"].get<long>(), best_point);
+  EXPECT_DOUBLE_EQ(o["value"].get<double>(), best);
+  // A given uplift of 60 N: the mean force is far below the 157 N target, every point fails
+  // EN 50367, and no optimum is named.
+  std::string low = std::string(kShortCase) + sweep;
+  low.replace(low.find("[catenary]"), 0, "uplift = \"given\"\nuplift_N = 60\n");
+  const fs::path none = out("sweep_optimum_none");
+  const Json k = run_case_file(write_case("sweep_optimum_none", low), none, {.jobs = 2, .quiet = true});
+  EXPECT_TRUE(k["optimum"]["point"].is_null()) << k["optimum"];
 }
 
 TEST(RunCase, DivergenceHintDoesNotAskForTheBetaInUse) {

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/json.h"
 #include "synthetic_run.h"
 
 namespace panto::render {
@@ -83,11 +84,38 @@ TEST(RunProducts, OneParameterSweep) {
   const auto images = render_run(run);
   expect_images(images);
   EXPECT_TRUE(fs::is_regular_file(run / "images" / "sweep_contact_force_std_N.png"));
+  EXPECT_TRUE(fs::is_regular_file(run / "images" / "sweep_en50367.png"));  // the combined chart with the limits
   EXPECT_TRUE(fs::is_regular_file(run / "images" / "optimum_contact_force.png"));
   const std::string html = slurp(write_report(run));
   EXPECT_EQ(count(html, "data:image/png;base64,"), images.size());
-  EXPECT_NE(html.find("pan_head.mass_kg = 6"), std::string::npos);  // optimum at the centre
+  EXPECT_NE(html.find("pan head mass (kg) = 6"), std::string::npos);  // optimum at the centre
   EXPECT_NE(html.find("class=\"highlight\""), std::string::npos);
+  fs::remove_all(run);
+}
+
+// The optimum is the sweep's, named only when the case asked for one ([sweep] optimum): the
+// renderer no longer picks one of its own.
+TEST(RunProducts, ASweepThatAskedForNoOptimumShowsNone) {
+  const fs::path run = fresh_dir("sweep_no_optimum");
+  test::write_sweep_run(run, 1, false);
+  render_run(run);
+  EXPECT_FALSE(fs::exists(run / "images" / "optimum_contact_force.png"));
+  const std::string html = slurp(write_report(run));
+  EXPECT_EQ(html.find("Optimum"), std::string::npos);
+  EXPECT_EQ(html.find("class=\"highlight\""), std::string::npos);
+  fs::remove_all(run);
+}
+
+TEST(RunProducts, ASweepWithoutPassingPointsNamesNoOptimum) {
+  const fs::path run = fresh_dir("sweep_none_pass");
+  test::write_sweep_run(run, 1);
+  Json s = read_json(run / "summary.json");
+  s["optimum"]["point"] = nullptr;  // what the sweep writes when no point passes
+  std::ofstream(run / "summary.json") << s.dump(2);
+  render_run(run);
+  EXPECT_FALSE(fs::exists(run / "images" / "optimum_contact_force.png"));
+  const std::string html = slurp(write_report(run));
+  EXPECT_NE(html.find("No point passes EN 50367: no optimum"), std::string::npos);
   fs::remove_all(run);
 }
 
@@ -99,7 +127,7 @@ TEST(RunProducts, TwoParameterSweepGivesHeatMaps) {
   const cv::Mat map = cv::imread((run / "images" / "sweep_contact_force_std_N.png").string());
   EXPECT_EQ(map.cols, 1200);
   const std::string html = slurp(write_report(run));
-  EXPECT_NE(html.find("pan_head.stiffness_N_per_m = 7500"), std::string::npos);
+  EXPECT_NE(html.find("pan head stiffness (N/m) = 7500"), std::string::npos);
   fs::remove_all(run);
 }
 

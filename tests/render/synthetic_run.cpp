@@ -124,7 +124,7 @@ void write_hifi_run(const fs::path& dir) {
   std::ofstream(dir / "case.resolved.toml") << "[case]\nname = \"synthetic_cylinder\"\nkind = \"hifi\"\n";
 }
 
-void write_sweep_run(const fs::path& dir, int parameters) {
+void write_sweep_run(const fs::path& dir, int parameters, bool optimum) {
   fs::create_directories(dir / "points");
   std::vector<double> p1 = {4, 5, 6, 7, 8}, p2 = parameters == 2 ? std::vector<double>{5000, 7500, 10000, 12500} : std::vector<double>{0};
   std::ofstream csv(dir / "sweep.csv");
@@ -138,6 +138,8 @@ void write_sweep_run(const fs::path& dir, int parameters) {
   s["parameters"] = {{"pan_head.mass_kg", p1}};
   if (parameters == 2) s["parameters"]["pan_head.stiffness_N_per_m"] = p2;
   s["points"] = nlohmann::ordered_json::array();
+  int best = -1;
+  double best_sd = 1e300;
   for (double b : p2)
     for (double a : p1) {
       const double sd = 30 + 2 * (a - 6) * (a - 6) + (parameters == 2 ? 1e-7 * (b - 7500) * (b - 7500) : 0.0);
@@ -149,9 +151,12 @@ void write_sweep_run(const fs::path& dir, int parameters) {
           << "\n";
       if (point == 0 || (a == 6 && (parameters == 1 || b == 7500))) write_pcs_run(dir / "points" / name, 160 + a);
       s["points"].push_back({{"dir", std::string("points/") + name}, {"ok", true}});
+      if (160 + 3 * sd < 350 && sd < best_sd) best_sd = sd, best = point;
       ++point;
     }
   s["timing"] = {{"wall_s", 1.0}, {"simulated_s", 50.0}, {"steps", 50000}};
+  // As the sweep writes it when [sweep] optimum asks for one (app/run_case.cpp).
+  if (optimum) s["optimum"] = {{"of", "contact_force.std_N"}, {"among", "points that pass EN 50367"}, {"point", best}};
   std::ofstream(dir / "summary.json") << s.dump(2) << "\n";
   std::ofstream(dir / "case.resolved.toml") << "[case]\nname = \"synthetic sweep\"\nkind = \"sweep\"\n";
 }

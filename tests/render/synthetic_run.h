@@ -16,6 +16,7 @@ void write_pcs_run(const std::filesystem::path& dir, double mean_force_N = 160.0
 void write_hifi_run(const std::filesystem::path& dir);
 
 /// A sweep over `parameters` (1 or 2) of pcs runs; σ has its minimum at the centre point.
-void write_sweep_run(const std::filesystem::path& dir, int parameters);
+/// `optimum`: the summary names one, as a sweep with [sweep] optimum does.
+void write_sweep_run(const std::filesystem::path& dir, int parameters, bool optimum = true);
 
 }  // namespace panto::render::test
