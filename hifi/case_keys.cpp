@@ -227,10 +227,11 @@ std::vector<KeySpec> make_keys() {
 
       // ---- [boundary]
       K::table("boundary").doc("Boundary conditions per patch. Defaults: an O-grid's body is a wall and its "
-                               "farfield a far field; an overset body a wall."),
+                               "farfield a far field; an overset body a wall (the component grids' outer sides "
+                               "take the background's flow). case.resolved.toml lists every patch in effect."),
       K::table("boundary.<patch>").doc("the condition of the patch of that name"),
       K::choice<BoundaryType>("boundary.<patch>.type")
-          .def(BoundaryType::kWall)
+          .derived("\"wall\"; \"farfield\" for an O-grid's farfield patch")
           .doc("\"inlet\": U fixed; \"outlet\": p fixed; \"wall\": no slip; \"slip\": U.n = 0; \"farfield\": inflow "
                "faces as an inlet, outflow faces as an outlet")
           .source("convention"),

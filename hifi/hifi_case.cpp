@@ -1,6 +1,7 @@
 #include "hifi/hifi_case.h"
 
 #include <algorithm>
+#include <map>
 #include <cmath>
 #include <filesystem>
 
@@ -298,10 +299,21 @@ HifiCase HifiCase::from_config(ConfigSection root, const Config& config) {
     c.boundaries = {{"body", FlowBoundary{}}, {"farfield", far}};
   }
   ConfigSection bs = root.section("boundary");
-  for (const std::string& name : bs.keys()) {
+  // Every patch in effect is read through [boundary], the default ones too (an O-grid's body
+  // and farfield, an overset grid's bodies), so that case.resolved.toml shows each condition
+  // in use; the overset grids' outer sides are no boundary a case sets.
+  std::vector<std::string> patches = bs.keys();
+  std::map<std::string, BoundaryType> default_type;
+  for (const auto& [name, fb] : c.boundaries) {
+    if (fb.kind == FlowBoundary::Kind::kOverset) continue;
+    default_type[name] = fb.kind == FlowBoundary::Kind::kFarfield ? BoundaryType::kFarfield : BoundaryType::kWall;
+    if (std::find(patches.begin(), patches.end(), name) == patches.end()) patches.push_back(name);
+  }
+  for (const std::string& name : patches) {
     ConfigSection b = bs.section(name);
     FlowBoundary fb;
-    const BoundaryType type = b.choice<BoundaryType>("type");
+    const auto d = default_type.find(name);
+    const BoundaryType type = b.choice<BoundaryType>("type", d == default_type.end() ? BoundaryType::kWall : d->second);
     switch (type) {
       case BoundaryType::kInlet: fb.kind = FlowBoundary::Kind::kVelocityInlet; break;
       case BoundaryType::kOutlet: fb.kind = FlowBoundary::Kind::kPressureOutlet; break;
