@@ -25,6 +25,12 @@ const std::vector<KeySpec>& case_keys() {
           .in(Range::positive())
           .doc("m_i, bottom to top")
           .source("the preset"),
+      K::strings("pantograph.mass_names")
+          .optional("the preset's names (custom: mass_1, mass_2, ..., pan_head at the top)")
+          .doc("a name per mass, bottom to top, as CSV columns, plots, summary.json and aero.columns show them "
+               "(letters, digits and _; the top one is the pan head pan_head_* keys set unless another is "
+               "named pan_head)")
+          .source("the case"),
       K::numbers("pantograph.stiffness_N_per_m", "N/m")
           .derived("the preset's")
           .in(Range::non_negative())

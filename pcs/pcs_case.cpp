@@ -1,5 +1,7 @@
 #include "pcs/pcs_case.h"
 
+#include <algorithm>
+#include <cctype>
 #include <map>
 
 #include <cmath>
@@ -91,7 +93,19 @@ void read_pantograph(ConfigSection s, PcsCase& c) {
     s.fail("stiffness_N_per_m", "expected " + std::to_string(n) + " values, one per mass");
   if (p.damping_Ns_per_m.size() != n)
     s.fail("damping_Ns_per_m", "expected " + std::to_string(n) + " values, one per mass");
-  if (p.names.size() != n) {
+  if (s.has("mass_names")) {
+    p.names = s.strings("mass_names");
+    if (p.names.size() != n) s.fail("mass_names", "expected " + std::to_string(n) + " names, one per mass");
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::string& name = p.names[i];
+      const bool word = !name.empty() && std::all_of(name.begin(), name.end(), [](char ch) {
+        return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_';
+      });
+      if (!word) s.fail("mass_names[" + std::to_string(i) + "]", "expected a name of letters, digits and _");
+      for (std::size_t j = 0; j < i; ++j)
+        if (p.names[j] == name) s.fail("mass_names[" + std::to_string(i) + "]", "\"" + name + "\" names two masses");
+    }
+  } else if (p.names.size() != n) {
     p.names.clear();
     for (std::size_t i = 0; i < n; ++i)
       p.names.push_back(i + 1 == n ? "pan_head" : "mass_" + std::to_string(i + 1));

@@ -39,6 +39,21 @@ TEST(PcsCase, DefaultsAreThePaperModelWithTheTable2Catenary) {
   EXPECT_EQ(pc.output_stride, 10);
 }
 
+TEST(PcsCase, MassNamesNameTheMasses) {
+  Config c = Config::from_string("[pantograph]\npreset = \"custom\"\nmasses_kg = [15.0, 7.2]\n"
+                                 "stiffness_N_per_m = [50, 4200]\ndamping_Ns_per_m = [90, 10]\n"
+                                 "mass_names = [\"frame\", \"pan_head\"]\n",
+                                 "case.toml");
+  EXPECT_EQ(PcsCase::from_config(c.root(), c).pantograph.names, (std::vector<std::string>{"frame", "pan_head"}));
+  const auto m = error_of("[pantograph]\npreset = \"en50318\"\nmass_names = [\"frame\", \"frame\"]\n");
+  EXPECT_NE(m.find("pantograph.mass_names[1] = \"frame\": \"frame\" names two masses"), std::string::npos) << m;
+  const auto n = error_of("[pantograph]\npreset = \"en50318\"\nmass_names = [\"frame\"]\n");
+  EXPECT_NE(n.find("pantograph.mass_names = [ 'frame' ]: expected 2 names, one per mass"), std::string::npos) << n;
+  const auto w = error_of("[pantograph]\npreset = \"en50318\"\nmass_names = [\"the frame\", \"head\"]\n");
+  EXPECT_NE(w.find("pantograph.mass_names[0] = \"the frame\": expected a name of letters, digits and _"), std::string::npos)
+      << w;
+}
+
 TEST(PcsCase, AGivenK0IsTheValueReading) {
   Config c = Config::from_string("[catenary]\nk0_N_per_m = 82300\n", "case.toml");
   const PcsCase pc = PcsCase::from_config(c.root(), c);
