@@ -19,6 +19,8 @@ Json run_hifi(Config& config, const fs::path& dir, bool quiet, const Json& param
   write_text_atomic(dir / "case.resolved.toml", config.resolved_toml() + "\n");
   const hifi::FlowRunSummary s = hifi::run_flow(c, dir, {.quiet = quiet, .parameters = parameters, .log = &log});
   write_json_atomic(dir / "summary.json", s.json);
+  if (s.json.contains("warnings"))
+    for (const auto& w : s.json["warnings"]) log.warn(w.get<std::string>());
   if (s.status == hifi::FlowRunStatus::kInterrupted) throw Interrupted("hifi " + c.name + " " + s.message, s.signal);
   if (!s.ok())
     throw std::runtime_error("hifi " + c.name + " diverged at " + s.message + "; kept " + dir.string() +

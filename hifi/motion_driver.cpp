@@ -8,6 +8,7 @@
 #include "core/units.h"
 #include "core/binary_io.h"
 #include "pcs/contact_summary.h"
+#include "pcs/plausibility.h"
 
 namespace panto::hifi {
 
@@ -350,8 +351,16 @@ class PantographDriver final : public MotionDriver {
         cr.aero_N.push_back(p.column_from("aero_" + name + "_N", t0));
       }
       for (double a : p.column_from("lower_arm_angle_rad", t0)) cr.lower_arm_angle_deg.push_back(a * 180 / kPi);
-      pcs::contact_statistics(cr, pcs::ContactSettings::of(m_.pcs, structure_ ? structure_->simulator().uplift_N() : 0.0))
-          .write_json(j);
+      const pcs::ContactStatistics stats =
+          pcs::contact_statistics(cr, pcs::ContactSettings::of(m_.pcs, structure_ ? structure_->simulator().uplift_N() : 0.0));
+      stats.write_json(j);
+      // The pcs run's plausibility warnings (pcs/plausibility.h), less the one about pcs.csv,
+      // which a flow run does not write; app/run_hifi.cpp logs them.
+      Json warnings = Json::array();
+      for (const auto& w : pcs::case_warnings(m_.pcs))
+        if (w.code != "output_sampling") warnings.push_back(w.text());
+      for (const auto& w : pcs::result_warnings(m_.pcs, stats)) warnings.push_back(w.text());
+      j["warnings"] = warnings;
     }
     const Json r = response_of(c_, rec);
     if (!r.is_null()) j["response"] = r;
