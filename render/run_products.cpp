@@ -263,9 +263,11 @@ cv::Mat psd_plot(const std::vector<double>& t, const std::vector<double>& x, con
                  double max_frequency_Hz = kSpectrumMaxFrequency_Hz, const std::vector<MarkedFrequency>& marks = {}) {
   const double dt = median_step(t);
   const double fs_Hz = 1.0 / dt;
-  int segment = 16;
-  // Segments of up to half the record: three or more overlapping averages, fine resolution.
-  while (segment * 2 <= int(x.size() / 2) && segment < 16384) segment *= 2;
+  // Two Hann segments of 2/3 of the record, overlapping by half, cover it whole: a resolution of
+  // 1.5 / T (0.26 Hz for 8 spans of 60 m at 250 km/h), fine enough to part the span passing
+  // from its neighbours, with two averages. (Powers of two up to half the record, before,
+  // gave 0.5 Hz there.) The FFT takes any length.
+  const int segment = std::max(16, 2 * int(x.size() / 3));
   panto::Spectrum s = welch_psd(x, fs_Hz, segment);
   LinePlot p;
   p.width_px = kTimePlotWidth_px;
@@ -287,9 +289,10 @@ cv::Mat psd_plot(const std::vector<double>& t, const std::vector<double>& x, con
     if (s.frequency_Hz[k] >= kSpectrumMinFrequency_Hz && s.amplitude[k] > best) best = s.amplitude[k], f_best = s.frequency_Hz[k];
   }
   if (f.empty()) return {};
-  // Lower the log axis to 1e-6 of the peak so that noise floors do not squash the peaks.
+  // The log axis reaches down to the spectrum's floor, but no lower than 1e-9 of the peak (nine
+  // decades: round-off floors of a noiseless record would squash the peaks).
   double vmax = *std::max_element(v.begin(), v.end());
-  p.y_range = std::make_pair(std::max(vmax * 1e-6, *std::min_element(v.begin(), v.end())), vmax * 2);
+  p.y_range = std::make_pair(std::max(vmax * 1e-9, *std::min_element(v.begin(), v.end())), vmax * 2);
   for (double& y : v) y = std::max(y, p.y_range->first);
   p.x_range = std::make_pair(0.0, f_hi);
   p.series.push_back({label, f, v, palette_bgr(0), 2.0});
