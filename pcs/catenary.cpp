@@ -40,14 +40,9 @@ double ContactWireShape::height_m(double x) const {
   double xs = std::fmod(x, span_m);
   if (xs < 0) xs += span_m;
   // Attachment points bracketing xs: supports at 0 and span, droppers between.
-  double a = 0, b = span_m;
-  for (double d : dropper_positions_m) {
-    if (d <= xs) a = d;
-    if (d > xs) {
-      b = d;
-      break;
-    }
-  }
+  const auto next = std::upper_bound(dropper_positions_m.begin(), dropper_positions_m.end(), xs);  // ascending
+  const double a = next == dropper_positions_m.begin() ? 0.0 : *(next - 1);
+  const double b = next == dropper_positions_m.end() ? span_m : *next;
   return linear_density_kg_per_m * kGravity_mps2 * (xs - a) * (xs - b) / (2 * tension_N);
 }
 

@@ -154,6 +154,8 @@ void read_catenary(ConfigSection s, PcsCase& c) {
   } else {
     const double spacing = s.number("dropper_spacing_m");
     if (spacing > w.span_m) s.fail("dropper_spacing_m", "must not exceed span_m");
+    // a real span has a handful of droppers; this bound keeps a typo from building millions
+    if (w.span_m / spacing > 1000) s.fail("dropper_spacing_m", "at least span_m / 1000 (at most 1000 droppers a span)");
     w.dropper_positions_m = ContactWireShape::uniform_droppers(w.span_m, spacing);
     k.L1_m = s.number("stiffness_dropper_spacing_m", spacing);
   }

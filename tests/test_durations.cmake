@@ -10,7 +10,6 @@ set(PANTO_LONG_app_tests
   Studies.CylinderForcedAtRe185LocksOnWithThePapersForces   64
   Studies.SquareCylinderPaperShortForm                      56
   Studies.SpringCoupledRunKilledAnywhereContinues           34
-  CaseFuzz.MutatedStudyCasesAreRejectedInOneLineOrAccepted  34
   RomCommands.TrainInfoAndCheckOnASmallForcedRun            27
   Studies.VivCylinderChangRestartContinuesBitIdentically    20
   Studies.SquareCylinderLynShortForm                        16
