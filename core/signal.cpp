@@ -72,7 +72,9 @@ Eigen::FFT<double>& fft_planner() {
 
 }  // namespace
 
-double mean(const std::vector<double>& x) {
+double mean(const std::vector<double>& x) { return mean(std::span<const double>(x)); }
+
+double mean(std::span<const double> x) {
   if (x.empty()) return 0.0;
   double s = 0;
   for (double v : x) s += v;
@@ -81,7 +83,9 @@ double mean(const std::vector<double>& x) {
 
 double std_dev(const std::vector<double>& x) { return std_dev(x, mean(x)); }
 
-double std_dev(const std::vector<double>& x, double m) {
+double std_dev(const std::vector<double>& x, double m) { return std_dev(std::span<const double>(x), m); }
+
+double std_dev(std::span<const double> x, double m) {
   if (x.size() < 2) return 0.0;
   double s = 0;
   for (double v : x) s += (v - m) * (v - m);
@@ -89,8 +93,18 @@ double std_dev(const std::vector<double>& x, double m) {
 }
 
 std::vector<double> lowpass_zero_phase(const std::vector<double>& x, double fs, double fc) {
+  std::vector<double> y;
+  lowpass_zero_phase(x, fs, fc, y);
+  return y;
+}
+
+void lowpass_zero_phase(const std::vector<double>& x, double fs, double fc, std::vector<double>& y) {
   PANTO_CHECK(fs > 0 && fc > 0 && fc < 0.5 * fs, "low-pass cut-off must lie below Nyquist");
-  if (x.size() < 4) return x;
+  y.clear();
+  if (x.size() < 4) {
+    y = x;
+    return;
+  }
   const double K = std::tan(kPi * fc / fs);
   const Biquad s1 = lowpass_biquad(K, 1.0 / (2 * std::cos(kPi / 8)));
   const Biquad s2 = lowpass_biquad(K, 1.0 / (2 * std::cos(3 * kPi / 8)));
@@ -98,7 +112,6 @@ std::vector<double> lowpass_zero_phase(const std::vector<double>& x, double fs, 
   // level at the ends (odd padding adds a step of 2 x_end for a signal ending on a peak).
   const std::size_t n = x.size();
   const std::size_t pad = std::min<std::size_t>(n - 1, std::size_t(std::ceil(3 * fs / fc)));
-  std::vector<double> y;
   y.reserve(n + 2 * pad);
   for (std::size_t i = pad; i >= 1; --i) y.push_back(x[i]);
   y.insert(y.end(), x.begin(), x.end());
@@ -107,7 +120,6 @@ std::vector<double> lowpass_zero_phase(const std::vector<double>& x, double fs, 
   run_cascade(s1, s2, y.rbegin(), y.rend());
   y.erase(y.begin() + long(pad + n), y.end());
   y.erase(y.begin(), y.begin() + long(pad));  // in place: no second buffer of the record's length
-  return y;
 }
 
 Spectrum amplitude_spectrum(const std::vector<double>& x, double fs) {

@@ -1,6 +1,7 @@
 // Signal processing used by the statistics of every run kind.
 #pragma once
 
+#include <span>
 #include <vector>
 
 namespace panto {
@@ -13,6 +14,10 @@ namespace panto {
 /// contact forces low-passed at 20 Hz. Requires cutoff_Hz < sample_rate_Hz / 2.
 std::vector<double> lowpass_zero_phase(const std::vector<double>& x, double sample_rate_Hz,
                                        double cutoff_Hz);
+/// The same into `y` (its capacity is kept: a caller that filters many records of one length
+/// allocates once); bit-identical to the returning form.
+void lowpass_zero_phase(const std::vector<double>& x, double sample_rate_Hz, double cutoff_Hz,
+                        std::vector<double>& y);
 
 /// One-sided amplitude spectrum of a signal with its mean removed, Hann-windowed and
 /// zero-padded to a power of two (at least 4× the length, for a fine frequency grid).
@@ -44,9 +49,11 @@ struct Harmonic {
 Harmonic first_harmonic(const std::vector<double>& x, double t0_s, double dt_s, double f_Hz);
 
 double mean(const std::vector<double>& x);
+double mean(std::span<const double> x);
 /// Population standard deviation (EN 50317 uses the sample over the whole window).
 double std_dev(const std::vector<double>& x);
 /// The same from its mean, mean(x), when the caller has it already (one pass instead of two).
 double std_dev(const std::vector<double>& x, double mean);
+double std_dev(std::span<const double> x, double mean);
 
 }  // namespace panto

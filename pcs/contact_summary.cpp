@@ -29,22 +29,31 @@ std::vector<double> lowpass_contact_force(const std::vector<double>& f, double d
   return lowpass_zero_phase(f, fs, lowpass_Hz);
 }
 
+ContactForceStatistics contact_force_statistics(std::span<const double> force_N, std::span<const double> filtered_N,
+                                                double height_min_m, double height_max_m, double dt_s,
+                                                const ContactSettings& s) {
+  ContactForceStatistics out;
+  out.lowpass_Hz = s.lowpass_Hz;
+  out.uplift_N = s.uplift_N;
+  out.raw = force_statistics(force_N, dt_s);
+  out.filtered = force_statistics(filtered_N, dt_s);
+  out.uplift_max_mm = 1000 * height_max_m;
+  out.peak_to_peak_mm = 1000 * (height_max_m - height_min_m);
+  out.amplitude_mm = 0.5 * out.peak_to_peak_mm;
+  const double target = s.target_mean_N > 0 ? s.target_mean_N : en50367_target_mean_force_N(s.speed_kmh);
+  out.en = en50367_check_target(out.filtered, target, out.amplitude_mm);
+  out.en_raw = en50367_check_target(out.raw, target, out.amplitude_mm);
+  return out;
+}
+
 ContactStatistics contact_statistics(const ContactRecord& r, const ContactSettings& s) {
   PANTO_CHECK(r.time_s.size() >= 16 && r.contact_force_filtered_N.size() == r.time_s.size(),
               "contact statistics need 16 samples and the filtered force of each");
   ContactStatistics out;
   const double dt = r.dt_s, fs = 1.0 / dt;
-  out.lowpass_Hz = s.lowpass_Hz;
-  out.uplift_N = s.uplift_N;
-  out.raw = force_statistics(r.contact_force_N, dt);
-  out.filtered = force_statistics(r.contact_force_filtered_N, dt);
   const auto [lo, hi] = std::minmax_element(r.contact_point_height_m.begin(), r.contact_point_height_m.end());
-  out.uplift_max_mm = 1000 * *hi;
-  out.peak_to_peak_mm = 1000 * (*hi - *lo);
-  out.amplitude_mm = 0.5 * out.peak_to_peak_mm;
-  const double target = s.target_mean_N > 0 ? s.target_mean_N : en50367_target_mean_force_N(s.speed_kmh);
-  out.en = en50367_check_target(out.filtered, target, out.amplitude_mm);
-  out.en_raw = en50367_check_target(out.raw, target, out.amplitude_mm);
+  static_cast<ContactForceStatistics&>(out) =
+      contact_force_statistics(r.contact_force_N, r.contact_force_filtered_N, *lo, *hi, dt, s);
 
   auto decimated = [&](const std::vector<double>& x, double f_top, double& fs_out) {
     const int stride = std::max(1, int(std::floor(fs / (10 * f_top))));

@@ -6,6 +6,7 @@
 // as EN 50317/50318 evaluate contact forces (0–20 Hz), with the raw verdict beside it.
 #pragma once
 
+#include <span>
 #include <string>
 #include <vector>
 
@@ -47,12 +48,24 @@ struct MassStatistics {
   double aero_mean_N = 0, aero_std_N = 0;    ///< aerodynamic load on the mass
 };
 
-struct ContactStatistics {
+/// The contact force's statistics and the EN 50367 checks: what a design evaluation needs
+/// (pcs::evaluate), and the first part of every run's statistics.
+struct ContactForceStatistics {
   ForceStatistics raw, filtered;
   En50367Check en;      ///< judged on the filtered force
   En50367Check en_raw;  ///< the same on the raw force
   double lowpass_Hz = 20, uplift_N = 0;
   double uplift_max_mm = 0, amplitude_mm = 0, peak_to_peak_mm = 0;
+};
+
+/// From the raw and the low-passed force over the evaluation window and the extremes of the
+/// contact point's height there (m).
+ContactForceStatistics contact_force_statistics(std::span<const double> force_N,
+                                                std::span<const double> force_filtered_N,
+                                                double contact_point_min_m, double contact_point_max_m,
+                                                double dt_s, const ContactSettings& s);
+
+struct ContactStatistics : ContactForceStatistics {
   double f_contact_force_Hz = 0, f_contact_point_Hz = 0, f_lower_arm_Hz = 0;
   std::vector<std::string> mass_names;
   std::vector<MassStatistics> masses;

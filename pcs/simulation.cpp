@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <limits>
+#include <span>
 #include <sstream>
 #include <utility>
 
@@ -258,21 +260,70 @@ void PcsSimulator::load(std::istream& i) {
   has_trial_ = false;
 }
 
+namespace {
+
+/// The steps of a run (the coupling step and the step counts of the case).
+struct RunSteps {
+  double dt_s;
+  long total, run_in;
+  RunSteps(const PcsCase& c, const PcsSimulator& sim)
+      : dt_s(sim.coupling_step_s()),
+        total(long(std::llround(c.duration_s() / dt_s))),
+        run_in(long(std::llround(c.run_in_m / c.speed_mps() / dt_s))) {}
+};
+
+/// The time loop of every pcs run: `steps.total` coupling steps from the initialised simulator,
+/// each step's contact force appended to `force_N` (from t = 0, so that the filter's start-up
+/// edge falls in the run-in), `record(sim)` called for each step of the evaluation window.
+/// Returns why the run stopped early, empty if it did not.
+template <class Record>
+std::string run_steps(PcsSimulator& sim, const PcsCase& c, const RunSteps& steps, std::vector<double>& force_N,
+                      const std::function<void(double, double)>& on_progress, Record&& record) {
+  const int top = c.pantograph.top();
+  for (long step = 1; step <= steps.total; ++step) {
+    sim.advance();
+    force_N.push_back(sim.contact_force_N());
+    if (on_progress) on_progress(sim.time_s(), c.duration_s());
+    if (!std::isfinite(sim.q()(top)) || std::abs(sim.q()(top)) > kDivergedDisplacement_m) {
+      // Average acceleration (β = 1/4, γ = 1/2) is unconditionally stable for the linear chain:
+      // a divergence there comes from the inputs, not from the integrator.
+      const bool average_acceleration = c.newmark.beta == 0.25 && c.newmark.gamma == 0.5;
+      return "the solution diverged at t = " + format_value(sim.time_s()) + " s (contact-point displacement " +
+             format_value(sim.q()(top)) + " m); " +
+             (average_acceleration
+                  ? "Newmark average acceleration (beta = 0.25, gamma = 0.5) is stable at any step, so look at "
+                    "the inputs: stiffnesses, masses, loads and the catenary k0, and reduce run.time_step_s"
+                  : "reduce run.time_step_s or use run.newmark_beta = 0.25, run.newmark_gamma = 0.5 (average "
+                    "acceleration, unconditionally stable)");
+    }
+    if (step > steps.run_in) record(sim);
+  }
+  return {};
+}
+
+void check_window(const PcsCase& c, std::size_t samples) {
+  if (samples < 16)
+    throw InputError("run.evaluation", format_value(c.evaluation_m) + " m",
+                     "the evaluation window holds fewer than 16 samples; lengthen it or reduce time_step_s");
+}
+
+}  // namespace
+
 PcsResult run_pcs(const PcsCase& c, AeroLoad& aero,
                   const std::function<void(double, double)>& on_progress) {
   const auto wall0 = std::chrono::steady_clock::now();
   PcsSimulator sim(c, aero);
   sim.initialise();
-  const double dt = sim.coupling_step_s();
-  const long total_steps = long(std::llround(c.duration_s() / dt));
-  const long run_in_steps = long(std::llround(c.run_in_m / c.speed_mps() / dt));
+  const RunSteps steps(c, sim);
+  const double dt = steps.dt_s;
+  const long total_steps = steps.total;
   const int n = c.pantograph.dof();
 
   PcsResult r;
   r.dt_s = dt;
   r.mass_names = c.pantograph.names;
   r.uplift_N = sim.uplift_N();
-  const std::size_t m = std::size_t(std::max(0L, total_steps - run_in_steps));
+  const std::size_t m = std::size_t(std::max(0L, total_steps - steps.run_in));
   for (auto* v : {&r.time_s, &r.contact_force_N, &r.stiffness_N_per_m, &r.wire_height_m,
                   &r.contact_point_height_m, &r.in_contact})
     v->reserve(m);
@@ -282,39 +333,22 @@ PcsResult run_pcs(const PcsCase& c, AeroLoad& aero,
     for (auto* v : {&r.x_m[i], &r.v_mps[i], &r.a_mps2[i], &r.aero_N[i]}) v->reserve(m);
 
   const int top = c.pantograph.top();
-  std::vector<double> fc_all;  // from t = 0, so the filter's start-up edge falls in the run-in
+  std::vector<double> fc_all;
   fc_all.reserve(std::size_t(total_steps));
-  for (long step = 1; step <= total_steps; ++step) {
-    sim.advance();
-    fc_all.push_back(sim.contact_force_N());
-    if (on_progress) on_progress(sim.time_s(), c.duration_s());
-    if (!std::isfinite(sim.q()(top)) || std::abs(sim.q()(top)) > kDivergedDisplacement_m) {
-      // Average acceleration (β = 1/4, γ = 1/2) is unconditionally stable for the linear chain:
-      // a divergence there comes from the inputs, not from the integrator.
-      const bool average_acceleration = c.newmark.beta == 0.25 && c.newmark.gamma == 0.5;
-      r.failure = "the solution diverged at t = " + format_value(sim.time_s()) +
-                  " s (contact-point displacement " + format_value(sim.q()(top)) + " m); " +
-                  (average_acceleration
-                       ? "Newmark average acceleration (beta = 0.25, gamma = 0.5) is stable at any step, so look at "
-                         "the inputs: stiffnesses, masses, loads and the catenary k0, and reduce run.time_step_s"
-                       : "reduce run.time_step_s or use run.newmark_beta = 0.25, run.newmark_gamma = 0.5 (average "
-                         "acceleration, unconditionally stable)");
-      break;
-    }
-    if (step <= run_in_steps) continue;
-    r.time_s.push_back(sim.time_s());
-    r.contact_force_N.push_back(sim.contact_force_N());
-    r.stiffness_N_per_m.push_back(sim.stiffness_N_per_m());
-    r.wire_height_m.push_back(sim.wire_height_m());
-    r.contact_point_height_m.push_back(sim.q()(top));
-    r.in_contact.push_back(sim.in_contact() ? 1.0 : 0.0);
+  r.failure = run_steps(sim, c, steps, fc_all, on_progress, [&](const PcsSimulator& s) {
+    r.time_s.push_back(s.time_s());
+    r.contact_force_N.push_back(s.contact_force_N());
+    r.stiffness_N_per_m.push_back(s.stiffness_N_per_m());
+    r.wire_height_m.push_back(s.wire_height_m());
+    r.contact_point_height_m.push_back(s.q()(top));
+    r.in_contact.push_back(s.in_contact() ? 1.0 : 0.0);
     for (int i = 0; i < n; ++i) {
-      r.x_m[i].push_back(sim.q()(i));
-      r.v_mps[i].push_back(sim.v()(i));
-      r.a_mps2[i].push_back(sim.a()(i));
-      r.aero_N[i].push_back(sim.aero_N()(i));
+      r.x_m[i].push_back(s.q()(i));
+      r.v_mps[i].push_back(s.v()(i));
+      r.a_mps2[i].push_back(s.a()(i));
+      r.aero_N[i].push_back(s.aero_N()(i));
     }
-  }
+  });
   r.steps = total_steps * c.substeps;
   if (!r.failure.empty()) {
     r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
@@ -324,9 +358,7 @@ PcsResult run_pcs(const PcsCase& c, AeroLoad& aero,
     r.upper_frame_angle_deg = r.lower_arm_angle_deg;
     return r;
   }
-  if (r.time_s.size() < 16)
-    throw InputError("run.evaluation", format_value(c.evaluation_m) + " m",
-                     "the evaluation window holds fewer than 16 samples; lengthen it or reduce time_step_s");
+  check_window(c, r.time_s.size());
 
   // Kinematics: the frame pose from the mass below the pan-head (the upper frame in Table 1).
   int frame = std::max(0, top - 1);
@@ -389,6 +421,41 @@ Json pantograph_json(const PcsCase& c) {
   j["modes_on_wire"] = modes_json(c.mean_stiffness_N_per_m);
   return j;
 }
+
+PcsEvaluation PcsEvaluator::evaluate(const PcsCase& c, AeroLoad& aero) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  PcsSimulator sim(c, aero);
+  sim.initialise();
+  const RunSteps steps(c, sim);
+  PcsEvaluation e;
+  force_N_.clear();
+  force_N_.reserve(std::size_t(steps.total));
+  const int top = c.pantograph.top();
+  double height_min_m = std::numeric_limits<double>::infinity(), height_max_m = -height_min_m;
+  std::size_t samples = 0;
+  e.failure = run_steps(sim, c, steps, force_N_, {}, [&](const PcsSimulator& s) {
+    height_min_m = std::min(height_min_m, s.q()(top));
+    height_max_m = std::max(height_max_m, s.q()(top));
+    ++samples;
+  });
+  e.steps = steps.total * c.substeps;
+  if (e.failure.empty()) {
+    check_window(c, samples);
+    const double fs = 1.0 / steps.dt_s;
+    if (c.lowpass_Hz >= 0.5 * fs)
+      filtered_N_ = force_N_;
+    else
+      lowpass_zero_phase(force_N_, fs, c.lowpass_Hz, filtered_N_);
+    const std::span<const double> window(force_N_.end() - long(samples), force_N_.end()),
+        filtered(filtered_N_.end() - long(samples), filtered_N_.end());
+    static_cast<ContactForceStatistics&>(e) = contact_force_statistics(
+        window, filtered, height_min_m, height_max_m, steps.dt_s, ContactSettings::of(c, sim.uplift_N()));
+  }
+  e.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return e;
+}
+
+PcsEvaluation evaluate(const PcsCase& c, AeroLoad& aero) { return PcsEvaluator().evaluate(c, aero); }
 
 Json PcsResult::summary(const PcsCase& c) const {
   Json j;

@@ -127,4 +127,29 @@ Json pantograph_json(const PcsCase& c);
 PcsResult run_pcs(const PcsCase& c, AeroLoad& aero,
                   const std::function<void(double, double)>& on_progress = {});
 
+/// One design evaluation (issue 22): the contact force's statistics over the evaluation window,
+/// raw and low-passed (mean, σ, F_max, F_min, loss of contact), the contact point's amplitude
+/// and the EN 50367 checks, without histories, spectra, kinematics or per-mass figures.
+struct PcsEvaluation : ContactForceStatistics {
+  long steps = 0;
+  double wall_s = 0;
+  /// Empty on success; otherwise why the run stopped early (the statistics are not computed).
+  std::string failure;
+};
+
+/// Runs a case for its contact statistics only and writes nothing. The time loop and the
+/// statistics are run_pcs's own code, so every number equals the same key of run_pcs's result
+/// bit for bit. Keeps its buffers between calls: an optimiser that holds one evaluator per
+/// thread allocates nothing per evaluation after the first of a case.
+class PcsEvaluator {
+ public:
+  PcsEvaluation evaluate(const PcsCase& c, AeroLoad& aero);
+
+ private:
+  std::vector<double> force_N_, filtered_N_;
+};
+
+/// PcsEvaluator().evaluate(c, aero).
+PcsEvaluation evaluate(const PcsCase& c, AeroLoad& aero);
+
 }  // namespace panto::pcs

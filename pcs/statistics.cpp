@@ -8,13 +8,13 @@
 
 namespace panto::pcs {
 
-ForceStatistics force_statistics(const std::vector<double>& f, double dt_s) {
+ForceStatistics force_statistics(std::span<const double> f, double dt_s) {
   ForceStatistics s;
   if (f.empty()) return s;
   s.mean_N = mean(f);
   s.std_N = std_dev(f, s.mean_N);
-  s.max_N = *std::max_element(f.begin(), f.end());
-  s.min_N = *std::min_element(f.begin(), f.end());
+  s.max_N = *std::ranges::max_element(f);
+  s.min_N = *std::ranges::min_element(f);
   s.stat_max_N = s.mean_N + 3 * s.std_N;
   s.stat_min_N = s.mean_N - 3 * s.std_N;
   s.range_N = s.max_N - s.min_N;

@@ -2,6 +2,7 @@
 // checks the paper applies (§4.2.3.2).
 #pragma once
 
+#include <span>
 #include <vector>
 
 #include "core/json.h"
@@ -18,7 +19,7 @@ struct ForceStatistics {
 };
 
 /// Statistics of a sampled contact force at a fixed step dt_s. Loss of contact is F ≤ 0.
-ForceStatistics force_statistics(const std::vector<double>& force_N, double dt_s);
+ForceStatistics force_statistics(std::span<const double> force_N, double dt_s);
 
 /// EN 50367 checks used in the paper: F_m = 0.00097 v² + 70 N (±10 % band here, for runs
 /// that set the uplift to meet it), σ < 0.3 F_m, F_max < 350 N, contact-point amplitude

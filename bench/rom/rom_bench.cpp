@@ -2,6 +2,8 @@
 //  - BM_Pcs450_10s_SurrogateFullRun: the whole `pcs::run_pcs` of a 10 s run at 450 km/h
 //    (Δt = 1e-4 s) loaded by a surrogate of the shipped model's size, histories, filtering,
 //    statistics and spectra included (target ≥ 1000× real time: ≤ 10 ms);
+//  - BM_Pcs450_10s_SurrogateEvaluate: the same run as one design evaluation (pcs::PcsEvaluator:
+//    contact statistics only, nothing kept or written; target ≤ 50 ms);
 //  - BM_SurrogateCoupledStep: one coupling step of the same case (Newmark step, contact,
 //    catenary, surrogate forces and commit), against the hifi-coupled run of the pan-head
 //    section (target: the surrogate-coupled run ≥ 1e4× faster per simulated second);
@@ -90,6 +92,26 @@ void BM_Pcs450_10s_SurrogateFullRun(benchmark::State& state) {
       kHifiCoupledWall_s_per_simulated_s * pc.duration_s() * double(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_Pcs450_10s_SurrogateFullRun)->ArgName("noise")->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
+
+// One design evaluation of the same case (issue 22): `pcs::PcsEvaluator::evaluate`, the whole
+// run for its contact statistics only (raw and 20 Hz force: mean, σ, F_max, F_min, loss of
+// contact; contact-point amplitude; EN 50367 checks), one evaluator kept as an optimiser keeps
+// it (target ≤ 50 ms).
+void BM_Pcs450_10s_SurrogateEvaluate(benchmark::State& state) {
+  const auto pc = case_450();
+  const auto model = surrogate_450();
+  auto settings = binding_450();
+  settings.noise = state.range(0) != 0;
+  panto::pcs::PcsEvaluator evaluator;
+  for (auto _ : state) {
+    panto::rom::SurrogateAero aero(model, settings, pc.pantograph.dof());
+    auto e = evaluator.evaluate(pc, aero);
+    benchmark::DoNotOptimize(e.filtered.std_N);
+  }
+  state.counters["real_time_factor"] = benchmark::Counter(
+      pc.duration_s() * double(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_Pcs450_10s_SurrogateEvaluate)->ArgName("noise")->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
 
 // 1 s of coupling steps (10 000), without the post-processing.
 void BM_SurrogateCoupledStep(benchmark::State& state) {

@@ -181,6 +181,33 @@ void expect_refused(PcsSimulator& s, const std::string& record, const std::strin
   }
 }
 
+// pcs::evaluate is run_pcs's loop and statistics without the histories: every number it
+// returns is the same key of run_pcs's result, bit for bit, also with a load that has a history.
+TEST(PcsEvaluate, EqualsTheRunsContactStatisticsBitForBit) {
+  const PcsCase pc = table1_case();
+  LaggedLift a(2, 10.0, 20.0, 5e-3), b(2, 10.0, 20.0, 5e-3), c(2, 10.0, 20.0, 5e-3);
+  const PcsResult r = run_pcs(pc, a);
+  PcsEvaluator evaluator;
+  for (LaggedLift* load : {&b, &c}) {  // twice: the evaluator's kept buffers change nothing
+    const PcsEvaluation e = evaluator.evaluate(pc, *load);
+    ASSERT_TRUE(e.failure.empty()) << e.failure;
+    EXPECT_EQ(e.steps, r.steps);
+    for (const auto& [x, y] : {std::pair{e.raw, r.raw}, std::pair{e.filtered, r.filtered}}) {
+      EXPECT_EQ(x.mean_N, y.mean_N);
+      EXPECT_EQ(x.std_N, y.std_N);
+      EXPECT_EQ(x.max_N, y.max_N);
+      EXPECT_EQ(x.min_N, y.min_N);
+      EXPECT_EQ(x.loss_of_contact_percent, y.loss_of_contact_percent);
+      EXPECT_EQ(x.longest_loss_ms, y.longest_loss_ms);
+    }
+    EXPECT_EQ(e.amplitude_mm, r.amplitude_mm);
+    EXPECT_EQ(e.uplift_max_mm, r.uplift_max_mm);
+    EXPECT_EQ(e.uplift_N, r.uplift_N);
+    EXPECT_EQ(e.en.to_json(), r.en.to_json());
+    EXPECT_EQ(e.en_raw.to_json(), r.en_raw.to_json());
+  }
+}
+
 TEST(PcsSimulator, RefusesARecordThatIsNotItsState) {
   const PcsCase pc = table1_case();
   LaggedLift lift(2, 10.0, 20.0, 5e-3);
