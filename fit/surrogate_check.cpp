@@ -66,10 +66,14 @@ rom::ValidationRecord check_output(const TrainingRun& run, const rom::SurrogateM
   if (n < 2) return v;
   const Eigen::VectorXd noise = om.scale * om.noise.simulate(n, s.noise_seed);
   const Eigen::VectorXd y_tail = y.tail(n), sto = det.tail(n) + noise;
+  // The model's mean and σ are its expected ones: the deterministic part on the run's inputs
+  // plus the residual's stationary variance. One realisation of a narrow shedding peak over a
+  // record of a few hundred cycles scatters by tens of per cent (docs/surrogate.md); the
+  // realisation stays for the spectrum and the shedding peak.
   v.measured_mean = mean(y_tail);
-  v.model_mean = mean(sto);
+  v.model_mean = mean(det.tail(n));
   v.measured_sigma = sigma(y_tail);
-  v.model_sigma = sigma(sto);
+  v.model_sigma = std::sqrt(std::pow(sigma(det.tail(n)), 2) + std::pow(om.scale * om.noise.sigma(), 2));
   v.sigma_ratio = v.model_sigma / v.measured_sigma;
   const double fs = 1.0 / Ts;
   if (s.band_Hz < 0.5 * fs) {

@@ -592,7 +592,7 @@ TrainReport train_surrogate(const TrainSpec& spec, const std::function<void(cons
   const bool periodic = spec.period_s > 0;
   // whole records (the noise model) and, with a periodic excitation, their periodic parts
   // (the deterministic part), both in model units
-  TrainingSet train(Ts, in, out), train_det(Ts, in, out), valid_det(Ts, in, out);
+  TrainingSet train(Ts, in, out), moving(Ts, in, out), train_det(Ts, in, out), valid_det(Ts, in, out);
   std::vector<HifiRun> checks;
   std::vector<FlowScales> flows;  // of each training run
   for (const auto& d : spec.runs) {
@@ -602,7 +602,9 @@ TrainReport train_surrogate(const TrainSpec& spec, const std::function<void(cons
     train.add_run(r);
     // A held section has nothing for the deterministic part (its inputs are 0): it trains the
     // noise and, in the dimensionless form, the mean and noise level at its speed (by_speed).
-    if (!h.held) train_det.add_run(periodic ? periodic_run(r, h.sample_time_s, spec) : r);
+    if (h.held) continue;
+    moving.add_run(r);
+    train_det.add_run(periodic ? periodic_run(r, h.sample_time_s, spec) : r);
   }
   if (train_det.runs().empty()) throw InputError("train.runs", "held sections only", "at least one run with motion");
   for (const auto& d : spec.validation_runs) {
@@ -613,7 +615,9 @@ TrainReport train_surrogate(const TrainSpec& spec, const std::function<void(cons
   say("rom train: " + std::to_string(train.runs().size()) + " runs, " + std::to_string(train.samples()) + " samples at Ts = " +
       format_value(Ts) + (spec.dimensionless ? " D/U" : " s") +
       (periodic ? ", deterministic part on the periodic part below " + format_value(spec.band_Hz) + " Hz" : ""));
-  const ChannelScaling scaling = train.scaling();
+  // the channels' scaling from the whole records of the runs with motion: a held section's zero
+  // inputs would shrink the input scales, and with them the robust loss's and the order search's footing
+  const ChannelScaling scaling = moving.scaling();
   const TrainingSet nt = train.normalised(scaling), nd = train_det.normalised(scaling);
   const bool held_back = !valid_det.runs().empty();
   const TrainingSet nv = held_back ? valid_det.normalised(scaling) : nd;

@@ -90,12 +90,13 @@ struct ValidationRecord {
   /// (both the measured and the modelled output's periodic part, fit/periodic.h).
   std::string fit_basis = "record";
   double fit_percent = kNotComputed;    ///< 100 (1 − ‖y − ŷ‖/‖y − ȳ‖), free-run ŷ
-  double sigma_ratio = kNotComputed;    ///< σ(ŷ + e) / σ(y)
+  double sigma_ratio = kNotComputed;    ///< model_sigma / measured_sigma
   std::vector<FrequencyCheck> frequency;
   std::vector<BandEnergy> bands;
-  /// The measured output against the model (deterministic part on the run's inputs plus a
-  /// noise realisation), in the output's unit: mean, σ, and the dominant frequency above the
-  /// periodic band (the shedding), each NaN where not computed.
+  /// The measured output against the model, in the output's unit: mean and σ (the model's
+  /// expected ones: its deterministic part on the run's inputs plus the residual's stationary
+  /// variance), and the dominant frequency above the periodic band (the shedding, from a noise
+  /// realisation), each NaN where not computed.
   double measured_mean = kNotComputed, model_mean = kNotComputed;
   double measured_sigma = kNotComputed, model_sigma = kNotComputed;
   double measured_peak_Hz = kNotComputed, model_peak_Hz = kNotComputed;
