@@ -662,5 +662,23 @@ TEST(Studies, Paper450CalibratedModelIsRebuiltAndPredicts) {
   EXPECT_EQ(per.size(), 13u) << per.dump();
 }
 
+// Across speed: the held section at 350 km/h as a third training speed (surrogate_3speeds.toml);
+// the held section at 400 km/h, never fitted, within 10 % in each body's lift mean and sigma.
+TEST(Studies, SurrogateOfThreeSpeedsPredictsTheLiftAt400kmh) {
+  const fs::path dir = fs::path(PANTO_SOURCE_DIR) / "studies" / "surrogate_training";
+  const fs::path model = out("surrogate_model_3speeds");
+  rom_train(dir / "surrogate_3speeds.toml", model, true);
+  EXPECT_EQ(read_json(model / "surrogate.json")["outputs"][0]["by_speed"],
+            read_json(dir / "model_3speeds" / "surrogate.json")["outputs"][0]["by_speed"]);
+  const Json c = rom_check(model, dir / "surrogate_3speeds.toml", dir / "data" / "held_400", 0.027);
+  for (const char* o : {"strip_lift", "support_lift"}) {
+    SCOPED_TRACE(o);
+    const Json& v = c["outputs"][o];
+    EXPECT_NEAR(v["mean"]["model"].get<double>() / v["mean"]["measured"].get<double>(), 1.0, 0.10);
+    EXPECT_NEAR(v["sigma"]["model"].get<double>() / v["sigma"]["measured"].get<double>(), 1.0, 0.10);
+    EXPECT_NEAR(v["peak_Hz"]["model"].get<double>() / v["peak_Hz"]["measured"].get<double>(), 1.0, 0.03);
+  }
+}
+
 }  // namespace
 }  // namespace panto::app
