@@ -202,6 +202,20 @@ cv::Mat render_plot(const LinePlot& p) {
   }
   const int fs = L.font_px;
   const int small = std::max(10, fs * 85 / 100);
+  // vertical lines' labels in rows at the top: a label goes to the first row where it does not
+  // overlap one drawn before (two marks a few hertz apart stay readable)
+  std::vector<std::vector<std::pair<int, int>>> label_rows;
+  auto label_row = [&](int x0, int x1) {
+    for (std::size_t row = 0;; ++row) {
+      if (row == label_rows.size()) label_rows.emplace_back();
+      bool free = true;
+      for (const auto& [a, b] : label_rows[row]) free = free && (x1 < a || x0 > b);
+      if (free) {
+        label_rows[row].push_back({x0, x1});
+        return int(row);
+      }
+    }
+  };
   for (const ReferenceLine& r : p.reference_lines) {
     if ((r.vertical && p.log_x && !(r.value > 0)) || (!r.vertical && p.log_y && !(r.value > 0))) continue;
     std::vector<cv::Point2d> pts;
@@ -211,8 +225,11 @@ cv::Mat render_plot(const LinePlot& p) {
       pts = {local(f.x_lo, r.value), local(f.x_hi, r.value)};
     draw_dashed(area, pts, r.colour_bgr, 2, r.dash);
     if (!r.label.empty()) {
-      if (r.vertical)
-        draw_text_boxed(area, r.label, cv::Point(int(pts[0].x) + 8, 8), small, r.colour_bgr, HAlign::kLeft, VAlign::kTop);
+      if (r.vertical) {
+        const int x0 = int(pts[0].x) + 8, row = label_row(x0, x0 + text_size(r.label, small).width + 8);
+        draw_text_boxed(area, r.label, cv::Point(x0, 8 + row * (small + 10)), small, r.colour_bgr, HAlign::kLeft,
+                        VAlign::kTop);
+      }
       else
         draw_text_boxed(area, r.label, cv::Point(10, int(pts[0].y) - 5), small, r.colour_bgr, HAlign::kLeft,
                         VAlign::kBottom);

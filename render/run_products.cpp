@@ -256,7 +256,26 @@ cv::Mat contact_force_plot(const CsvTable& ts, const Json& summary, const std::s
 struct MarkedFrequency {
   double f_Hz;
   std::string label;
+  cv::Scalar colour_bgr{200, 120, 40};
 };
+
+// The reference values of a summary key in RUN/comparison.csv ([compare]): one mark per source
+// ("paper 14.99 Hz"), none without the file or the column.
+std::vector<MarkedFrequency> reference_frequencies(const fs::path& run_dir, const std::string& key) {
+  std::vector<MarkedFrequency> out;
+  const fs::path file = run_dir / "comparison.csv";
+  if (!fs::is_regular_file(file)) return out;
+  const CsvTable t = load_csv(file);
+  for (const std::string& name : t.names) {
+    const auto slash = name.find('/');
+    if (slash == std::string::npos || name.substr(slash + 1) != key) continue;
+    const std::string source = name.substr(0, slash);
+    if (source == "ours" || source.find("deviation") != std::string::npos || t.column(name).empty()) continue;
+    const double f = t.column(name).front();
+    out.push_back({f, source + " " + number(f, 4) + " Hz", cv::Scalar(160, 40, 160)});
+  }
+  return out;
+}
 
 cv::Mat psd_plot(const std::vector<double>& t, const std::vector<double>& x, const std::string& title,
                  const std::string& unit_sq, double dominant_Hz, const std::string& label,
@@ -298,7 +317,7 @@ cv::Mat psd_plot(const std::vector<double>& t, const std::vector<double>& x, con
   p.series.push_back({label, f, v, palette_bgr(0), 2.0});
   for (std::size_t k = 0; k < marks.size(); ++k)
     if (std::isfinite(marks[k].f_Hz) && marks[k].f_Hz > 0 && marks[k].f_Hz <= f_hi)
-      p.reference_lines.push_back({marks[k].f_Hz, marks[k].label, k == 0 ? cv::Scalar(40, 150, 40) : cv::Scalar(200, 120, 40),
+      p.reference_lines.push_back({marks[k].f_Hz, marks[k].label, k == 0 ? cv::Scalar(40, 150, 40) : marks[k].colour_bgr,
                                    LineDash::kDotted, true});
   if (!std::isfinite(dominant_Hz)) dominant_Hz = f_best;
   if (std::isfinite(dominant_Hz) && dominant_Hz > 0 && dominant_Hz <= f_hi) {
@@ -408,17 +427,24 @@ void render_pcs(const Run& run, ImageWriter& out) {
   const std::vector<MarkedFrequency> marks = {{f_span, "span passing " + number(f_span, 3) + " Hz"},
                                               {f_drop, "dropper passing " + number(f_drop, 3) + " Hz"}};
   const double f_max = std::max(kSpectrumMaxFrequency_Hz, std::isfinite(f_drop) ? 3 * f_drop : 0.0);
-  const std::string marked = "; dotted: the span and dropper passing frequencies (v/L_s, v/L1)";
+  const std::string marked = "; dotted: the span and dropper passing frequencies (v/L_s, v/L1) and the reference "
+                             "values of [compare]";
+  auto with_references = [&](const std::string& key) {
+    std::vector<MarkedFrequency> m = marks;
+    for (const auto& r : reference_frequencies(run.dir, key)) m.push_back(r);
+    return m;
+  };
   if (t.size() >= 64) {
     cv::Mat cf = psd_plot(t, ts.column("contact_force_N"), "Contact force spectrum (Welch PSD)", "N²",
-                          json_number(run.summary, "frequencies.contact_force_Hz"), "contact force", f_max, marks);
+                          json_number(run.summary, "frequencies.contact_force_Hz"), "contact force", f_max,
+                          with_references("frequencies.contact_force_Hz"));
     if (!cf.empty())
       out.add("contact_force_psd.png", cf, "Welch PSD of the raw contact force; dashed: dominant frequency" + marked + ".",
               "pcs");
     if (ts.has("contact_point_height_m")) {
       cv::Mat cp = psd_plot(t, scaled(ts.column("contact_point_height_m"), 1000.0), "Contact point spectrum (Welch PSD)",
                             "mm²", json_number(run.summary, "frequencies.contact_point_Hz"), "contact point height", f_max,
-                            marks);
+                            with_references("frequencies.contact_point_Hz"));
       if (!cp.empty())
         out.add("contact_point_psd.png", cp,
                 "Welch PSD of the contact point height; dashed: dominant frequency" + marked + ".", "pcs");
