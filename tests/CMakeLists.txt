@@ -23,6 +23,11 @@ else()
 endif()
 set(PANTO_TEST_TIMEOUT_SCALE ${panto_default_timeout_scale} CACHE STRING "factor on every test's TIMEOUT")
 math(EXPR PANTO_SHORT_TIMEOUT_S "60 * ${PANTO_TEST_TIMEOUT_SCALE}")
+# One OpenMP thread per test (ctest runs them side by side; thread-count independence has its
+# own test), and the scratch files of this build tree's tests under build/tmp: two checkouts
+# testing at once do not share /tmp paths.
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/tmp)
+set(PANTO_TEST_ENVIRONMENT "OMP_NUM_THREADS=1;TMPDIR=${CMAKE_BINARY_DIR}/tmp")
 
 # The labels and timeouts above for the gtest-discovered tests of executable `name` (gtest's
 # list of them is the variable `name`_TESTS). ctest adds LABELS to those gtest gave (the
@@ -44,7 +49,8 @@ function(panto_label_tests name)
     endif()
     math(EXPR timeout "${timeout} * ${PANTO_TEST_TIMEOUT_SCALE}")
     string(APPEND long " [==[${test}]==]")
-    string(APPEND long_properties "set_tests_properties([==[${test}]==] PROPERTIES LABELS long TIMEOUT ${timeout})\n")
+    string(APPEND long_properties
+           "set_tests_properties([==[${test}]==] PROPERTIES LABELS long TIMEOUT ${timeout} ENVIRONMENT \"${PANTO_TEST_ENVIRONMENT}\")\n")
   endwhile()
   # list(FIND), not if(IN_LIST): ctest reads the script without the project's policies
   file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake
@@ -62,7 +68,7 @@ endforeach()
 foreach(test IN LISTS ${name}_TESTS)
   list(FIND long \"\${test}\" found)
   if(found EQUAL -1)
-    set_tests_properties(\"\${test}\" PROPERTIES LABELS short TIMEOUT ${PANTO_SHORT_TIMEOUT_S})
+    set_tests_properties(\"\${test}\" PROPERTIES LABELS short TIMEOUT ${PANTO_SHORT_TIMEOUT_S} ENVIRONMENT \"${PANTO_TEST_ENVIRONMENT}\")
   endif()
 endforeach()
 ${long_properties}")
