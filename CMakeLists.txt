@@ -29,7 +29,7 @@ find_package(Threads REQUIRED)
 
 add_subdirectory(core)
 add_subdirectory(pcs)
-foreach(layer rom hifi fit render)
+foreach(layer rom hifi fit design render)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})
   endif()

@@ -129,7 +129,7 @@ set_tests_properties(cli.help cli.run_help cli.rom_train_help cli.report_help cl
                      PROPERTIES LABELS "app;short" TIMEOUT ${PANTO_SHORT_TIMEOUT_S})
 set_tests_properties(layers.includes_follow_design PROPERTIES LABELS "layers;short" TIMEOUT ${PANTO_SHORT_TIMEOUT_S})
 
-foreach(layer rom hifi fit render)
+foreach(layer rom hifi fit design render)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt AND TARGET panto_${layer})
     add_subdirectory(${layer})
   endif()

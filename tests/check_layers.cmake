@@ -8,6 +8,7 @@ set(rules
   "pcs:core"
   "rom:pcs,core"
   "fit:rom,hifi/run,pcs,core"
+  "design:pcs,core"
   "render:core"
   "hifi/grid:core"
   "hifi/linalg:hifi/grid,core"

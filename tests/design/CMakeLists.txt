@@ -1,0 +1,2 @@
+panto_test(design_tests LABEL design LIBS panto::design
+  SOURCES optimiser_test.cpp)
