@@ -290,6 +290,7 @@ std::string KeySpec::kinds_text() const {
   std::vector<std::string> k;
   if (case_kinds & kPcsCases) k.push_back("pcs");
   if (case_kinds & kHifiCases) k.push_back("hifi");
+  if (case_kinds & kOptimiseCases) k.push_back("optimise");
   return join(k, ", ");
 }
 
@@ -460,12 +461,13 @@ const std::vector<KeySpec>& core_case_keys() {
   static const std::vector<KeySpec> keys = {
       KeySpec::table("case").doc("The case: its name and which model reads the rest of the file."),
       KeySpec::string("case.name")
-          .derived("the kind, \"pcs\" or \"hifi\"")
+          .derived("the kind, \"pcs\", \"hifi\" or \"optimise\"")
           .doc("names the run in the log and in summary.json")
           .source("convention"),
-      KeySpec::choice("case.kind", {"pcs", "hifi"})
+      KeySpec::choice("case.kind", {"pcs", "hifi", "optimise"})
           .def("pcs")
-          .doc("\"pcs\": the pantograph-catenary model; \"hifi\": the 2D flow solver (URANS, overset grids)")
+          .doc("\"pcs\": the pantograph-catenary model; \"hifi\": the 2D flow solver (URANS, overset grids); "
+               "\"optimise\": a design optimisation of the pcs model's pantograph ([design])")
           .source("convention"),
   };
   return keys;

@@ -77,7 +77,7 @@ enum class KeyType {
 };
 
 /// The case kinds ([case] kind) whose reading reaches a key (bits).
-enum CaseKinds : unsigned { kPcsCases = 1u, kHifiCases = 2u, kAllCases = 3u };
+enum CaseKinds : unsigned { kPcsCases = 1u, kHifiCases = 2u, kOptimiseCases = 4u, kAllCases = 7u };
 
 /// A default as the reader gets it and the resolved file shows it.
 using KeyValue = std::variant<std::monostate, double, long long, bool, std::string, std::vector<double>,

@@ -71,7 +71,7 @@ TEST(KeySpec, DescribesItselfForTheListings) {
   EXPECT_EQ(KeySpec::number("a.r").required("with m = \"table\"").default_text(), "required with m = \"table\"");
   EXPECT_EQ(KeySpec::number("a.d").derived("0.1 D").default_text(), "derived: 0.1 D");
   EXPECT_EQ(KeySpec::integer("a.i").in(1, 20).range_text(), "[1, 20]");
-  EXPECT_EQ(n.kinds_text(), "pcs, hifi");
+  EXPECT_EQ(n.kinds_text(), "pcs, hifi, optimise");
 }
 
 TEST(KeyTable, ListsEveryKeyGroupedBySection) {
@@ -79,7 +79,7 @@ TEST(KeyTable, ListsEveryKeyGroupedBySection) {
   t.add(sample_keys(), 0);
   const std::string md = t.markdown();
   EXPECT_NE(md.find("## [grid]"), std::string::npos) << md;
-  EXPECT_NE(md.find("| `size_m` | number | m | `1` | `> 0` | pcs, hifi | body size | assumed |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| `size_m` | number | m | `1` | `> 0` | pcs, hifi, optimise | body size | assumed |"), std::string::npos) << md;
   EXPECT_NE(md.find("| `component[].cells` | integer |  | `160` | `[8, 100000]` |"), std::string::npos) << md;
   EXPECT_NE(md.find("| `<patch>.velocity_mps` | number[2] | m/s | derived: [0, 0] on a wall |"), std::string::npos)
       << md;

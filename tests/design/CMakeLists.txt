@@ -1,2 +1,2 @@
 panto_test(design_tests LABEL design LIBS panto::design
-  SOURCES optimiser_test.cpp)
+  SOURCES optimiser_test.cpp pantograph_problem_test.cpp)
