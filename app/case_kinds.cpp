@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "app/run_hifi.h"
+#include "app/run_optimise.h"
 #include "app/surrogate_load.h"
 #include "core/csv.h"
 #include "core/error.h"
@@ -168,6 +169,7 @@ CaseKinds::CaseKinds() {
                     validate_pcs, run_pcs_point, contact_table});
   kinds_.push_back({"hifi", "a flow case (URANS, overset grids), its bodies fixed, prescribed, on springs or on the pantograph",
                     validate_hifi, run_hifi_point, hifi_report});
+  kinds_.push_back(optimise_case_kind());
 }
 
 CaseKinds& CaseKinds::instance() {

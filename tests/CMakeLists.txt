@@ -90,7 +90,7 @@ panto_test(pcs_tests LABEL pcs LIBS panto::pcs
           pcs/plausibility_test.cpp pcs/pantograph_test.cpp)
 panto_test(app_tests LABEL app LIBS panto::app panto::render
   SOURCES app/run_case_test.cpp app/case_fuzz_test.cpp app/coupled_compare_test.cpp app/run_hifi_test.cpp app/studies_test.cpp app/surrogate_load_test.cpp app/rom_commands_test.cpp
-          app/model_report_test.cpp)
+          app/model_report_test.cpp app/run_optimise_test.cpp)
 
 # The command line itself: exit codes and messages.
 add_test(NAME cli.help COMMAND panto --help)
