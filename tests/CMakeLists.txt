@@ -96,7 +96,7 @@ panto_test(pcs_tests LABEL pcs LIBS panto::pcs
           pcs/plausibility_test.cpp pcs/pantograph_test.cpp)
 panto_test(app_tests LABEL app LIBS panto::app panto::render
   SOURCES app/run_case_test.cpp app/case_fuzz_test.cpp app/coupled_compare_test.cpp app/run_hifi_test.cpp app/studies_test.cpp app/surrogate_load_test.cpp app/rom_commands_test.cpp
-          app/model_report_test.cpp)
+          app/model_report_test.cpp app/run_optimise_test.cpp)
 
 # The command line itself: exit codes and messages.
 add_test(NAME cli.help COMMAND panto --help)
@@ -135,7 +135,7 @@ set_tests_properties(cli.help cli.run_help cli.rom_train_help cli.report_help cl
                      PROPERTIES LABELS "app;short" TIMEOUT ${PANTO_SHORT_TIMEOUT_S})
 set_tests_properties(layers.includes_follow_design PROPERTIES LABELS "layers;short" TIMEOUT ${PANTO_SHORT_TIMEOUT_S})
 
-foreach(layer rom hifi fit render)
+foreach(layer rom hifi fit design render)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt AND TARGET panto_${layer})
     add_subdirectory(${layer})
   endif()
