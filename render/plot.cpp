@@ -273,6 +273,46 @@ cv::Mat render_plot(const LinePlot& p) {
   return image;
 }
 
+namespace {
+// Marching squares over the cells' centres: in each square of four neighbouring centres the
+// level crosses the edges whose ends lie on either side; two crossings make a segment (the
+// saddle case, four, takes them in edge order). A square with a non-finite corner is skipped.
+void draw_heat_map_contour(cv::Mat& image, const AxesFrame& f, const HeatMap& m, const HeatMapContour& c, int font_px) {
+  const std::size_t nx = m.x.size(), ny = m.y.size();
+  if (c.values.size() != nx * ny) throw InputError("heat map contour \"" + c.label + "\": values", std::to_string(c.values.size()),
+                                                   std::to_string(nx * ny) + " (one per cell)");
+  std::vector<std::pair<cv::Point2d, cv::Point2d>> segments;
+  for (std::size_t j = 0; j + 1 < ny; ++j)
+    for (std::size_t i = 0; i + 1 < nx; ++i) {
+      const std::size_t corner[4][2] = {{i, j}, {i + 1, j}, {i + 1, j + 1}, {i, j + 1}};
+      double v[4];
+      bool finite = true;
+      for (int k = 0; k < 4; ++k) {
+        v[k] = c.values[corner[k][0] + nx * corner[k][1]] - c.level;
+        finite = finite && std::isfinite(v[k]);
+      }
+      if (!finite) continue;
+      std::vector<cv::Point2d> cross;
+      for (int k = 0; k < 4; ++k) {
+        const int l = (k + 1) % 4;
+        if ((v[k] < 0) == (v[l] < 0)) continue;
+        const double w = v[k] / (v[k] - v[l]);
+        const double x = m.x[corner[k][0]] + w * (m.x[corner[l][0]] - m.x[corner[k][0]]);
+        const double y = m.y[corner[k][1]] + w * (m.y[corner[l][1]] - m.y[corner[k][1]]);
+        cross.push_back(f.px(x, y));
+      }
+      for (std::size_t k = 0; k + 1 < cross.size(); k += 2) segments.push_back({cross[k], cross[k + 1]});
+    }
+  for (const auto& [a, b] : segments) cv::line(image, a, b, cv::Scalar(255, 255, 255), 6, cv::LINE_AA);
+  for (const auto& [a, b] : segments) cv::line(image, a, b, c.colour_bgr, 3, cv::LINE_AA);
+  if (!segments.empty() && !c.label.empty()) {
+    const cv::Point2d at = segments[segments.size() / 2].first;
+    draw_text_boxed(image, c.label, cv::Point(int(at.x) + 10, int(at.y) - 10), font_px, c.colour_bgr, HAlign::kLeft,
+                    VAlign::kBottom);
+  }
+}
+}  // namespace
+
 cv::Mat render_heat_map(const HeatMap& m) {
   const std::size_t nx = m.x.size(), ny = m.y.size();
   if (nx == 0 || ny == 0 || m.values.size() != nx * ny)
@@ -332,6 +372,7 @@ cv::Mat render_heat_map(const HeatMap& m) {
       }
     }
   draw_axes(image, f, xt, yt, m.x_label, m.y_label, style);
+  for (const HeatMapContour& c : m.contours) draw_heat_map_contour(image, f, m, c, small);
   if (m.optimum) {
     const cv::Point2d c = f.px(m.optimum->x, m.optimum->y);
     cv::drawMarker(image, c, cv::Scalar(255, 255, 255), cv::MARKER_STAR, 34, 6, cv::LINE_AA);

@@ -74,6 +74,15 @@ struct PlotLayout {
 PlotLayout layout_plot(const LinePlot& plot);
 cv::Mat render_plot(const LinePlot& plot);
 
+/// An iso-line drawn over a heat map: where `values` (on the map's cells, values[i + nx·j])
+/// crosses `level`, e.g. a constraint's boundary (F_max = 350 N) from another statistic.
+struct HeatMapContour {
+  std::vector<double> values;
+  double level = 0;
+  std::string label;
+  cv::Scalar colour_bgr{255, 255, 255};
+};
+
 struct HeatMap {
   int width_px = 1200;
   int height_px = 800;
@@ -82,6 +91,7 @@ struct HeatMap {
   std::vector<double> values;  ///< values[i + nx·j]; NaN cells are drawn grey
   ColormapKind colormap = ColormapKind::kViridis;
   std::optional<PlotMarker> optimum;
+  std::vector<HeatMapContour> contours;  ///< drawn between the cells' centres (marching squares)
   bool symmetric_range = false;  ///< colour range symmetric about 0 (a diverging map of signed values)
   bool annotate = true;  ///< print the value in each cell when cells are large enough
 };

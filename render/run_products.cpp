@@ -828,8 +828,29 @@ void render_sweep(const Run& run, ImageWriter& out) {
     xs.erase(std::unique(xs.begin(), xs.end()), xs.end());
     std::sort(ys.begin(), ys.end());
     ys.erase(std::unique(ys.begin(), ys.end()), ys.end());
+    // EN 50367's limits as boundaries on every map, where the sweep has the statistic: the
+    // design space's feasible part is on the near side of each line
+    auto on_cells = [&](const std::string& stat) {
+      std::vector<double> cells(xs.size() * ys.size(), std::nan(""));
+      if (!s.table.has(stat)) return cells;
+      const auto& v = s.table.column(stat);
+      for (std::size_t r = 0; r < v.size(); ++r) {
+        const auto i = std::size_t(std::lower_bound(xs.begin(), xs.end(), px[r]) - xs.begin());
+        const auto j = std::size_t(std::lower_bound(ys.begin(), ys.end(), py[r]) - ys.begin());
+        cells[i + xs.size() * j] = v[r];
+      }
+      return cells;
+    };
+    std::vector<HeatMapContour> limits;
+    const struct { const char* stat; double level; const char* label; } en[] = {
+        {"contact_force_filtered.max_N", 350.0, "F_max = 350 N"},
+        {"contact_force_filtered.stat_min_N", 0.0, "F_m - 3σ = 0"},
+        {"contact_point.amplitude_mm", 80.0, "amplitude = 80 mm"}};
+    for (const auto& e : en)
+      if (s.table.has(e.stat)) limits.push_back({on_cells(e.stat), e.level, e.label, cv::Scalar(30, 30, 200)});
     for (const std::string& stat : s.statistics) {
       HeatMap m;
+      m.contours = limits;
       m.title = statistic_name(stat);
       m.x_label = parameter_name(s.parameters[0]);
       m.y_label = parameter_name(s.parameters[1]);
@@ -846,7 +867,8 @@ void render_sweep(const Run& run, ImageWriter& out) {
       if (s.optimum) m.optimum = PlotMarker{px[*s.optimum], py[*s.optimum], opt_label, cv::Scalar(0, 0, 200)};
       out.add("sweep_" + file_stem(stat) + ".png", render_heat_map(m),
               statistic_name(stat) + " over " + parameter_name(s.parameters[0]) + " × " + parameter_name(s.parameters[1]) +
-                  opt_caption + ".",
+                  "; red lines: the EN 50367 limits F_max = 350 N, F_m − 3σ = 0 and amplitude = 80 mm where the map "
+                  "crosses them" + opt_caption + ".",
               "sweep");
     }
   } else {

@@ -171,5 +171,39 @@ TEST(HeatMap, CornersTakeTheColourMapEnds) {
   EXPECT_THROW(render_heat_map(m), InputError);
 }
 
+// A contour of a field linear in x at the middle column's centre: its colour appears in a
+// vertical band there and nowhere else; a contour of another size is refused.
+TEST(HeatMap, ContourIsDrawnWhereItsFieldCrossesTheLevel) {
+  HeatMap m;
+  m.width_px = 800;
+  m.height_px = 600;
+  m.x = {0, 1, 2, 3, 4};
+  m.y = {0, 1, 2};
+  for (int j = 0; j < 3; ++j)
+    for (int i = 0; i < 5; ++i) m.values.push_back(j);
+  HeatMapContour c;
+  for (int j = 0; j < 3; ++j)
+    for (int i = 0; i < 5; ++i) c.values.push_back(100.0 * i);
+  c.level = 250;  // between x = 2 and x = 3: at x = 2.5
+  c.colour_bgr = cv::Scalar(255, 0, 255);
+  m.contours.push_back(c);
+  m.annotate = false;
+  const cv::Mat img = render_heat_map(m);
+  int lo = img.cols, hi = -1, count = 0;
+  for (int r = 0; r < img.rows; ++r)
+    for (int col = 0; col < img.cols; ++col) {
+      const cv::Vec3b p = img.at<cv::Vec3b>(r, col);
+      if (p[0] > 240 && p[1] < 20 && p[2] > 240) {
+        lo = std::min(lo, col);
+        hi = std::max(hi, col);
+        ++count;
+      }
+    }
+  ASSERT_GT(count, 100);
+  EXPECT_LT(hi - lo, 12);  // one vertical line, 3 px wide with its anti-aliasing
+  m.contours[0].values.pop_back();
+  EXPECT_THROW(render_heat_map(m), InputError);
+}
+
 }  // namespace
 }  // namespace panto::render
