@@ -126,6 +126,11 @@ class FlowSolver {
   int completed_steps() const { return steps_; }
   double dt_s() const { return s_.dt_s; }
   const Mesh& mesh() const { return mesh_; }
+  /// The boundary condition of a patch; null for a patch without one.
+  const FlowBoundary* boundary(const std::string& patch) const {
+    const auto it = bc_.find(patch);
+    return it == bc_.end() ? nullptr : &it->second;
+  }
   /// Complete solver state (all time levels), for checkpoints; `load` continues bit-identically.
   /// `with_preconditioner` false leaves out the stand-in the overset pressure hierarchy is set
   /// up from (2–3 MB), and `load` then keeps the present one: the snapshot a coupling

@@ -11,6 +11,10 @@ BodyForce body_force(const FlowSolver& flow, const std::string& patch_name, doub
   const Mesh& m = flow.mesh();
   const Patch* p = m.patch(patch_name);
   if (!p) throw std::invalid_argument("no patch '" + patch_name + "' in the mesh");
+  // a no-slip wall moves with its grid plus its own prescribed velocity (a lid): the shear is
+  // that of the velocity relative to both
+  const FlowBoundary* bc = flow.boundary(patch_name);
+  const Vec wall_mps = bc && bc->kind == FlowBoundary::Kind::kWall ? bc->U_mps : Vec::Zero();
   BodyForce F;
   for (std::size_t k = 0; k < p->size(); ++k) {
     const auto c = std::size_t(p->cell[k]);
@@ -20,7 +24,7 @@ BodyForce body_force(const FlowSolver& flow, const std::string& patch_name, doub
     const Vec n = S.normalized();
     const double d = std::max(1e-300, (p->Cf[k] - m.C[c]).dot(n));
     // velocity relative to the wall, which moves with its grid (a body grid in motion)
-    const Vec u = Vec(flow.u()[c], flow.v()[c]) - flow.grid_velocity(int(c));
+    const Vec u = Vec(flow.u()[c], flow.v()[c]) - flow.grid_velocity(int(c)) - wall_mps;
     const Vec ut = u - u.dot(n) * n;
     const double nu_eff = nu + (nu_t.empty() ? 0.0 : nu_t[c]);
     // traction on the body: μ ∂u_t/∂n towards the fluid; the fluid drags the body along u_t

@@ -100,6 +100,9 @@ TEST(Forces, CouetteWallShearGivesItsDrag) {
   const std::vector<double> nu_t(std::size_t(m.n_cells), nu);
   const BodyForce F2 = body_force(f, "bottom", kRho_kg_per_m3, nu, nu_t);
   EXPECT_NEAR((F2.viscous_N_per_m - 2 * expected).norm(), 0.0, 2e3 * kEps * expected.norm());
+  // the lid, moving at its prescribed U_mps: the fluid below is slower and holds it back
+  const BodyForce lid = body_force(f, "top", kRho_kg_per_m3, nu);
+  EXPECT_NEAR((lid.viscous_N_per_m + expected).norm(), 0.0, 1e3 * kEps * expected.norm());
 }
 
 // A wall moving with its grid feels the shear of the velocity relative to it: the same
