@@ -38,18 +38,14 @@ Json rom_calibrate(const fs::path& calibration_file, const fs::path& model_dir, 
   if (fs::exists(spec.model / "fit")) fs::copy(spec.model / "fit", model_dir / "fit", fs::copy_options::recursive | fs::copy_options::overwrite_existing);
   if (fs::exists(spec.model / "train_summary.json"))
     fs::copy_file(spec.model / "train_summary.json", model_dir / "train_summary.json", fs::copy_options::overwrite_existing);
-  Json j = Json::array();
   for (const auto& o : m.calibration->outputs) {
-    j.push_back({{"name", o.name}, {"span_m", o.span_m}, {"target_mean_N", o.target_mean_N},
-                 {"target_std_N", o.target_std_N}, {"mean_before", o.mean_before}, {"sigma_before", o.sigma_before},
-                 {"noise_scale", o.noise_scale}});
     if (!quiet)
       std::cout << "rom calibrate: " << o.name << ": mean " << format_value(o.mean_before) << " -> "
                 << format_value(o.target_mean_N / o.span_m) << " N/m, noise sigma " << format_value(o.sigma_before)
                 << " -> " << format_value(o.target_std_N / o.span_m) << " N/m (x" << format_value(o.noise_scale) << ")\n";
   }
   if (!quiet) std::cout << "rom calibrate: wrote " << model_dir.string() << std::endl;
-  return j;
+  return rom::calibration_json(*m.calibration);
 }
 
 std::string rom_calibrate_help() { return fit::calibration_key_table().help_text(); }

@@ -26,7 +26,7 @@ Json rom_check(const std::filesystem::path& model_dir, const std::filesystem::pa
 
 /// Calibrates a fitted model's loads to another source (fit/calibration.h) into `model_dir`
 /// (surrogate.json + .npy; the fitted model's fit/ records and train_summary.json copied beside
-/// them, so that `panto report` still shows the fit). Returns the calibration as JSON.
+/// them, so that `panto report` still shows the fit). Returns the calibration record as JSON.
 Json rom_calibrate(const std::filesystem::path& calibration_file, const std::filesystem::path& model_dir, bool quiet);
 
 /// The calibration file's keys, for `panto rom calibrate --help`.

@@ -828,8 +828,8 @@ void render_sweep(const Run& run, ImageWriter& out) {
     xs.erase(std::unique(xs.begin(), xs.end()), xs.end());
     std::sort(ys.begin(), ys.end());
     ys.erase(std::unique(ys.begin(), ys.end()), ys.end());
-    // EN 50367's limits as boundaries on every map, where the sweep has the statistic: the
-    // design space's feasible part is on the near side of each line
+    // a statistic on the map's cells (NaN where no point lies); EN 50367's limits are drawn as
+    // boundaries on every map where the sweep has their statistic
     auto on_cells = [&](const std::string& stat) {
       std::vector<double> cells(xs.size() * ys.size(), std::nan(""));
       if (!s.table.has(stat)) return cells;
@@ -857,13 +857,7 @@ void render_sweep(const Run& run, ImageWriter& out) {
       m.colour_label = statistic_name(stat);
       m.x = xs;
       m.y = ys;
-      m.values.assign(xs.size() * ys.size(), std::nan(""));
-      const auto& v = s.table.column(stat);
-      for (std::size_t r = 0; r < v.size(); ++r) {
-        const auto i = std::size_t(std::lower_bound(xs.begin(), xs.end(), px[r]) - xs.begin());
-        const auto j = std::size_t(std::lower_bound(ys.begin(), ys.end(), py[r]) - ys.begin());
-        m.values[i + xs.size() * j] = v[r];
-      }
+      m.values = on_cells(stat);
       if (s.optimum) m.optimum = PlotMarker{px[*s.optimum], py[*s.optimum], opt_label, cv::Scalar(0, 0, 200)};
       out.add("sweep_" + file_stem(stat) + ".png", render_heat_map(m),
               statistic_name(stat) + " over " + parameter_name(s.parameters[0]) + " × " + parameter_name(s.parameters[1]) +

@@ -395,6 +395,15 @@ SurrogateModel at_speed(const SurrogateModel& m, double speed_mps, double densit
   return p;
 }
 
+Json calibration_json(const CalibrationRecord& c) {
+  Json outputs = Json::array();
+  for (const auto& o : c.outputs)
+    outputs.push_back({{"name", o.name}, {"span_m", o.span_m}, {"target_mean_N", o.target_mean_N},
+                       {"target_std_N", o.target_std_N}, {"mean_before", o.mean_before}, {"sigma_before", o.sigma_before},
+                       {"noise_scale", o.noise_scale}});
+  return {{"source", c.source}, {"base_model", c.base_model}, {"outputs", outputs}};
+}
+
 void write_surrogate(const fs::path& dir, const SurrogateModel& m) {
   m.check();
   fs::create_directories(dir);
@@ -488,14 +497,7 @@ void write_surrogate(const fs::path& dir, const SurrogateModel& m) {
                                    {"projection_error", number_or_null(p.arx.projection_error)}}}};
     }
   }
-  if (m.calibration) {
-    Json outputs = Json::array();
-    for (const auto& o : m.calibration->outputs)
-      outputs.push_back({{"name", o.name}, {"span_m", o.span_m}, {"target_mean_N", o.target_mean_N},
-                         {"target_std_N", o.target_std_N}, {"mean_before", o.mean_before},
-                         {"sigma_before", o.sigma_before}, {"noise_scale", o.noise_scale}});
-    j["calibration"] = {{"source", m.calibration->source}, {"base_model", m.calibration->base_model}, {"outputs", outputs}};
-  }
+  if (m.calibration) j["calibration"] = calibration_json(*m.calibration);
   write_json_atomic(dir / "surrogate.json", j);
 }
 

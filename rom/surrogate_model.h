@@ -31,6 +31,7 @@
 
 #include <Eigen/Dense>
 
+#include "core/json.h"
 #include "rom/ar_noise.h"
 #include "rom/arx_model.h"
 #include "rom/pod.h"
@@ -216,6 +217,9 @@ struct SurrogateModel {
   /// or a POD-ARX that does not match its points or modes.
   void check(const std::string& where = "surrogate") const;
 };
+
+/// The calibration record as surrogate.json holds it ({source, base_model, outputs[]}).
+Json calibration_json(const CalibrationRecord& c);
 
 /// The physical model of a dimensionless one at flow speed U (m/s) and air density ρ (kg/m³):
 /// Ts = reduced_sample_time D/U, input offsets and scales times D ("m") or U ("m/s"), output
